@@ -31,23 +31,24 @@ find_package(Boost REQUIRED COMPONENTS iostreams filesystem system)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
-# Git revision, written into every results manifest.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE FOOTBENCH_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FOOTBENCH_GIT_REVISION)
-  set(FOOTBENCH_GIT_REVISION "unknown")
-endif()
+# Git revision, written into every results manifest: a generated .cpp refreshed at every build
+# (rewritten only when the revision changes, so a commit recompiles one file).
+set(FOOTBENCH_GIT_REVISION_CPP ${CMAKE_BINARY_DIR}/generated/git_revision.cpp)
+add_custom_target(footbench_git_revision ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${FOOTBENCH_GIT_REVISION_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${FOOTBENCH_GIT_REVISION_CPP}
+  COMMENT "git revision")
 
 # The core library: every .cpp under src/ except the CLI entry point.
 file(GLOB_RECURSE FOOTBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER FOOTBENCH_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
-add_library(footbench_core STATIC ${FOOTBENCH_SOURCES})
+add_library(footbench_core STATIC ${FOOTBENCH_SOURCES} ${FOOTBENCH_GIT_REVISION_CPP})
+add_dependencies(footbench_core footbench_git_revision)
 target_include_directories(footbench_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(footbench_core PRIVATE ${FOOTBENCH_WARNINGS})
 target_compile_definitions(footbench_core PUBLIC
-  FOOTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  FOOTBENCH_GIT_REVISION="${FOOTBENCH_GIT_REVISION}")
+  FOOTBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(footbench_core PUBLIC
   Eigen3::Eigen Ceres::ceres NLopt::nlopt tomlplusplus::tomlplusplus CLI11::CLI11
   nlohmann_json::nlohmann_json pugixml::pugixml

@@ -1,4 +1,5 @@
 #include "report/report.hpp"
+#include "report/git_revision.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -60,8 +61,6 @@ json ratio_json(const StiffnessRatio& r) {
 ForceDeformationCurve experimental_curve(const std::filesystem::path& dir, const std::string& id) {
   return find_loading_reference(dir, id).loading_branch();
 }
-
-std::string git_revision() { return FOOTBENCH_GIT_REVISION; }
 
 }  // namespace
 
