@@ -372,7 +372,9 @@ void write_case_csvs(const ExperimentResult& r, const std::filesystem::path& dir
         << "# toe_hold: " << to_string(c.toe_hold) << "\n"
         << "# horizontal: " << to_string(c.horizontal) << "\n"
         << "# tendon_bound: " << to_string(c.tendon_bound) << "\n";
-    if (!c.normalisation_group.empty()) out << "# normalisation_group: " << c.normalisation_group << "\n";
+    if (!c.normalisation_group.empty())
+      out << "# normalisation_group: " << c.normalisation_group << "\n"
+          << "# compression_max_load_bw: " << r.experiment.compression_max_load_bw << "\n";
     if (!c.displacement_reference_case.empty())
       out << "# displacement_reference_case: " << c.displacement_reference_case << "\n";
     out << "# model: " << cr.model->file << "\n"

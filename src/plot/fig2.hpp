@@ -28,6 +28,7 @@ struct SimSeries {
   std::string variant;    // marker key: "" (default), "compliant fascia", "a = 0", ...
   std::vector<double> x, y;
   std::size_t failed = 0;  // points left out (solve failed)
+  std::size_t beyond = 0;  // converged points left out: above the experiment's range (Welte > 1 BW)
   std::size_t total = 0;
   std::vector<std::pair<std::string, std::string>> structures;  // `# structures:` (Ker table)
 };

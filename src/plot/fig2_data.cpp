@@ -1,6 +1,7 @@
 // Loading the Fig 2 data: results files of `footbench run` and the experimental loops.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "experiments/reference_data.hpp"
@@ -135,13 +136,25 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
       throw InputError(f.string(), "experiment", t.meta("experiment"),
                        "a file in " + exp_dir.string() + " must be of experiment " + experiment);
     const std::string measure = t.meta("measure");
-    const XYPoints pts = converged_points(t, measure, y_column, "measure", "force column");
+    // Yawar: the paper plots (F - F at the reference state) / BW when the file has it.
+    const std::string y_col = yawar && t.has_column("force_rel_bw") ? "force_rel_bw" : y_column;
+    const XYPoints pts = converged_points(t, measure, y_col, "measure", "force column");
     SimSeries s;
     s.source = experiment + "/" + f.filename().string();
     const std::string case_name = t.meta_or("case", f.stem().string());
     s.label = t.meta_or("label", case_name);
-    s.x = pts.x;
-    s.y = pts.y;
+    // Welte: the paper normalises and plots only the loads up to compression_max_load_bw.
+    const double y_max = welte && t.has_meta("compression_max_load_bw")
+                             ? t.meta_number("compression_max_load_bw")
+                             : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pts.x.size(); ++i) {
+      if (pts.y[i] > y_max * (1 + 1e-12)) {
+        ++s.beyond;
+        continue;
+      }
+      s.x.push_back(pts.x[i]);
+      s.y.push_back(pts.y[i]);
+    }
     s.failed = pts.failed;
     s.total = pts.total;
     const std::string ref = t.meta_or("reference", "none");
@@ -157,8 +170,7 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
       add_condition(p, s.condition, s.condition);
       if (welte) {
         const double a = t.meta_number("activation");
-        s.variant = a > 0 ? "a = " + gp_number(a) + " (baseline activation)"
-                          : "a = 0 (no activation)";
+        s.variant = "a = " + gp_number(a);  // the caption says what a is
         welte_variants.emplace_back(a, s.variant);
       }
     }

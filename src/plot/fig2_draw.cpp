@@ -64,7 +64,7 @@ std::string structure_label(const std::string& key, const std::string& value) {
   static const std::map<std::string, std::string> kNames = {
       {"plantar_fascia", "plantar fascia"}, {"intrinsic", "plantar intrinsic muscles"},
       {"long_plantar", "long plantar ligament"}, {"short_plantar", "short plantar ligament"},
-      {"spring", "spring ligament"}};
+      {"spring", "spring ligament"}, {"other", "dorsal, bifurcate ligaments"}};
   const auto it = kNames.find(key);
   std::string name = it != kNames.end() ? it->second : key;
   if (it == kNames.end())
@@ -123,7 +123,7 @@ void emit_table(Script& s, const Panel& p, const Rect& r) {
   const auto rows = table_rows(p);
   const std::size_t ncol = p.sims.size();
   if (ncol == 0) return;
-  const double label_w = (r.right - r.left) * 0.46;
+  const double label_w = (r.right - r.left) * 0.53;
   const double col_w = (r.right - r.left - label_w) / static_cast<double>(ncol);
   const std::size_t nrow = rows.size() + 2;  // sample row, Ker-curve row, structures
   const double row_h = std::min((r.top - r.bottom) / static_cast<double>(nrow + 1), 0.045);
@@ -184,18 +184,10 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
   s << "set title " + gp_quote(heading) + " left offset 0,-0.4 font ',9'";
   s << "set key top left Left reverse samplen 1.6 spacing 1.05 font ',7' width -1";
 
-  // Key: colours (not for Ker, whose table names them), then what line and symbols mean.
+  // Key: what the symbols mean (the longest entries, on top, where the curves have not risen
+  // yet), then the colours (not for Ker, whose table names them) and the experiment line.
   std::vector<std::string> items, comments;
   std::vector<const std::vector<double>*> xs, ys;
-  if (p.experiment != "ker1987")
-    for (const auto& c : p.conditions)
-      items.push_back("keyentry with linespoints lw " + gp_number(kLoopWidth) + " pt " +
-                      std::to_string(open_point_type(0)) + " ps " + gp_number(kPointSize) +
-                      " lc rgb " + gp_quote(colour_of(p, c.key)) + " title " + gp_quote(c.label));
-  if (!p.experiments.empty())
-    items.push_back("keyentry with lines lw " + gp_number(kLoopWidth) + " lc rgb 'black' title " +
-                    gp_quote(p.experiment == "ker1987" ? "experiment (scaled as in the paper)"
-                                                       : "experiment"));
   for (const auto& v : p.variants)
     items.push_back("keyentry with points pt " + std::to_string(point_of(p, v)) + " ps " +
                     gp_number(kPointSize) + " lw " + gp_number(kPointWidth) +
@@ -205,6 +197,15 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
       items.push_back("keyentry with points pt " + std::to_string(filled_point_type(point_of(p, v))) +
                       " ps " + gp_number(kCandidateSize) + " lc rgb 'black' title " +
                       gp_quote(with_variant(candidate_name, v)));
+  if (p.experiment != "ker1987")
+    for (const auto& c : p.conditions)
+      items.push_back("keyentry with linespoints lw " + gp_number(kLoopWidth) + " pt " +
+                      std::to_string(open_point_type(0)) + " ps " + gp_number(kPointSize) +
+                      " lc rgb " + gp_quote(colour_of(p, c.key)) + " title " + gp_quote(c.label));
+  if (!p.experiments.empty())
+    items.push_back("keyentry with lines lw " + gp_number(kLoopWidth) + " lc rgb 'black' title " +
+                    gp_quote(p.experiment == "ker1987" ? "experiment (scaled as in the paper)"
+                                                       : "experiment"));
 
   // Series: experiments first (under), then simulations, then the candidate.
   for (const auto& e : p.experiments) {
@@ -262,28 +263,44 @@ std::vector<std::string> caption(const std::vector<const Panel*>& panels,
     }
     return std::pair{failed, total};
   };
-  std::string text;
+  // Three paragraphs, each starting a line, so that a count is never broken across lines.
+  std::string legend, counts, cand_counts;
   bool ker = false;
   for (const Panel* p : panels) ker = ker || (p && p->experiment == "ker1987");
-  text += "Lines: experiments (loading, then unloading)";
-  if (ker) text += "; Ker scaled as in the paper: force × 65/85, elongation × √(65/85) − 1 mm";
-  text += ". Symbols: footbench simulations, converged solves only. ";
+  legend = "Lines: experiments (loading, then unloading)";
+  if (ker) legend += "; Ker scaled as in the paper: force × 65/85, elongation × √(65/85) − 1 mm";
+  legend += ". Symbols: footbench simulations, converged solves only.";
+  bool welte = false;
+  for (const Panel* p : panels) welte = welte || (p && p->experiment == "welte2018");
+  if (welte) legend += " Welte: a = muscle activation (0.01: the paper's baseline; 0: none).";
   std::string detail;
   const auto [failed, total] = count(panels, detail);
   if (failed == 0)
-    text += "Not drawn: none (all " + std::to_string(total) + " simulated points converged).";
+    counts = "Not drawn: none (all " + std::to_string(total) + " simulated points converged).";
   else
-    text += "Not drawn (solve failed): " + std::to_string(failed) + " of " +
-            std::to_string(total) + " simulated points (" + detail + ").";
+    counts = "Not drawn (solve failed): " + std::to_string(failed) + " of " +
+             std::to_string(total) + " simulated points (" + detail + ").";
   bool any_cand = false;
   for (const Panel* c : candidates) any_cand = any_cand || c;
   if (any_cand) {
     std::string cdetail;
     const auto [cf, ct] = count(candidates, cdetail);
-    text += " " + candidate_name + ": not drawn " + std::to_string(cf) + " of " +
-            std::to_string(ct) + (cf ? " (" + cdetail + ")." : ".");
+    cand_counts = candidate_name + ": not drawn " + std::to_string(cf) + " of " +
+                  std::to_string(ct) + (cf ? " (" + cdetail + ")." : ".");
   }
-  return wrap_text(text, width);
+  // Converged points outside the range the paper plots (Welte above 1 BW).
+  std::size_t beyond = 0;
+  for (const std::vector<const Panel*>* ps : {&panels, &candidates})
+    for (const Panel* p : *ps)
+      if (p)
+        for (const auto& s : p->sims) beyond += s.beyond;
+  if (beyond)
+    counts += " Not drawn (Welte above 1 BW, beyond the paper's range): " +
+              std::to_string(beyond) + " converged points.";
+  std::vector<std::string> lines;
+  for (const std::string* para : {&legend, &counts, &cand_counts})
+    for (const auto& l : wrap_text(*para, width)) lines.push_back(l);
+  return lines;
 }
 
 void emit_caption(Script& s, const std::vector<std::string>& lines, double bottom) {
@@ -312,9 +329,9 @@ void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputP
     emit_caption(s, lines, 0.018);
     emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955});
     emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true);
-    const double bottom = 0.10 + 0.028 * static_cast<double>(lines.size() - 1);
-    emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.465}, true);
-    emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.99, bottom, 0.465}, true);
+    const double bottom = 0.13 + 0.028 * static_cast<double>(lines.size() - 1);
+    emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.47}, true);
+    emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.99, bottom, 0.47}, true);
     s << "unset multiplot";
     s.finish();
   }
@@ -337,14 +354,14 @@ void draw_panel(const Panel& nominal, const Panel* candidate, const std::string&
       s << "set label " + gp_quote(lines[i]) + " at screen 0.02," +
                gp_number(0.03 + line_h * static_cast<double>(lines.size() - 1 - i)) +
                " left font ',7'";
-    const double bottom = 0.03 + line_h * static_cast<double>(lines.size()) + 0.11;
+    const double bottom = 0.03 + line_h * static_cast<double>(lines.size()) + 0.15;
     if (ker) {
       emit_table(s, nominal, {0.63, 0.995, bottom, 0.93});
       emit_panel(s, nominal, candidate, nominal_name, candidate_name,
                  {0.11, 0.57, bottom, 0.91}, false);
     } else {
       emit_panel(s, nominal, candidate, nominal_name, candidate_name,
-                 {0.155, 0.975, bottom, 0.91}, false);
+                 {0.19, 0.975, bottom, 0.91}, false);
     }
     s << "unset multiplot";
     s.finish();

@@ -15,10 +15,13 @@ using namespace footbench::plot::testing;
 // The Fig 2 results folder and its data, made once for the tests of this file.
 class Fig2Results : public ::testing::Test {
  protected:
+  // Fig 2 is drawn once for the tests that look at its files.
   static void SetUpTestSuite() {
     tmp_ = new TempDir("fig2");
     write_fixture_results(tmp_->path() / "results");
+    draw_fig2(load_fig2_data(results()), nullptr, fig2_out());
   }
+  static OutputPaths fig2_out() { return output_paths((plots() / "fig2.png").string(), ""); }
   static void TearDownTestSuite() {
     delete tmp_;
     tmp_ = nullptr;
@@ -112,15 +115,12 @@ TEST_F(Fig2Results, YawarAndWelteColourByToeAngleAndMarkActivation) {
   ASSERT_EQ(d.welte.conditions.size(), 2u);
   EXPECT_EQ(d.welte.conditions[0].label, "toes −30°");  // sorted by angle, not by file name
   EXPECT_EQ(d.welte.conditions[1].label, "toes +30°");
-  EXPECT_EQ(d.welte.variants, (std::vector<std::string>{"a = 0.01 (baseline activation)",
-                                                         "a = 0 (no activation)"}));
+  EXPECT_EQ(d.welte.variants, (std::vector<std::string>{"a = 0.01", "a = 0"}));
   EXPECT_EQ(total_failed(d.welte), 1u);
 }
 
 TEST_F(Fig2Results, Fig2FilesAreValidAndNotBlank) {
-  const OutputPaths out = output_paths((plots() / "fig2.png").string(), "");
-  draw_fig2(load_fig2_data(results()), nullptr, out);
-
+  const OutputPaths out = fig2_out();
   const PngImage img = decode_png(out.png());
   EXPECT_EQ(img.width, 2250u);   // 7.5 in at 300 dpi
   EXPECT_EQ(img.height, 1680u);  // 5.6 in at 300 dpi
@@ -135,9 +135,7 @@ TEST_F(Fig2Results, Fig2FilesAreValidAndNotBlank) {
 
 TEST_F(Fig2Results, ScriptHoldsOneSeriesPerConditionAndTheAxisLabels) {
   const Fig2Data d = load_fig2_data(results());
-  const OutputPaths out = output_paths((plots() / "fig2_script").string(), "");
-  draw_fig2(d, nullptr, out);
-  const std::string gp = read_file(out.script());
+  const std::string gp = read_file(fig2_out().script());
   // Axis labels with units.
   for (const char* label :
        {"set xlabel 'arch elongation (mm)'", "set ylabel 'force (kN)'",
@@ -160,8 +158,8 @@ TEST_F(Fig2Results, ScriptHoldsOneSeriesPerConditionAndTheAxisLabels) {
   // Keys name line and symbols; Welte tells the activations apart.
   EXPECT_NE(gp.find("title 'experiment (scaled as in the paper)'"), std::string::npos);
   EXPECT_NE(gp.find("title 'simulation, compliant fascia'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'simulation, a = 0.01 (baseline activation)'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'simulation, a = 0 (no activation)'"), std::string::npos);
+  EXPECT_NE(gp.find("title 'simulation, a = 0.01'"), std::string::npos);
+  EXPECT_NE(gp.find("title 'simulation, a = 0'"), std::string::npos);
   EXPECT_NE(gp.find("title 'toes 15°'"), std::string::npos);
   // The caption counts the failed points.
   EXPECT_NE(gp.find("Not drawn (solve failed): 3 of"), std::string::npos);
