@@ -1,10 +1,70 @@
-// Placeholder until the fit subcommand lands.
+// footbench fit --param PART.NAME=START:LO:HI [--param ...] --target CASE_OR_CURVE[,...]
+//               [--law PART=LAW[:NAME=VALUE,...]] [--algorithm bobyqa|sbplx|neldermead|cobyla|
+//               crs2|isres|direct|esch] [--max-evals N] [--seed N] [--out DIR] [--model FILE]
+//               [--set KEY=VALUE ...] [--reference-dir DIR] [--threads N] [--no-analysis]
+// Calibrates law parameters with NLopt against the targets' curves (docs/validate-and-fit.md).
+#include <filesystem>
+#include <iostream>
+
 #include "cli/commands.hpp"
+#include "fit/fit.hpp"
 
 namespace footbench::cli {
+
 void add_fit_command(CLI::App& app) {
-  app.add_subcommand("fit", "(not yet available)")->callback([] {
-    throw std::runtime_error("'fit' is not implemented yet");
+  struct Options {
+    std::vector<std::string> params, targets, laws, set, experiments;
+    std::string algorithm = "bobyqa", out = "results/fit", model, reference_dir;
+    int max_evals = 60, threads = 0;
+    unsigned seed = 1;
+    double xtol = 1e-4;
+    bool no_analysis = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("fit", "calibrate law parameters against experimental curves (NLopt)");
+  cmd->add_option("--param", opt->params,
+                  "PART.NAME=START:LO:HI, e.g. plantar_fascia.k=254.02e6:100e6:600e6 (repeatable)")
+      ->required();
+  cmd->add_option("--target", opt->targets,
+                  "comma-separated EXPERIMENT/CASE, CASE or reference curve id (e.g. ker1987_a_intact)")
+      ->delimiter(',')
+      ->required();
+  cmd->add_option("--law", opt->laws, "candidate law the parameters belong to, PART=LAW[:NAME=VALUE,...]");
+  cmd->add_option("--algorithm", opt->algorithm, "bobyqa (default), sbplx, neldermead, cobyla; global: crs2, isres, direct, esch");
+  cmd->add_option("--max-evals", opt->max_evals, "objective evaluations of the optimiser (default 60)");
+  cmd->add_option("--xtol", opt->xtol, "stop when a step moves every scaled parameter by less (default 1e-4)");
+  cmd->add_option("--seed", opt->seed, "random seed of the global methods (default 1)");
+  cmd->add_option("--experiments", opt->experiments,
+                  "experiments the targets come from (default ker1987, yawar2021, welte2018)")
+      ->delimiter(',');
+  cmd->add_option("--out", opt->out, "output folder (default results/fit)");
+  cmd->add_option("--model", opt->model, "model file (default models/dhondt2024_4seg.toml)");
+  cmd->add_option("--set", opt->set, "model override KEY=VALUE (repeatable)");
+  cmd->add_option("--reference-dir", opt->reference_dir, "reference curves (default reference_data/)");
+  cmd->add_option("--threads", opt->threads, "cases solved in parallel (default: all cores)");
+  cmd->add_flag("--no-analysis", opt->no_analysis, "skip curvature and profiles");
+  cmd->callback([opt] {
+    fit::FitRequest req;
+    req.settings.model_file = opt->model;
+    req.settings.model_overrides = opt->set;
+    req.settings.reference_dir = opt->reference_dir;
+    req.settings.threads = opt->threads;
+    for (const auto& f : fit::experiment_files(opt->experiments)) req.experiments.push_back(load_experiment(f));
+    req.target_tokens = opt->targets;
+    for (const std::string& l : opt->laws)
+      req.laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
+    for (const std::string& p : opt->params) req.parameters.push_back(fit::parse_fit_parameter(p));
+    req.options.algorithm = opt->algorithm;
+    req.options.max_evals = opt->max_evals;
+    req.options.seed = opt->seed;
+    req.options.xtol_scaled = opt->xtol;
+    req.options.analyse = !opt->no_analysis;
+    std::vector<ExperimentResult> fitted;
+    const fit::FitResult r = fit::run_fit(req, &fitted);
+    fit::write_fit(opt->out, req, r, fitted);
+    std::cout << fit::fit_markdown(req, r);
+    std::cout << "wrote " << opt->out << "/fit.md, fit.json, fitted/\n";
   });
 }
+
 }  // namespace footbench::cli

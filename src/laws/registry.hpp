@@ -32,6 +32,7 @@
 #include "laws/ligament_gefen2002_exponential.hpp"
 #include "laws/ligament_gefen2002_exponential_linear.hpp"
 #include "laws/ligament_gefen2002_polynomial.hpp"
+#include "laws/ligament_quadratic.hpp"
 #include "laws/path_force_none.hpp"
 #include "laws/tabulated_force_strain.hpp"
 #include "laws/tabulated_stress_strain.hpp"
@@ -45,7 +46,7 @@ using PathForceLaw =
                  PlantarFasciaLinear, PlantarFasciaTanh, PlantarFasciaCheng2008,
                  PlantarFasciaKer1987, LigamentGefen2002Exponential,
                  LigamentGefen2002ExponentialLinear, LigamentGefen2002Polynomial,
-                 TabulatedStressStrain, TabulatedForceStrain, PathForceNone>;
+                 TabulatedStressStrain, TabulatedForceStrain, PathForceNone, LigamentQuadratic>;
 
 // Sphere-plane contact laws:
 //   template <class T> T normal_force(const T& indentation, const T& v_n, double radius) const;

@@ -26,7 +26,7 @@ TEST(LawRegistry, EveryLawIsRegisteredByName) {
                 "PlantarFasciaLinear", "PlantarFasciaTanh", "PlantarFasciaCheng2008",
                 "PlantarFasciaKer1987", "LigamentGefen2002Exponential",
                 "LigamentGefen2002ExponentialLinear", "LigamentGefen2002Polynomial",
-                "TabulatedStressStrain", "TabulatedForceStrain", "PathForceNone"}));
+                "TabulatedStressStrain", "TabulatedForceStrain", "PathForceNone", "LigamentQuadratic"}));
   EXPECT_EQ(contact_law_names(), (std::vector<std::string>{"SmoothHuntCrossleyContact"}));
   EXPECT_EQ(coordinate_moment_law_names(),
             (std::vector<std::string>{"CoordinateLimitTorque", "LinearRotationalSpring",
@@ -44,7 +44,7 @@ TEST(LawRegistry, UnknownLawNameIsAnInputError) {
       "PlantarFasciaNatali2010, PlantarFasciaGefen2002, PlantarFasciaSong2011, PlantarFasciaLinear, "
       "PlantarFasciaTanh, PlantarFasciaCheng2008, PlantarFasciaKer1987, LigamentGefen2002Exponential, "
       "LigamentGefen2002ExponentialLinear, LigamentGefen2002Polynomial, TabulatedStressStrain, "
-      "TabulatedForceStrain, PathForceNone)");
+      "TabulatedForceStrain, PathForceNone, LigamentQuadratic)");
   expect_input_error([] { make_contact_law("Hertz", {}, "m.toml", "contact_spheres[heel_r]"); },
                      "m.toml: contact_spheres[heel_r] = \"Hertz\": unknown contact law (known: "
                      "SmoothHuntCrossleyContact)");
