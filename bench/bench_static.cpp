@@ -53,8 +53,16 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     for (int k = 0; k < n / 4; ++k) static_residuals(m, solver.static_case(), L, 1000.0, xj.data(), rj.data(), wj);
     const double t_jac = ms_since(t0) / (n / 4);
-    std::printf("evaluation at Ker intact 1000 N (%d unknowns): residual %.4f ms, residual+Jacobian (Jet<24>) %.4f ms\n",
-                L.size, t_res, t_jac);
+    StaticWorkspace<PoseJet> ws;
+    std::vector<double> Jm(static_cast<std::size_t>(L.size) * L.size);
+    t0 = Clock::now();
+    for (int k = 0; k < n; ++k)
+      static_residuals_and_jacobian(m, solver.static_case(), L, 1000.0, p.x.data(), r.data(), Jm.data(), ws);
+    const double t_struct = ms_since(t0) / n;
+    std::printf("evaluation at Ker intact 1000 N (%d unknowns): residual %.4f ms, residual+Jacobian: "
+                "structured (solver's, Jet<%d> + analytic tendon columns) %.4f ms, full autodiff "
+                "(Jet<24>) %.4f ms\n",
+                L.size, t_res, kPoseJetSize, t_struct, t_jac);
   }
 
   // 2. Every experiment on one thread: per-point times and iterations.

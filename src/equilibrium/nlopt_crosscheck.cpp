@@ -94,28 +94,13 @@ NloptCrossCheck::NloptCrossCheck(const StaticSolver& solver, CrossCheckOptions o
   if (L.size > kJetSize)
     throw std::invalid_argument("NLopt cross-check: " + std::to_string(L.size) +
                                 " unknowns; at most " + std::to_string(kJetSize));
-  lower_.assign(L.size, -HUGE_VAL);
-  upper_.assign(L.size, HUGE_VAL);
+  // The same bounds as StaticSolver::solve.
+  lower_ = solver_.lower_bounds();
+  upper_ = solver_.upper_bounds();
   scale_.assign(L.size, 1.0);
-  // The same bounds as StaticSolver::solve: the static_test bounds, else the coordinate range.
   for (std::size_t k = 0; k < L.free_coordinates.size(); ++k) {
-    const int j = L.free_coordinates[k];
-    const auto it = m.static_test.bounds.find(j);
-    const auto [lo, hi] = it != m.static_test.bounds.end()
-                              ? it->second
-                              : std::pair{m.coordinates[j].range_min, m.coordinates[j].range_max};
-    lower_[k] = lo;
-    upper_[k] = hi;
-    scale_[k] = std::max(std::abs(lo), std::abs(hi));
-    if (!(scale_[k] > 0)) scale_[k] = 1.0;
-  }
-  for (std::size_t k = 0; k < L.muscles.size(); ++k) {
-    const Muscle& mu = m.muscles[L.muscles[k]];
-    const int i = L.first_muscle + static_cast<int>(k);
-    lower_[i] = solver_.static_case().tendon_bound == TendonForceBound::kZero
-                    ? 0.0
-                    : hill::min_tendon_force_norm(hill::tendon_shift(mu.hill.tendon_stiffness)) + 1e-6;
-    upper_[i] = 5.0;
+    scale_[k] = std::max(std::abs(lower_[k]), std::abs(upper_[k]));
+    if (!(scale_[k] > 0) || !std::isfinite(scale_[k])) scale_[k] = 1.0;
   }
   scale_[L.toe_torque] = kToeTorqueScale;
   // Every residual row but the two horizontal ones is an equality constraint.

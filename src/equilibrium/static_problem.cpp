@@ -71,4 +71,48 @@ StaticLayout make_static_layout(const Model& m, const StaticCase& c) {
   return L;
 }
 
+void static_residuals_and_jacobian(const Model& m, const StaticCase& c, const StaticLayout& L,
+                                   double load, const double* x, double* r, double* J,
+                                   StaticWorkspace<PoseJet>& ws) {
+  const int n = L.size;
+  const int nm = static_cast<int>(L.muscles.size());
+  if (n - nm > kPoseJetSize)
+    throw std::invalid_argument("static problem: " + std::to_string(n - nm) +
+                                " pose unknowns; the structured Jacobian handles at most " +
+                                std::to_string(kPoseJetSize));
+  // Pose unknowns get Jet slots in x order; tendon forces are constants here.
+  std::vector<int> slot(n, -1);
+  std::vector<PoseJet> xj(n), rj(n);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool tendon = i >= L.first_muscle && i < L.first_muscle + nm;
+    if (tendon) {
+      xj[i] = PoseJet(x[i]);
+    } else {
+      slot[i] = next;
+      xj[i] = PoseJet(x[i], next++);
+    }
+  }
+  ws.keep_unit_tension = true;
+  static_residuals(m, c, L, load, xj.data(), rj.data(), ws);
+  std::fill(J, J + static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    r[i] = rj[i].a;
+    for (int k = 0; k < n; ++k)
+      if (slot[k] >= 0) J[i * n + k] = rj[i].v[slot[k]];
+  }
+  // Tendon-force columns.
+  using J1 = ceres::Jet<double, 1>;
+  for (int k = 0; k < nm; ++k) {
+    const Muscle& mu = m.muscles[L.muscles[k]];
+    const double fmax = mu.hill.max_isometric_force;
+    const int col = L.first_muscle + k;
+    const std::vector<PoseJet>& Qk = ws.unit_tension_Q[k];
+    for (std::size_t row = 0; row < L.balance_coordinates.size(); ++row)
+      J[row * n + col] = fmax * Qk[L.balance_coordinates[row]].a;
+    const J1 h = hill::static_equilibrium_residual(mu.hill, J1(ws.lmt[k].a), J1(x[col], 0), c.activation);
+    J[(L.first_hill_row + k) * n + col] = h.v[0] * fmax;
+  }
+}
+
 }  // namespace footbench

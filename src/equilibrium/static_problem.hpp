@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <ceres/jet.h>
+
 #include "equilibrium/static_case.hpp"
 #include "kinematics/kinematics.hpp"
 #include "kinematics/paths.hpp"
@@ -66,6 +68,11 @@ struct StaticWorkspace {
   PathGeometry<T> geom;
   std::vector<T> q;  // all model coordinates
   std::vector<T> Q;  // generalized forces
+  std::vector<T> tendon, lmt;  // per present muscle: tendon force [N], muscle-tendon length [m]
+  // Per present muscle, when `keep_unit_tension` is set: the generalized forces of a unit tendon
+  // tension (Q_k = -dl_k/dq, N m/N or N/N), and the muscle's contribution is F_k Q_k.
+  bool keep_unit_tension = false;
+  std::vector<std::vector<T>> unit_tension_Q;
 };
 
 // Every model coordinate from the unknowns (locked and prescribed ones filled in).
@@ -132,10 +139,18 @@ void add_static_forces(const Model& m, const StaticCase& c, const StaticLayout& 
   if (c.fascia_present && m.plantar_fascia)
     add_path_force_element(m, ws.kin, *m.plantar_fascia, Q, ws.geom);
   // Muscles: tendon force along the path.
+  if (ws.keep_unit_tension) ws.unit_tension_Q.resize(L.muscles.size());
   for (std::size_t k = 0; k < L.muscles.size(); ++k) {
     const Muscle& mu = m.muscles[L.muscles[k]];
     muscle_lengths[k] = calc_path(m, ws.kin, mu.path, ws.geom);
-    add_path_tension(m, ws.kin, ws.geom, tendon_forces[k], Q);
+    if (ws.keep_unit_tension) {
+      std::vector<T>& Qk = ws.unit_tension_Q[k];
+      Qk.assign(m.coordinates.size(), T(0.0));
+      add_path_tension(m, ws.kin, ws.geom, T(1.0), std::span<T>(Qk));
+      for (std::size_t j = 0; j < Qk.size(); ++j) Q[j] += tendon_forces[k] * Qk[j];
+    } else {
+      add_path_tension(m, ws.kin, ws.geom, tendon_forces[k], Q);
+    }
   }
   // Coordinate moments of the static tests (limit torques; spec §8).
   for (const CoordinateMoment& cm : m.coordinate_moments)
@@ -148,10 +163,12 @@ void static_residuals(const Model& m, const StaticCase& c, const StaticLayout& L
                       const T* x, T* r, StaticWorkspace<T>& ws) {
   fill_coordinates(m, c, L, x, ws.q);
   const std::size_t nm = L.muscles.size();
-  std::vector<T> tendon(nm), lmt(nm);
+  ws.tendon.resize(nm);
+  ws.lmt.resize(nm);
   for (std::size_t k = 0; k < nm; ++k)
-    tendon[k] = x[L.first_muscle + k] * T(m.muscles[L.muscles[k]].hill.max_isometric_force);
-  add_static_forces(m, c, L, tendon.data(), ws, lmt.data());
+    ws.tendon[k] = x[L.first_muscle + k] * T(m.muscles[L.muscles[k]].hill.max_isometric_force);
+  add_static_forces(m, c, L, ws.tendon.data(), ws, ws.lmt.data());
+  const std::vector<T>& lmt = ws.lmt;
   // Generalized-force balance of the free coordinates; T_toe closes the MTP balance.
   for (std::size_t k = 0; k < L.balance_coordinates.size(); ++k) {
     const int j = L.balance_coordinates[k];
@@ -184,5 +201,25 @@ void static_residuals(const Model& m, const StaticCase& c, const StaticLayout& L
   }
   if (L.toe_row >= 0) r[L.toe_row] = (toe_pitch(ws.kin, L.c.toes) - T(c.toe_angle)) * T(kAngleScale);
 }
+
+// Width of the Jets of static_residuals_and_jacobian: every unknown but the tendon forces (at
+// most ty, tilt, list, ankle, subtalar, midtarsal, mtp and T_toe).
+inline constexpr int kPoseJetSize = 8;
+using PoseJet = ceres::Jet<double, kPoseJetSize>;
+
+// The residuals r and their Jacobian J = dr/dx (row-major, L.size x L.size) at x, exactly the
+// derivative of static_residuals, computed with the problem's structure instead of one Jet slot
+// per unknown:
+//   * the pose unknowns (all but the tendon forces; their index in x -> Jet slot in order) by
+//     forward-mode Jets of width kPoseJetSize through the same templated code;
+//   * the normalised tendon forces F~_k analytically: they enter the generalized forces linearly,
+//     dQ_j/dF~_k = Fmax_k Q_kj with Q_k the generalized forces of a unit tension (the negative
+//     moment arms), enter only their own Hill row (d/dF~_k by a one-slot Jet), and no horizontal
+//     or toe row.
+// About 4x cheaper than a Jet over every unknown for the nominal model (20 unknowns). Checked
+// against full autodiff in tests/equilibrium/structured_jacobian_test.cpp.
+void static_residuals_and_jacobian(const Model& m, const StaticCase& c, const StaticLayout& L,
+                                   double load, const double* x, double* r, double* J,
+                                   StaticWorkspace<PoseJet>& ws);
 
 }  // namespace footbench

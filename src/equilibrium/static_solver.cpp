@@ -36,6 +36,45 @@ struct StaticResidualFunctor {
   }
 };
 
+// Ceres cost with the structured Jacobian (static_problem.hpp static_residuals_and_jacobian);
+// residuals only: the double evaluation of the same templated code.
+class StaticCostFunction : public ceres::CostFunction {
+ public:
+  StaticCostFunction(const Model& m, const StaticCase& c, const StaticLayout& L, double load)
+      : m_(m), c_(c), L_(L), load_(load) {
+    set_num_residuals(L.size);
+    mutable_parameter_block_sizes()->push_back(L.size);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (jacobians && jacobians[0]) {
+      thread_local StaticWorkspace<PoseJet> ws;
+      static_residuals_and_jacobian(m_, c_, L_, load_, parameters[0], residuals, jacobians[0], ws);
+    } else {
+      thread_local StaticWorkspace<double> ws;
+      static_residuals(m_, c_, L_, load_, parameters[0], residuals, ws);
+    }
+    return true;
+  }
+
+ private:
+  const Model& m_;
+  const StaticCase& c_;
+  const StaticLayout& L_;
+  double load_;
+};
+
+// Stops LM once the residual norm is below a threshold (cost = |r|^2 / 2).
+class ResidualNormStop : public ceres::IterationCallback {
+ public:
+  explicit ResidualNormStop(double norm) : cost_(0.5 * norm * norm) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    return s.cost < cost_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double cost_;
+};
+
 bool is_moment_row(const StaticLayout& L, int row) {
   return row < L.first_hill_row && L.balance_coordinates[row] != L.c.ty;
 }
@@ -52,6 +91,26 @@ StaticSolver::StaticSolver(const Model& model, StaticCase c, SolveOptions option
     ligament_table_ =
         std::make_unique<MonotoneCubicTable>(make_midtarsal_ligament_table(model_, case_));
     layout_.ligament_table = ligament_table_.get();
+  }
+  const StaticLayout& L = layout_;
+  lower_.assign(L.size, -HUGE_VAL);
+  upper_.assign(L.size, HUGE_VAL);
+  for (std::size_t k = 0; k < L.free_coordinates.size(); ++k) {
+    const int j = L.free_coordinates[k];
+    const auto it = model_.static_test.bounds.find(j);
+    const auto [lo, hi] = it != model_.static_test.bounds.end()
+                              ? it->second
+                              : std::pair{model_.coordinates[j].range_min, model_.coordinates[j].range_max};
+    lower_[k] = lo;
+    upper_[k] = hi;
+  }
+  for (std::size_t k = 0; k < L.muscles.size(); ++k) {
+    const Muscle& mu = model_.muscles[L.muscles[k]];
+    lower_[L.first_muscle + k] =
+        case_.tendon_bound == TendonForceBound::kZero
+            ? 0.0
+            : hill::min_tendon_force_norm(hill::tendon_shift(mu.hill.tendon_stiffness)) + 1e-6;
+    upper_[L.first_muscle + k] = 5.0;
   }
 }
 
@@ -137,26 +196,17 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  auto* cost = new ceres::AutoDiffCostFunction<StaticResidualFunctor, kMaxUnknowns, kMaxUnknowns>(
-      new StaticResidualFunctor{&model_, &case_, &L, load});
+  ceres::CostFunction* cost;
+  if (options_.jacobian == JacobianMethod::kStructured)
+    cost = new StaticCostFunction(model_, case_, L, load);
+  else
+    cost = new ceres::AutoDiffCostFunction<StaticResidualFunctor, kMaxUnknowns, kMaxUnknowns>(
+        new StaticResidualFunctor{&model_, &case_, &L, load});
   problem.AddResidualBlock(cost, nullptr, x);
-  // Bounds: the solver bounds of the static tests (spec §3), else the coordinate range.
-  for (std::size_t k = 0; k < L.free_coordinates.size(); ++k) {
-    const int j = L.free_coordinates[k];
-    const auto it = model_.static_test.bounds.find(j);
-    const auto [lo, hi] = it != model_.static_test.bounds.end()
-                              ? it->second
-                              : std::pair{model_.coordinates[j].range_min, model_.coordinates[j].range_max};
-    problem.SetParameterLowerBound(x, static_cast<int>(k), lo);
-    problem.SetParameterUpperBound(x, static_cast<int>(k), hi);
-  }
-  for (std::size_t k = 0; k < L.muscles.size(); ++k) {
-    const Muscle& mu = model_.muscles[L.muscles[k]];
-    const double lb = case_.tendon_bound == TendonForceBound::kZero
-                          ? 0.0
-                          : hill::min_tendon_force_norm(hill::tendon_shift(mu.hill.tendon_stiffness)) + 1e-6;
-    problem.SetParameterLowerBound(x, L.first_muscle + static_cast<int>(k), lb);
-    problem.SetParameterUpperBound(x, L.first_muscle + static_cast<int>(k), 5.0);
+  // Bounds (spec §1.3; see lower_bounds()).
+  for (int i = 0; i < L.size; ++i) {
+    if (std::isfinite(lower_[i])) problem.SetParameterLowerBound(x, i, lower_[i]);
+    if (std::isfinite(upper_[i])) problem.SetParameterUpperBound(x, i, upper_[i]);
   }
 
   ceres::Solver::Options opt;
@@ -164,12 +214,15 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   opt.linear_solver_type = ceres::DENSE_QR;
   opt.max_num_iterations = options_.max_iterations;
+  opt.initial_trust_region_radius = options_.initial_trust_region_radius;
   opt.function_tolerance = 1e-16;
   opt.gradient_tolerance = 1e-20;
   opt.parameter_tolerance = 1e-14;
   opt.num_threads = 1;
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
+  ResidualNormStop stop(options_.stop_residual_norm);
+  if (options_.stop_residual_norm > 0) opt.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(opt, &problem, &summary);
 
@@ -189,13 +242,27 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
 std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) const {
   std::vector<PointResult> out;
   std::vector<double> x = initial_guess();
-  bool have_previous = false;
-  double previous_load = 0;
+  bool have_previous = false, have_two = false;
+  double previous_load = 0, second_load = 0;
+  std::vector<double> second_x;  // the converged point before `x`
   for (double load : loads) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_ms();
-    PointResult p = solve(load, x);
-    int iterations = p.iterations, substeps = 0;
+    PointResult p;
+    int iterations = 0, substeps = 0;
+    if (options_.extrapolate && have_two && previous_load != second_load) {
+      // Secant predictor: x + (x - x_before) (load - l) / (l - l_before), inside the bounds.
+      const double s = (load - previous_load) / (previous_load - second_load);
+      std::vector<double> guess(x.size());
+      for (std::size_t i = 0; i < x.size(); ++i)
+        guess[i] = std::clamp(x[i] + s * (x[i] - second_x[i]), lower_[i], upper_[i]);
+      p = solve(load, guess);
+      iterations += p.iterations;
+    }
+    if (!p.converged) {
+      p = solve(load, x);
+      iterations += p.iterations;
+    }
     // Sub-step: bisect from the last converged load towards this one.
     if (!p.converged && have_previous) {
       std::vector<double> xs = x;
@@ -226,6 +293,11 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     p.solve_cpu_ms = thread_cpu_ms() - c0;
     if (p.converged) {
+      if (have_previous) {
+        second_x = x;
+        second_load = previous_load;
+        have_two = true;
+      }
       x = p.x;
       have_previous = true;
       previous_load = load;

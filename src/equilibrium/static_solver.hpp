@@ -13,12 +13,32 @@
 
 namespace footbench {
 
+// How the solver gets dr/dx: the structured Jacobian (pose unknowns by Jets of width 8, tendon
+// forces analytically; static_problem.hpp), or forward-mode autodiff with one Jet slot per
+// unknown (padded to 24), the plain Ceres way. Same derivatives to rounding; the first is ~4x
+// cheaper.
+enum class JacobianMethod { kStructured, kAutoDiff };
+
 struct SolveOptions {
   int max_iterations = 200;
   double force_tolerance = 1e-6;   // N, on force rows (vertical balance, Hill x Fmax)
   double moment_tolerance = 1e-6;  // N m, on generalized-moment rows
   double offset_tolerance = 1e-9;  // m, on the horizontal conditions (1e-9 rad for tilt/list)
   int max_substep_depth = 6;       // load bisections before a point is declared failed
+  // Sweep start of each load: the secant through the last two converged points, extrapolated to
+  // the new load (clamped into the bounds); false: the last converged point as it is. A failed
+  // extrapolated start is retried from the last point before any bisection.
+  bool extrapolate = true;
+  // LM stops as soon as |r| (2-norm over every row, in N, N m and the scaled offsets) is below
+  // this: 1e4 below the acceptance tolerances above, where further iterations only polish
+  // rounding (lengths move < 1e-14 m through the foot's stiffnesses >= 1e4 N/m). 0: off (LM runs
+  // to its own tolerances).
+  double stop_residual_norm = 1e-10;
+  // LM's first trust region (Ceres default 1e4). The problem is stiff (|r| falls only ~300x per
+  // step with the default damping), so it starts as Gauss-Newton; LM still shrinks the region
+  // after a poor step. Measured on `run all`: median 8 -> 4 iterations per point.
+  double initial_trust_region_radius = 1e12;
+  JacobianMethod jacobian = JacobianMethod::kStructured;
 };
 
 struct PointResult {
@@ -59,6 +79,11 @@ class StaticSolver {
   // Residuals in double at x (for checks and reports).
   std::vector<double> residuals(double load, const std::vector<double>& x) const;
 
+  // Bounds of the unknowns (StaticLayout order): the static_test bounds (spec §1.3), else the
+  // coordinate range; tendon forces [the tendon law's lower end (or 0), 5]; T_toe free.
+  const std::vector<double>& lower_bounds() const { return lower_; }
+  const std::vector<double>& upper_bounds() const { return upper_; }
+
  private:
   PointResult check(double load, std::vector<double> x, const std::string& ceres_status,
                     bool ceres_usable, int iterations) const;
@@ -68,6 +93,7 @@ class StaticSolver {
   SolveOptions options_;
   std::unique_ptr<MonotoneCubicTable> ligament_table_;
   StaticLayout layout_;
+  std::vector<double> lower_, upper_;
 };
 
 // The lumped midtarsal ligament moment M(q_mtj) = sum_j r_j F_j of the present bundles, sampled on

@@ -7,6 +7,10 @@
 //   generalized force of a force f at p on body B: Q_j += f . dp/dq_j for every coordinate j that
 //   moves B (virtual work). A tension F along a path gives Q_j = -F dl/dq_j (moment arm
 //   r_j = -dl/dq_j, OpenSim sign convention).
+//   Evaluated in Pluecker form: with m_j = o_j x a_j (the axis moment, computed once per pose),
+//   f . (a_j x (p - o_j)) = a_j . (p x f) + m_j . f, so a force costs one cross product however
+//   many coordinates move its body, and forces on one body can be summed into a wrench first
+//   (add_wrench).
 // Units: m, rad, N, N m.
 #pragma once
 
@@ -36,6 +40,7 @@ struct Kinematics {
   std::vector<BodyPose<T>> X_W;  // per body (X_W[0] = ground = identity)
   std::vector<Vec3T<T>> axis_W;  // per coordinate: rotation axis or translation direction
   std::vector<Vec3T<T>> origin_W;  // per coordinate: a point on the rotation axis
+  std::vector<Vec3T<T>> moment_W;  // per rotation coordinate: origin_W x axis_W (0 for translations)
   std::vector<T> q;  // the coordinates the poses were computed from (conditional path points)
 };
 
@@ -107,6 +112,10 @@ void calc_kinematics(const Model& model, std::span<const T> q, Kinematics<T>& ws
     }
     C.p_W_B = o_W - C.R_W_B * to_T<T>(j.location_in_child);
   }
+  ws.moment_W.resize(model.coordinates.size());
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c)
+    ws.moment_W[c] = model.coordinates[c].is_translation ? Vec3T<T>::Zero().eval()
+                                                         : ws.origin_W[c].cross(ws.axis_W[c]).eval();
 }
 
 // Position in ground of a point fixed in body b (p_B: a double or T vector in the body frame).
@@ -122,11 +131,22 @@ Vec3T<T> point_jacobian(const Model& model, const Kinematics<T>& ws, int j, cons
   return ws.axis_W[j].cross(p_W - ws.origin_W[j]);
 }
 
+// Q += generalized forces of a wrench on body b: force f_W [N] and its moment about the ground
+// origin tau_W [N m] (for a force f at p: tau = p x f). Q_j = a_j . tau + m_j . f (rotation),
+// a_j . f (translation).
+template <typename T>
+void add_wrench(const Model& model, const Kinematics<T>& ws, int b, const Vec3T<T>& tau_W,
+                const Vec3T<T>& f_W, std::span<T> Q) {
+  for (int j : model.body_coordinates[b])
+    Q[j] += model.coordinates[j].is_translation ? ws.axis_W[j].dot(f_W)
+                                                : ws.axis_W[j].dot(tau_W) + ws.moment_W[j].dot(f_W);
+}
+
 // Q += generalized force of force f_W applied at ground point p_W on body b.
 template <typename T>
 void add_point_force(const Model& model, const Kinematics<T>& ws, int b, const Vec3T<T>& p_W,
                      const Vec3T<T>& f_W, std::span<T> Q) {
-  for (int j : model.body_coordinates[b]) Q[j] += f_W.dot(point_jacobian(model, ws, j, p_W));
+  add_wrench(model, ws, b, Vec3T<T>(p_W.cross(f_W)), f_W, Q);
 }
 
 // Q += generalized force of a pure torque m_W acting on body b.

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,10 @@ struct PathGeometry {
   std::vector<int> seg_wrap_;  // per active segment: the wrap acting on it, or -1
   std::vector<CylinderWrap<T>> seg_result_;
   std::vector<path_detail::CylinderPose<T>> seg_pose_;
+  // Scratch of add_path_tension (mutable: it takes the geometry as const): per body, the summed
+  // force and its moment about the origin.
+  mutable std::vector<Vec3T<T>> body_force_, body_torque_;
+  mutable std::vector<int> touched_;
 };
 
 // Computes the active points, wraps and length of `path` at the pose in `kin` (from
@@ -193,18 +198,37 @@ T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, Path
 }
 
 // Q_j += -F dl/dq_j for a tension F [N] along the path in `geom` (from calc_path at the same pose).
+// The forces of each straight piece are summed per body into one wrench (force and moment about
+// the origin) before they are mapped to Q (kinematics.hpp add_wrench).
 template <typename T>
 void add_path_tension(const Model& model, const Kinematics<T>& kin, const PathGeometry<T>& geom,
                       const T& tension, std::span<T> Q) {
+  const PathGeometry<T>& g = geom;
+  const std::size_t nb = model.bodies.size();
+  if (g.body_force_.size() != nb) {
+    g.body_force_.assign(nb, Vec3T<T>::Zero());
+    g.body_torque_.assign(nb, Vec3T<T>::Zero());
+  }
+  g.touched_.clear();
+  auto add = [&](int b, const Vec3T<T>& p, const Vec3T<T>& f) {
+    if (std::find(g.touched_.begin(), g.touched_.end(), b) == g.touched_.end()) {
+      g.touched_.push_back(b);
+      g.body_force_[b].setZero();
+      g.body_torque_[b].setZero();
+    }
+    g.body_force_[b] += f;
+    g.body_torque_[b] += p.cross(f);
+  };
   const auto& pts = geom.points;
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     if (pts[i].arc_to_next) continue;  // internal to the cylinder body
     if (pts[i].body == pts[i + 1].body) continue;  // no relative motion: no work
     const Vec3T<T> d = pts[i + 1].p_W - pts[i].p_W;
     const Vec3T<T> f = d * (tension / path_detail::soft_norm<T>(d));  // on point i, towards i+1
-    add_point_force(model, kin, pts[i].body, pts[i].p_W, f, Q);
-    add_point_force(model, kin, pts[i + 1].body, pts[i + 1].p_W, Vec3T<T>(-f), Q);
+    add(pts[i].body, pts[i].p_W, f);
+    add(pts[i + 1].body, pts[i + 1].p_W, Vec3T<T>(-f));
   }
+  for (int b : g.touched_) add_wrench(model, kin, b, g.body_torque_[b], g.body_force_[b], Q);
 }
 
 // Moment arms r_j = -dl/dq_j [m] (rotational coordinates) or [-] (translations), one per coordinate.
