@@ -71,9 +71,12 @@ StaticLayout make_static_layout(const Model& m, const StaticCase& c) {
   return L;
 }
 
-void static_residuals_and_jacobian(const Model& m, const StaticCase& c, const StaticLayout& L,
-                                   double load, const double* x, double* r, double* J,
-                                   StaticWorkspace<PoseJet>& ws) {
+// flatten: GCC otherwise leaves each Jet<8> operation an out-of-line Eigen call; inlining the
+// whole evaluation makes the Jacobian ~5x faster (bench: 0.17 -> 0.03 ms).
+[[gnu::flatten]] void static_residuals_and_jacobian(const Model& m, const StaticCase& c,
+                                                    const StaticLayout& L, double load,
+                                                    const double* x, double* r, double* J,
+                                                    StaticWorkspace<PoseJet>& ws) {
   const int n = L.size;
   const int nm = static_cast<int>(L.muscles.size());
   if (n - nm > kPoseJetSize)

@@ -216,7 +216,7 @@ using PoseJet = ceres::Jet<double, kPoseJetSize>;
 //     dQ_j/dF~_k = Fmax_k Q_kj with Q_k the generalized forces of a unit tension (the negative
 //     moment arms), enter only their own Hill row (d/dF~_k by a one-slot Jet), and no horizontal
 //     or toe row.
-// About 4x cheaper than a Jet over every unknown for the nominal model (20 unknowns). Checked
+// About 10x cheaper than a Jet over every unknown for the nominal model (20 unknowns). Checked
 // against full autodiff in tests/equilibrium/structured_jacobian_test.cpp.
 void static_residuals_and_jacobian(const Model& m, const StaticCase& c, const StaticLayout& L,
                                    double load, const double* x, double* r, double* J,

@@ -15,7 +15,7 @@ namespace footbench {
 
 // How the solver gets dr/dx: the structured Jacobian (pose unknowns by Jets of width 8, tendon
 // forces analytically; static_problem.hpp), or forward-mode autodiff with one Jet slot per
-// unknown (padded to 24), the plain Ceres way. Same derivatives to rounding; the first is ~4x
+// unknown (padded to 24), the plain Ceres way. Same derivatives to rounding; the first is ~10x
 // cheaper.
 enum class JacobianMethod { kStructured, kAutoDiff };
 
