@@ -124,8 +124,12 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   if (files.empty()) files = experiment_files({});
 
   std::string name = req.candidate_name;
-  if (name.empty())
-    for (const LawChoice& c : req.laws) name += (name.empty() ? "" : " + ") + c.text;
+  std::string laws_text;
+  for (const LawChoice& c : req.laws) laws_text += (laws_text.empty() ? "" : " + ") + c.text;
+  if (name.empty()) name = laws_text;
+  // Figure legends: the --name, else "candidate" (the law texts are too long for a key; the
+  // caption says them).
+  const std::string legend_name = req.candidate_name.empty() ? "candidate" : req.candidate_name;
 
   const std::filesystem::path nominal_dir = req.out_dir / "nominal";
   const std::filesystem::path candidate_dir = req.out_dir / "candidate";
@@ -225,7 +229,8 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
       plot::Fig2Data nd = plot::load_fig2_data(nominal_dir, refs);
       plot::Fig2Data cd = plot::load_fig2_data(candidate_dir, refs);
       nd.name = "nominal";
-      cd.name = name;
+      cd.name = legend_name;
+      cd.description = laws_text;
       const plot::OutputPaths paths{req.out_dir / "fig2_validate"};
       plot::draw_fig2(nd, &cd, paths);
       out.figures = {paths.png().string(), paths.svg().string(), paths.pdf().string()};
@@ -235,7 +240,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
         const plot::Panel np = plot::load_panel(nominal_dir, en, refs);
         const plot::Panel cp = plot::load_panel(candidate_dir, en, refs);
         const plot::OutputPaths paths{req.out_dir / ("fig2" + np.letter + "_validate")};
-        plot::draw_panel(np, &cp, "nominal", name, paths);
+        plot::draw_panel(np, &cp, "nominal", legend_name, paths, laws_text);
         out.figures.push_back(paths.png().string());
       }
     }

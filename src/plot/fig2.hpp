@@ -61,6 +61,7 @@ struct Panel {
 
 struct Fig2Data {
   std::string name = "simulation";  // legend name of the simulated series ("nominal", a law...)
+  std::string description;  // said in the caption (e.g. the candidate's --law texts); may be empty
   Panel ker, yawar, welte;
 };
 
@@ -82,9 +83,11 @@ Panel load_panel(const std::filesystem::path& results_dir, const std::string& ex
 // Draws Fig 2 (png, svg, pdf and the .gp script). `candidate` (may be null) is overlaid as
 // filled symbols in the same colours; its experiments are not drawn again.
 void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputPaths& out);
-// One panel as its own figure (the Ker panel with its condition table).
+// One panel as its own figure (the Ker panel with its condition table). `candidate_description`
+// (optional) is said in the caption next to the candidate's legend name.
 void draw_panel(const Panel& nominal, const Panel* candidate, const std::string& nominal_name,
-                const std::string& candidate_name, const OutputPaths& out);
+                const std::string& candidate_name, const OutputPaths& out,
+                const std::string& candidate_description = "");
 
 // Figure sizes (inches; PNG at kPngDpi).
 inline constexpr FigureSize kFig2Size{7.5, 5.6};

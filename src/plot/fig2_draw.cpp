@@ -250,7 +250,8 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
 // "Left out (solve failed): 3 of 150 simulated points — ker1987/d.csv 2, ..." (wrapped).
 std::vector<std::string> caption(const std::vector<const Panel*>& panels,
                                  const std::vector<const Panel*>& candidates,
-                                 const std::string& candidate_name, std::size_t width) {
+                                 const std::string& candidate_name,
+                                 const std::string& candidate_description, std::size_t width) {
   auto count = [](const std::vector<const Panel*>& ps, std::string& detail) {
     std::size_t failed = 0, total = 0;
     for (const Panel* p : ps) {
@@ -285,7 +286,9 @@ std::vector<std::string> caption(const std::vector<const Panel*>& panels,
   if (any_cand) {
     std::string cdetail;
     const auto [cf, ct] = count(candidates, cdetail);
-    cand_counts = candidate_name + ": not drawn " + std::to_string(cf) + " of " +
+    cand_counts = candidate_name +
+                  (candidate_description.empty() ? "" : " (" + candidate_description + ")") +
+                  ", filled symbols: not drawn " + std::to_string(cf) + " of " +
                   std::to_string(ct) + (cf ? " (" + cdetail + ")." : ".");
   }
   // Converged points outside the range the paper plots (Welte above 1 BW).
@@ -325,7 +328,7 @@ void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputP
     s << "set multiplot";
     // Caption and condition table are labels: set them before the first plot command.
     const auto lines = caption({&nominal.ker, &nominal.yawar, &nominal.welte}, {ck, cy, cw},
-                               cname, caption_width(size));
+                               cname, candidate ? candidate->description : "", caption_width(size));
     emit_caption(s, lines, 0.018);
     emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955});
     emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true);
@@ -339,14 +342,16 @@ void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputP
 }
 
 void draw_panel(const Panel& nominal, const Panel* candidate, const std::string& nominal_name,
-                const std::string& candidate_name, const OutputPaths& out) {
+                const std::string& candidate_name, const OutputPaths& out,
+                const std::string& candidate_description) {
   const bool ker = nominal.experiment == "ker1987";
   const FigureSize size = ker ? kKerPanelSize : kPanelSize;
   {
     Script s(out, size,
              "footbench plot " + nominal.experiment + " -> " + out.base.string() + ".{png,svg,pdf}");
     s << "set multiplot";
-    const auto lines = caption({&nominal}, {candidate}, candidate_name, caption_width(size));
+    const auto lines = caption({&nominal}, {candidate}, candidate_name, candidate_description,
+                               caption_width(size));
     const double line_h = 0.028 * kFig2Size.height_in / size.height_in;
     // Caption lines are line_h apart here (same print spacing as in Fig 2).
     s << "# Caption";

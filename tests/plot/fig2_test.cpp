@@ -174,6 +174,7 @@ TEST_F(Fig2Results, CandidateIsOverlaidWithFilledSymbols) {
   const Fig2Data nominal = load_fig2_data(results());
   Fig2Data candidate = nominal;
   candidate.name = "candidate PF law";
+  candidate.description = "plantar_fascia=PlantarFasciaGefen2002";
   for (Panel* p : {&candidate.ker, &candidate.yawar, &candidate.welte})
     for (auto& s : p->sims)
       for (double& y : s.y) y *= 0.9;
@@ -184,7 +185,10 @@ TEST_F(Fig2Results, CandidateIsOverlaidWithFilledSymbols) {
   EXPECT_EQ(count_of(cmd, "'-'"), 2 * nominal.ker.sims.size() + nominal.ker.experiments.size());
   EXPECT_NE(gp.find("title 'candidate PF law'"), std::string::npos);
   EXPECT_NE(gp.find("with points pt 7"), std::string::npos);  // filled circle
-  EXPECT_NE(gp.find("candidate PF law: not drawn 3 of"), std::string::npos);
+  // The caption names the candidate with its description (kept on one line by the wrapping).
+  EXPECT_NE(gp.find("candidate PF law (plantar_fascia=PlantarFasciaGefen2002), filled symbols: not"),
+            std::string::npos);
+  EXPECT_NE(gp.find("drawn 3 of"), std::string::npos);
   EXPECT_EQ(decode_png(out.png()).width, 2250u);
 }
 
