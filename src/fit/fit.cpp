@@ -290,6 +290,7 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
     pr.scaled_fitted = (best[j] - params[j].lo) / width;
     pr.at_bound = pr.scaled_fitted < 1e-3 || pr.scaled_fitted > 1 - 1e-3;
     pr.curvature_scaled = pr.curvature = pr.relative_change_for_10pct = kNaN;
+    pr.relative_change_for_10pct_profile = kNaN;
   }
   r.reproduce_laws = reproduce_laws(req, r, model);
   if (req.options.analyse) {
@@ -354,6 +355,21 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
         }
         pr.profile.push_back(pp);
       }
+      // Least squares of J - J* = b d + c d^2 over the usable profile points.
+      double s2 = 0, s3 = 0, s4 = 0, t1 = 0, t2 = 0;
+      int used = 0;
+      for (const ProfilePoint& pp : pr.profile) {
+        if (!std::isfinite(pp.objective) || pp.penalised) continue;
+        const double d = pp.relative_change, y = pp.objective - r.best.objective;
+        s2 += d * d, s3 += d * d * d, s4 += d * d * d * d, t1 += d * y, t2 += d * d * y;
+        ++used;
+      }
+      const double det = s2 * s4 - s3 * s3;
+      if (used >= 2 && det > 0) {
+        const double c2 = (s2 * t2 - s3 * t1) / det;
+        if (c2 > 0 && r.best.objective > 0)
+          pr.relative_change_for_10pct_profile = std::sqrt(0.1 * r.best.objective / c2);
+      }
     }
   }
   // The fitted model's results (one more run: CSVs and the check that the fit repeats).
@@ -412,6 +428,8 @@ json fit_json(const FitRequest& req, const FitResult& r) {
                       {"curvature_scaled", number_or_null(pr.curvature_scaled)},
                       {"curvature", number_or_null(pr.curvature)},
                       {"relative_change_for_10pct_objective", number_or_null(pr.relative_change_for_10pct)},
+                      {"relative_change_for_10pct_objective_profile",
+                       number_or_null(pr.relative_change_for_10pct_profile)},
                       {"profile", prof}});
   }
   json laws = json::array();
@@ -468,8 +486,8 @@ std::string fit_markdown(const FitRequest& req, const FitResult& r) {
   md << "Objective J = Σ (rms_i / s_i)²: start " << fmt(r.start.objective, 5) << " → fitted "
      << fmt(r.best.objective, 5) << " (" << (std::isfinite(change) ? fixed(100 * change, 1) + " %" : "–")
      << ").\n\n";
-  md << "| parameter | law | unit | start | lo | hi | fitted | change | at bound | d²J/du² | Δp/p for +10 % J |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| parameter | law | unit | start | lo | hi | fitted | change | at bound | d²J/du² | Δp/p for +10 % J (curvature) | Δp/p for +10 % J (profile fit) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ParameterReport& pr : r.parameters) {
     const FitParameter& p = pr.parameter;
     md << "| " << p.label() << " | " << p.law << " | " << p.unit << " | " << fmt(p.start, 6) << " | "
@@ -478,6 +496,10 @@ std::string fit_markdown(const FitRequest& req, const FitResult& r) {
        << " | " << fmt(pr.curvature_scaled) << " | "
        << (std::isfinite(pr.relative_change_for_10pct) ? fixed(100 * pr.relative_change_for_10pct, 2) + " %"
                                                        : "–")
+       << " | "
+       << (std::isfinite(pr.relative_change_for_10pct_profile)
+               ? fixed(100 * pr.relative_change_for_10pct_profile, 2) + " %"
+               : "–")
        << " |\n";
   }
   md << "\n| target | s_i | unit | start RMS | start max | fitted RMS | fitted max | start term | fitted term | failed points (start / fitted) |\n"

@@ -54,6 +54,11 @@ struct ParameterReport {
   // Relative change of p that raises J by 10 % on the quadratic model (J* > 0 and curvature > 0;
   // NaN otherwise): delta = sqrt(0.2 J* / curvature) / |p*|. Small = well determined.
   double relative_change_for_10pct = 0;
+  // The same from the profile: J(p*(1 + d)) - J* = b d + c d^2 fitted by least squares to the
+  // profile points (robust where J is not smooth at the curvature step, e.g. when the matched-
+  // force comparison gains or loses an experimental point): sqrt(0.1 J* / c) (NaN if c <= 0 or
+  // fewer than 2 profile points).
+  double relative_change_for_10pct_profile = 0;
   std::vector<ProfilePoint> profile;
 };
 

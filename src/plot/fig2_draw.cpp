@@ -168,7 +168,13 @@ void emit_table(Script& s, const Panel& p, const Rect& r) {
 // Axes, title, key and the plot command with its data blocks.
 void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string& nominal_name,
                 const std::string& candidate_name, const Rect& r, bool with_letter) {
-  const auto [xr, yr] = panel_ranges(p, cand);
+  auto [xr, yr] = panel_ranges(p, cand);
+  // A key of more than five rows (Welte with a candidate: two activations x nominal/candidate,
+  // two toe angles, the experiment) would cover the curves: give it an empty band on top.
+  const std::size_t key_rows = p.variants.size() + (cand ? cand->variants.size() : 0) +
+                               (p.experiment != "ker1987" ? p.conditions.size() : 0) +
+                               (p.experiments.empty() ? 0 : 1);
+  if (key_rows > 5) yr = nice_axis(yr.lo, yr.lo + 1.45 * (yr.hi - yr.lo));
   s << "";
   s << "# ---- panel " + p.letter + ": " + p.title + " (" + p.experiment + ")";
   s << "set lmargin at screen " + gp_number(r.left) + "; set rmargin at screen " +

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "fit/fit.hpp"
 #include "fit_test_util.hpp"
@@ -52,6 +53,18 @@ TEST(FitRecovery, NataliFasciaStiffnessFromASyntheticKerIntactCurve) {
   ASSERT_EQ(p.profile.size(), 2u);
   EXPECT_GT(p.profile[0].objective, r.best.objective);
   EXPECT_GT(p.profile[1].objective, r.best.objective);
+  // How well determined, from the curvature and from the parabola through the profile: both
+  // finite, and both say a tiny change of k raises the (near-zero) J* by 10 %.
+  ASSERT_TRUE(std::isfinite(p.relative_change_for_10pct));
+  ASSERT_TRUE(std::isfinite(p.relative_change_for_10pct_profile));
+  EXPECT_GT(p.relative_change_for_10pct_profile, 0.0);
+  EXPECT_LT(p.relative_change_for_10pct_profile, 0.01);
+  EXPECT_LT(p.relative_change_for_10pct, 0.01);
+  // J is smooth here (synthetic curve at the solved loads): the two estimates agree (measured:
+  // within 0.04 %); 5 % allows for the quartic terms of J over the +-10 % profile.
+  EXPECT_NEAR(p.relative_change_for_10pct_profile / p.relative_change_for_10pct, 1.0, 0.05);
+  std::cout << "[ fit ] k: +10 % J at dk/k " << p.relative_change_for_10pct << " (curvature), "
+            << p.relative_change_for_10pct_profile << " (profile)\n";
   // The target was compared over all 8 synthetic points.
   ASSERT_EQ(r.best.targets.size(), 1u);
   EXPECT_TRUE(r.best.targets[0].compared);
