@@ -72,8 +72,14 @@ StaticLayout make_static_layout(const Model& m, const StaticCase& c) {
 }
 
 // flatten: GCC otherwise leaves each Jet<8> operation an out-of-line Eigen call; inlining the
-// whole evaluation makes the Jacobian ~5x faster (bench: 0.17 -> 0.03 ms).
-[[gnu::flatten]] void static_residuals_and_jacobian(const Model& m, const StaticCase& c,
+// whole evaluation makes the Jacobian ~5x faster (bench: 0.17 -> 0.03 ms). Not under the
+// sanitizers: instrumenting the flattened function takes GCC 12 over 15 minutes.
+#if defined(__SANITIZE_ADDRESS__)
+#define FOOTBENCH_FLATTEN
+#else
+#define FOOTBENCH_FLATTEN [[gnu::flatten]]
+#endif
+FOOTBENCH_FLATTEN void static_residuals_and_jacobian(const Model& m, const StaticCase& c,
                                                     const StaticLayout& L, double load,
                                                     const double* x, double* r, double* J,
                                                     StaticWorkspace<PoseJet>& ws) {
