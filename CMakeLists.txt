@@ -16,6 +16,9 @@ if(FOOTBENCH_WERROR)
   list(APPEND FOOTBENCH_WARNINGS -Werror)
 endif()
 if(FOOTBENCH_SANITIZE)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) once
+  # the sanitizers instrument it; every other warning stays an error.
+  list(APPEND FOOTBENCH_WARNINGS -Wno-maybe-uninitialized)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
