@@ -12,13 +12,14 @@
 namespace footbench {
 namespace {
 
-constexpr int kMaxUnknowns = 24;
+constexpr int kMaxUnknowns = 24;  // padded size of the parameter block (JacobianMethod::kAutoDiff)
 
+// CPU time of the calling thread [ms].
 double thread_cpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}  // padded size of the Ceres parameter block
+}
 
 // Ceres functor: the static residuals, padded to kMaxUnknowns with r_i = x_i for unused slots.
 struct StaticResidualFunctor {
