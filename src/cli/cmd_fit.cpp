@@ -7,15 +7,17 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/study_options.hpp"
 #include "fit/fit.hpp"
 
 namespace footbench::cli {
 
 void add_fit_command(CLI::App& app) {
   struct Options {
-    std::vector<std::string> params, targets, laws, set, experiments;
-    std::string algorithm = "bobyqa", out = "results/fit", model, reference_dir;
-    int max_evals = 60, threads = 0;
+    StudyOptions study;
+    std::vector<std::string> params, targets, laws, experiments;
+    std::string algorithm = "bobyqa", out = "results/fit";
+    int max_evals = 60;
     unsigned seed = 1;
     double xtol = 1e-4;
     bool no_analysis = false;
@@ -38,17 +40,11 @@ void add_fit_command(CLI::App& app) {
                   "experiments the targets come from (default ker1987, yawar2021, welte2018)")
       ->delimiter(',');
   cmd->add_option("--out", opt->out, "output folder (default results/fit)");
-  cmd->add_option("--model", opt->model, "model file (default models/dhondt2024_4seg.toml)");
-  cmd->add_option("--set", opt->set, "model override KEY=VALUE (repeatable)");
-  cmd->add_option("--reference-dir", opt->reference_dir, "reference curves (default reference_data/)");
-  cmd->add_option("--threads", opt->threads, "cases solved in parallel (default: all cores)");
+  add_study_options(cmd, opt->study, "model override KEY=VALUE (repeatable)");
   cmd->add_flag("--no-analysis", opt->no_analysis, "skip curvature and profiles");
   cmd->callback([opt] {
     fit::FitRequest req;
-    req.settings.model_file = opt->model;
-    req.settings.model_overrides = opt->set;
-    req.settings.reference_dir = opt->reference_dir;
-    req.settings.threads = opt->threads;
+    apply_study_options(opt->study, req.settings);
     for (const auto& f : fit::experiment_files(opt->experiments)) req.experiments.push_back(load_experiment(f));
     req.target_tokens = opt->targets;
     for (const std::string& l : opt->laws)

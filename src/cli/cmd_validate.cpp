@@ -7,15 +7,16 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/study_options.hpp"
 #include "fit/validate.hpp"
 
 namespace footbench::cli {
 
 void add_validate_command(CLI::App& app) {
   struct Options {
-    std::vector<std::string> laws, experiments, set;
-    std::string out = "results/validate", model, name, reference_dir;
-    int threads = 0;
+    StudyOptions study;
+    std::vector<std::string> laws, experiments;
+    std::string out = "results/validate", name;
     bool no_figure = false;
   };
   auto opt = std::make_shared<Options>();
@@ -29,18 +30,12 @@ void add_validate_command(CLI::App& app) {
                   "comma-separated experiments (ker1987, yawar2021, welte2018 or .toml files; default all)")
       ->delimiter(',');
   cmd->add_option("--out", opt->out, "output folder (default results/validate)");
-  cmd->add_option("--model", opt->model, "model file (default models/dhondt2024_4seg.toml)");
-  cmd->add_option("--set", opt->set, "model override KEY=VALUE for both runs (repeatable)");
   cmd->add_option("--name", opt->name, "legend name of the candidate (default: the --law texts)");
-  cmd->add_option("--reference-dir", opt->reference_dir, "reference curves (default reference_data/)");
-  cmd->add_option("--threads", opt->threads, "cases solved in parallel (default: all cores)");
+  add_study_options(cmd, opt->study, "model override KEY=VALUE for both runs (repeatable)");
   cmd->add_flag("--no-figure", opt->no_figure, "skip Fig 2");
   cmd->callback([opt] {
     fit::ValidateRequest req;
-    req.settings.model_file = opt->model;
-    req.settings.model_overrides = opt->set;
-    req.settings.reference_dir = opt->reference_dir;
-    req.settings.threads = opt->threads;
+    apply_study_options(opt->study, req.settings);
     req.experiment_files = fit::experiment_files(opt->experiments);
     for (const std::string& l : opt->laws)
       req.laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));

@@ -90,8 +90,12 @@ FOOTBENCH_FLATTEN void static_residuals_and_jacobian(const Model& m, const Stati
                                 " pose unknowns; the structured Jacobian handles at most " +
                                 std::to_string(kPoseJetSize));
   // Pose unknowns get Jet slots in x order; tendon forces are constants here.
-  std::vector<int> slot(n, -1);
-  std::vector<PoseJet> xj(n), rj(n);
+  std::vector<int>& slot = ws.slot;
+  std::vector<PoseJet>& xj = ws.x_scratch;
+  std::vector<PoseJet>& rj = ws.r_scratch;
+  slot.assign(n, -1);
+  xj.resize(n);
+  rj.resize(n);
   int next = 0;
   for (int i = 0; i < n; ++i) {
     const bool tendon = i >= L.first_muscle && i < L.first_muscle + nm;

@@ -73,6 +73,9 @@ struct StaticWorkspace {
   // tension (Q_k = -dl_k/dq, N m/N or N/N), and the muscle's contribution is F_k Q_k.
   bool keep_unit_tension = false;
   std::vector<std::vector<T>> unit_tension_Q;
+  // Scratch of static_residuals_and_jacobian (unknowns and residuals as T, Jet slot per unknown).
+  std::vector<T> x_scratch, r_scratch;
+  std::vector<int> slot;
 };
 
 // Every model coordinate from the unknowns (locked and prescribed ones filled in).

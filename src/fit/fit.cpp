@@ -1,5 +1,6 @@
 #include "fit/fit.hpp"
 #include "report/git_revision.hpp"
+#include "report/number_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -60,14 +61,7 @@ std::string fmt(double v, int digits = 4) {
   return s.str();
 }
 
-std::string fixed(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int digits = 3) { return fixed_text(v, digits); }
 
 // Objective evaluations at physical parameter values, cached (NLopt re-evaluates its start point;
 // the analysis re-uses the optimum).

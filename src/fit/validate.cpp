@@ -1,5 +1,6 @@
 #include "fit/validate.hpp"
 #include "report/git_revision.hpp"
+#include "report/number_text.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -19,14 +20,7 @@ namespace {
 using nlohmann::json;
 
 std::string fixed(const json& v, int digits = 3) {
-  if (!v.is_number()) return "–";
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) return "–";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << d;
-  return s.str();
+  return v.is_number() ? fixed_text(v.get<double>(), digits) : "–";
 }
 
 // "rms / max" of one case's agreement, or why there is none.

@@ -1,5 +1,6 @@
 #include "report/report.hpp"
 #include "report/git_revision.hpp"
+#include "report/number_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,14 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string fmt(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v, int digits = 3) { return fixed_text(v, digits); }
 
 const char* measure_column(Measure m) {
   switch (m) {
