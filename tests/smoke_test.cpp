@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "kinematics/kinematics.hpp"
+#include "multibody/kinematics.hpp"
 #include "laws/registry.hpp"
 
 namespace footbench {

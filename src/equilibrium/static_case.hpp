@@ -45,7 +45,7 @@ struct StaticCase {
     StaticCase c;
     c.muscle_present.assign(m.muscles.size(), true);
     c.ligament_present.assign(m.ligaments.size(), true);
-    c.fascia_present = m.plantar_fascia.has_value();
+    c.fascia_present = m.plantar_fascia() != nullptr;
     return c;
   }
 };

@@ -25,8 +25,8 @@
 #include <ceres/jet.h>
 
 #include "equilibrium/static_case.hpp"
-#include "kinematics/kinematics.hpp"
-#include "kinematics/paths.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/paths.hpp"
 #include "laws/monotone_table.hpp"
 
 namespace footbench {
@@ -139,8 +139,8 @@ void add_static_forces(const Model& m, const StaticCase& c, const StaticLayout& 
     for (std::size_t i = 0; i < m.ligaments.size(); ++i)
       if (c.ligament_present[i]) add_path_force_element(m, ws.kin, m.ligaments[i], Q, ws.geom);
   }
-  if (c.fascia_present && m.plantar_fascia)
-    add_path_force_element(m, ws.kin, *m.plantar_fascia, Q, ws.geom);
+  if (c.fascia_present && m.plantar_fascia())
+    add_path_force_element(m, ws.kin, *m.plantar_fascia(), Q, ws.geom);
   // Muscles: tendon force along the path.
   if (ws.keep_unit_tension) ws.unit_tension_Q.resize(L.muscles.size());
   for (std::size_t k = 0; k < L.muscles.size(); ++k) {

@@ -212,7 +212,7 @@ StaticCase make_static_case(const Model& model, const Experiment& e, const Exper
   s.toe_hold = c.toe_hold;
   s.horizontal = c.horizontal;
   s.tendon_bound = c.tendon_bound;
-  s.fascia_present = model.plantar_fascia.has_value() && c.plantar_fascia_law != "none";
+  s.fascia_present = model.plantar_fascia() != nullptr && c.plantar_fascia_law != "none";
   const std::string k = "cases[" + c.name + "]";
   for (const std::string& name : c.removed_muscles) {
     const int i = model.muscle_index(name);

@@ -65,8 +65,8 @@ double virtual_work_imbalance(const Model& m, const StaticSolver& s, const Point
       for (std::size_t i = 0; i < m.ligaments.size(); ++i)
         if (c.ligament_present[i]) Q -= element_force(m.ligaments[i]) * dlen(m.ligaments[i].path);
     }
-    if (c.fascia_present && m.plantar_fascia)
-      Q -= element_force(*m.plantar_fascia) * dlen(m.plantar_fascia->path);
+    if (c.fascia_present && m.plantar_fascia())
+      Q -= element_force(*m.plantar_fascia()) * dlen(m.plantar_fascia()->path);
     for (std::size_t k = 0; k < L.muscles.size(); ++k)
       Q -= tendon[k] * dlen(m.muscles[L.muscles[k]].path);
     for (const CoordinateMoment& cm : m.coordinate_moments)
@@ -168,8 +168,8 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   row.add("ground_reaction_N", contact_total);
   // Passive structures.
   PathGeometry<double> g;
-  if (m.plantar_fascia) {
-    const PathForceElement& pf = *m.plantar_fascia;
+  if (m.plantar_fascia()) {
+    const PathForceElement& pf = *m.plantar_fascia();
     const double l = calc_path(m, kin, pf.path, g);
     row.add("plantar_fascia_force_N",
             c.fascia_present ? path_force(pf.law, l, pf.slack_length, pf.area) : 0.0);

@@ -236,7 +236,7 @@ std::vector<std::string> part_elements(const Model& m, Part part, const std::str
                                        const std::string& whole) {
   std::vector<std::string> out;
   if (part == Part::kPlantarFascia) {
-    if (m.plantar_fascia) out.push_back(m.plantar_fascia->name);
+    if (m.plantar_fascia()) out.push_back(m.plantar_fascia()->name);
   } else if (is_contact(part)) {
     for (const ContactSphere& s : m.contact_spheres) out.push_back(s.name);
   } else {
@@ -256,7 +256,7 @@ std::vector<std::string> part_laws(const Model& m, Part part, const std::vector<
     std::string law;
     int group_rank = -1;  // a choice for the element's own group is more specific than `ligaments`
     if (part == Part::kPlantarFascia) {
-      law = m.plantar_fascia->law_spec.name;
+      law = m.plantar_fascia()->law_spec.name;
     } else if (is_contact(part)) {
       for (const ContactSphere& s : m.contact_spheres)
         if (s.name == n) law = s.law_spec.name;

@@ -169,7 +169,7 @@ TargetSet::TargetSet(const StudySettings& settings, const std::vector<Experiment
     : settings_(settings), targets_(targets) {
   base_model_ = std::make_shared<const Model>(
       load_model(settings_.model_path(), settings_.model_overrides));
-  nominal_fascia_law_ = base_model_->plantar_fascia ? base_model_->plantar_fascia->law_spec.name : "";
+  nominal_fascia_law_ = base_model_->plantar_fascia() ? base_model_->plantar_fascia()->law_spec.name : "";
   for (const Experiment& e : experiments) {
     bool used = false;
     for (const Target& t : targets_) used |= t.experiment == e.name;

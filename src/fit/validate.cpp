@@ -111,7 +111,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   check_law_choices(base, req.laws);
   const ModelEdits edits = law_choice_edits(base, req.laws);
   load_edited_model(req.settings, edits);  // a bad law, parameter or table fails here, named
-  const std::string nominal_law = base.plantar_fascia ? base.plantar_fascia->law_spec.name : "";
+  const std::string nominal_law = base.plantar_fascia() ? base.plantar_fascia()->law_spec.name : "";
   const std::filesystem::path ref_dir = req.settings.reference_path();
   const RunSettings rs = req.settings.run_settings();
   std::vector<std::filesystem::path> files = req.experiment_files;

@@ -53,7 +53,8 @@ using PathForceLaw =
 //   template <class T> T friction_force(const T& normal_force, const T& v_t_squared) const;
 using ContactLaw = std::variant<SmoothHuntCrossleyContact>;
 
-// Moments on one coordinate: template <class T> T moment(const T& q) const;
+// Moments on one coordinate: template <class T> T moment(const T& q) const, or, for a law that
+// depends on the coordinate's speed (a damper), moment(q, qdot).
 using CoordinateMomentLaw =
     std::variant<CoordinateLimitTorque, LinearRotationalSpring, TabulatedCoordinateMoment>;
 
@@ -118,9 +119,21 @@ T contact_friction_force(const ContactLaw& law, const T& normal_force, const T& 
   return std::visit([&](const auto& f) { return f.friction_force(normal_force, v_t_squared); }, law);
 }
 
+// The moment [N m or N] at coordinate value q and speed qdot (statics: qdot = 0).
+template <typename T>
+T coordinate_moment(const CoordinateMomentLaw& law, const T& q, const T& qdot) {
+  return std::visit(
+      [&](const auto& f) {
+        if constexpr (requires { f.moment(q, qdot); })
+          return T(f.moment(q, qdot));
+        else
+          return T(f.moment(q));
+      },
+      law);
+}
 template <typename T>
 T coordinate_moment(const CoordinateMomentLaw& law, const T& q) {
-  return std::visit([&](const auto& f) { return f.moment(q); }, law);
+  return coordinate_moment(law, q, T(0.0));
 }
 
 template <typename T>

@@ -16,11 +16,40 @@ int require(int index, const std::string& what, const std::string& name, const s
 }
 }  // namespace
 
+std::vector<TransformAxis> standard_joint_transform(const Joint& j) {
+  auto axis = [](bool rotation, const Vec3& a, int coordinate) {
+    TransformAxis t;
+    t.is_rotation = rotation;
+    t.axis = a;
+    t.coordinate = coordinate;
+    t.function = ScalarFunction::linear(1.0, 0.0);
+    return t;
+  };
+  const auto& c = j.coordinates;
+  switch (j.type) {
+    case JointType::kWeld:
+      return {};
+    case JointType::kPin:
+      return {axis(true, j.axis, c.at(0))};
+    case JointType::kRig6:  // tilt, list, rotation, tx, ty, tz
+      return {axis(false, Vec3::UnitX(), c.at(3)), axis(false, Vec3::UnitY(), c.at(4)),
+              axis(false, Vec3::UnitZ(), c.at(5)), axis(true, Vec3::UnitZ(), c.at(0)),
+              axis(true, Vec3::UnitX(), c.at(1)),  axis(true, Vec3::UnitY(), c.at(2))};
+    case JointType::kPlanar:  // rz, tx, ty
+      return {axis(false, Vec3::UnitX(), c.at(1)), axis(false, Vec3::UnitY(), c.at(2)),
+              axis(true, Vec3::UnitZ(), c.at(0))};
+    case JointType::kCustom:
+      return j.transform;
+  }
+  return {};
+}
+
 int Model::body_index(const std::string& n) const { return find_by_name(bodies, n); }
 int Model::coordinate_index(const std::string& n) const { return find_by_name(coordinates, n); }
 int Model::station_index(const std::string& n) const { return find_by_name(stations, n); }
 int Model::muscle_index(const std::string& n) const { return find_by_name(muscles, n); }
 int Model::cylinder_index(const std::string& n) const { return find_by_name(cylinders, n); }
+int Model::actuator_index(const std::string& n) const { return find_by_name(actuators, n); }
 int Model::require_body(const std::string& n) const {
   return require(body_index(n), "body", n, file);
 }

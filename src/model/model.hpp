@@ -1,7 +1,7 @@
 // The model: an immutable, validated description of a tree of rigid bodies with joints,
 // stations, contact spheres, path elements (ligaments, plantar fascia, muscles) and coordinate
 // moments. Built only by load_model() (model/load_model.hpp), which validates it once, right
-// after reading. Computed values live in a separate workspace (kinematics/workspace.hpp).
+// after reading. Computed values live in a separate workspace (multibody/kinematics.hpp, multibody/dynamics.hpp).
 //
 // Units: SI everywhere. Lengths m, masses kg, inertias kg m^2, angles rad, forces N,
 // stresses Pa, areas m^2, moments N m. Frames: ground y up; body frames as in OpenSim.
@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include "laws/muscle_degroote2016.hpp"
 #include "laws/registry.hpp"
+#include "model/scalar_function.hpp"
 
 namespace footbench {
 
@@ -35,14 +37,33 @@ struct Body {
 };
 
 enum class JointType {
-  kPin,   // rotation about `axis` (parent joint frame) by one coordinate
-  kWeld,  // rigid
-  kRig6,  // ground-tibia rig: R = Rz(tilt) Rx(list) Ry(rotation); origin at (tx, ty, tz)
+  kPin,     // rotation about `axis` (parent joint frame) by one coordinate
+  kWeld,    // rigid
+  kRig6,    // ground-tibia rig: R = Rz(tilt) Rx(list) Ry(rotation); origin at (tx, ty, tz)
+  kCustom,  // OpenSim CustomJoint: up to 3 rotations and 3 translations (`transform`)
+  kPlanar,  // OpenSim PlanarJoint: coordinates (rz, tx, ty): R = Rz(rz), p = (tx, ty, 0)
 };
 
-// Child pose: R_W_C = R_W_P * Rot(axis, q);  p_W_Co = p_W_Po + R_W_P * location_in_parent
-//                                                      - R_W_C * location_in_child.
-// (Joint frame orientations are identity in the D'Hondt chain; see spec foot-model.md §0.2.)
+// One axis of a joint's spatial transform (OpenSim TransformAxis). Its value is a function of
+// one coordinate (or a constant): an angle [rad] for a rotation, a distance [m] for a
+// translation.
+struct TransformAxis {
+  bool is_rotation = true;
+  Vec3 axis{0, 0, 1};   // unit; translations: in the parent offset frame F; rotations: in the
+                        // frame turned by the preceding rotations of the same joint
+  int coordinate = -1;  // -1: a constant axis
+  ScalarFunction function;  // value = function(q_coordinate); constant when coordinate < 0
+};
+
+// Pose of the child body (OpenSim joint semantics, spec gait.md §1.2):
+//   X_W_child = X_W_parent * X_parent_F * X_FB(q) * inverse(X_child_B),
+//   X_parent_F = (R_parent_F, location_in_parent), X_child_B = (R_child_B, location_in_child),
+//   X_FB(q) = (R1 R2 R3, p), R_k = Rot(axis_k, f_k(q)) for the rotation axes in order (a
+//   body-fixed sequence), p = sum over the translation axes of f_k(q) axis_k, in F.
+// Every joint type is compiled into `transform` when the model is validated (translations first,
+// then rotations in sequence), so the kinematics has one code path:
+//   pin: one rotation about `axis`; rig6: translations x, y, z, rotations z, x, y;
+//   planar: translations x, y, rotation z; weld: none; custom: as in the file.
 struct Joint {
   std::string name;
   JointType type = JointType::kWeld;
@@ -50,9 +71,17 @@ struct Joint {
   int child = kGround;   // body index
   Vec3 location_in_parent{0, 0, 0};  // m, parent body frame
   Vec3 location_in_child{0, 0, 0};   // m, child body frame
+  Mat3 R_parent_F = Mat3::Identity();  // orientation of the parent offset frame in the parent
+  Mat3 R_child_B = Mat3::Identity();   // orientation of the child offset frame in the child
   Vec3 axis{0, 0, 1};                // unit, parent frame (pin only)
-  std::vector<int> coordinates;      // pin: 1; rig6: tilt, list, rotation, tx, ty, tz; weld: 0
+  std::vector<int> coordinates;      // pin: 1; rig6: tilt, list, rotation, tx, ty, tz; planar:
+                                     // rz, tx, ty; custom: in the order they first appear; weld: 0
+  std::vector<TransformAxis> transform;  // the compiled transform (see above)
 };
+
+// The transform of a pin, rig6, planar or weld joint from its type, axis and coordinates
+// (a custom joint's transform comes from the file and is returned unchanged).
+std::vector<TransformAxis> standard_joint_transform(const Joint& joint);
 
 struct Coordinate {
   std::string name;
@@ -73,11 +102,18 @@ struct Station {
 
 // A path point fixed in a body; a conditional one is active only while `coordinate` lies in
 // [range_min, range_max] (OpenSim ConditionalPathPoint).
+// A moving one (OpenSim MovingPathPoint) has its location components given by functions of
+// coordinates: location_B[i] = moving[i](q[moving_coordinate[i]]) where moving_coordinate[i] >= 0.
 struct PathPoint {
   int body = kGround;
-  Vec3 location_B{0, 0, 0};  // m
+  Vec3 location_B{0, 0, 0};  // m (the fixed components of a moving point)
   int condition_coordinate = -1;
   double condition_min = 0, condition_max = 0;
+  std::array<int, 3> moving_coordinate{-1, -1, -1};
+  std::array<ScalarFunction, 3> moving;
+  bool is_moving() const {
+    return moving_coordinate[0] >= 0 || moving_coordinate[1] >= 0 || moving_coordinate[2] >= 0;
+  }
 };
 
 // Quadrant restriction of a wrap cylinder: wrapping only on the side of `axis` with `sign`.
@@ -118,10 +154,41 @@ struct PathForceElement {
   PathForceLaw law;
 };
 
+// Activation dynamics of De Groote et al. (2016) (spec gait.md §2.1).
+struct ActivationTimes {
+  double activation = 0.015;    // s, tau_act
+  double deactivation = 0.060;  // s, tau_deact
+};
+
+// Inputs of the Bhargava et al. (2004) metabolic model (spec gait.md §3).
+struct MuscleMetabolics {
+  double specific_tension = 0.25e6;  // Pa; muscle mass m = density Fmax l_opt / sigma
+  double slow_twitch_ratio = 0.5;    // 1, fraction of slow-twitch fibres
+  double density = 1059.7;           // kg/m^3 (PredSim GetMuscleMass.m)
+};
+
 struct Muscle {
   std::string name;
   Path path;
   HillParameters hill;  // Fmax, l_opt, l_ts, alpha0, v_max, k_T, shifts (laws/muscle_degroote2016)
+  ActivationTimes activation;
+  MuscleMetabolics metabolics;
+  // Muscle mass [kg]: density * Fmax * l_opt / specific tension (PredSim GetMuscleMass.m; it
+  // follows a change of Fmax, spec gait.md §3.3).
+  double mass() const {
+    return metabolics.density * hill.max_isometric_force * hill.optimal_fiber_length /
+           metabolics.specific_tension;
+  }
+};
+
+// OpenSim ActivationCoordinateActuator: torque (or force) optimal_force * a on one coordinate,
+// activation a with da/dt = (e - a) / activation_time, e and a within [min_control, max_control].
+struct CoordinateActuator {
+  std::string name;
+  int coordinate = -1;
+  double optimal_force = 0;      // N m (N for a translation) per unit activation
+  double activation_time = 0.035;  // s
+  double min_control = -1, max_control = 1;
 };
 
 struct ContactSphere {
@@ -139,7 +206,8 @@ struct Floor {
   double height = 0;  // m
 };
 
-// A moment on one coordinate as a function of that coordinate (limit torques, MTP spring).
+// A moment on one coordinate as a function of that coordinate and its speed (limit torques,
+// springs, dampers, the insole).
 struct CoordinateMoment {
   std::string name;
   int coordinate = -1;
@@ -164,6 +232,18 @@ struct StaticTestSettings {
   double body_weight() const { return body_mass * body_weight_gravity; }  // N
 };
 
+// Settings of the gait module that are not in the .osim (spec gait.md §1).
+struct GaitSettings {
+  // Coordinates on which muscle moments are not applied although their angle enters the muscle
+  // lengths (3-segment model: the MTPs, spec gait.md §1.5 "Exception").
+  std::vector<int> no_muscle_moment_coordinates;
+  // "individual" (the 12 bundles of each foot as path forces) or "table" (their lumped moment).
+  std::string midtarsal_ligaments = "individual";
+  // Width [rad or m] of the blend of a conditional path point in and out of its range
+  // (spec gait.md §1.5 [decision]); 0 switches sharply as OpenSim does.
+  double conditional_point_blend_width = 0.01;
+};
+
 struct Model {
   std::string name;
   std::string file;  // where it was read from (for messages)
@@ -174,13 +254,17 @@ struct Model {
   std::vector<Coordinate> coordinates;
   std::vector<Station> stations;
   std::vector<WrapCylinder> cylinders;
-  std::vector<PathForceElement> ligaments;  // midtarsal ligament bundles
-  std::optional<PathForceElement> plantar_fascia;
+  std::vector<PathForceElement> ligaments;  // midtarsal ligament bundles (both feet in gait models)
+  // The plantar fascia of each modelled foot ([plantar_fascia] for one, [[plantar_fascia]] for
+  // several): one in the static models, right and left in the gait models.
+  std::vector<PathForceElement> plantar_fasciae;
   std::vector<Muscle> muscles;
   std::vector<ContactSphere> contact_spheres;
   Floor floor;
   std::vector<CoordinateMoment> coordinate_moments;
+  std::vector<CoordinateActuator> actuators;
   StaticTestSettings static_test;
+  GaitSettings gait;
 
   // Derived once at load (validation): the coordinates that move each body (its own joint and
   // every ancestor joint), used by the point Jacobians.
@@ -192,6 +276,11 @@ struct Model {
   int station_index(const std::string& name) const;
   int muscle_index(const std::string& name) const;
   int cylinder_index(const std::string& name) const;
+  int actuator_index(const std::string& name) const;
+  // The first plantar fascia (the static models have exactly one); nullptr when there is none.
+  const PathForceElement* plantar_fascia() const {
+    return plantar_fasciae.empty() ? nullptr : &plantar_fasciae.front();
+  }
   // Lookups that must succeed: throw std::out_of_range naming what is missing.
   int require_body(const std::string& name) const;
   int require_coordinate(const std::string& name) const;

@@ -91,6 +91,8 @@ const char* joint_type(JointType t) {
     case JointType::kPin: return "pin";
     case JointType::kWeld: return "weld";
     case JointType::kRig6: return "rig6";
+    case JointType::kCustom: return "custom";
+    case JointType::kPlanar: return "planar";
   }
   return "?";
 }
@@ -213,8 +215,8 @@ std::string model_summary(const Model& m) {
     distinct_laws(out, laws);
   }
 
-  out << "\nPlantar fascia: " << (m.plantar_fascia ? m.plantar_fascia->name : "none") << "\n";
-  if (m.plantar_fascia) path_forces(out, m, {&*m.plantar_fascia});
+  out << "\nPlantar fascia: " << (m.plantar_fascia() ? m.plantar_fascia()->name : "none") << "\n";
+  if (m.plantar_fascia()) path_forces(out, m, {m.plantar_fascia()});
 
   out << "\nLigaments: " << m.ligaments.size() << "\n";
   if (!m.ligaments.empty()) {

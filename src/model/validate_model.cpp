@@ -227,6 +227,7 @@ class Validator {
         q.is_translation = out.type == JointType::kRig6 && k >= 3;
         out.coordinates.push_back(c);
       }
+      out.transform = standard_joint_transform(out);
       model_.joints.push_back(out);
     }
     for (std::size_t d = 0; d < doc_.bodies.size(); ++d)
@@ -510,7 +511,7 @@ class Validator {
 
   void check_path_elements() {
     std::map<std::string, std::string> names;  // one namespace: fascia, ligaments, muscles
-    if (doc_.plantar_fascia) model_.plantar_fascia = check_path_force(*doc_.plantar_fascia, true, names);
+    if (doc_.plantar_fascia) model_.plantar_fasciae.push_back(check_path_force(*doc_.plantar_fascia, true, names));
     for (const DocPathForce& f : doc_.ligaments)
       model_.ligaments.push_back(check_path_force(f, false, names));
     for (const DocMuscle& m : doc_.muscles) {

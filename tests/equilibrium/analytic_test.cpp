@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "equilibrium/static_problem.hpp"
-#include "kinematics/kinematics.hpp"
-#include "kinematics/paths.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/paths.hpp"
 #include "laws/registry.hpp"
 #include "model/load_model.hpp"
 

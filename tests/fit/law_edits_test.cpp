@@ -105,7 +105,7 @@ TEST(LawChoice, FasciaEditsGoOnlyIntoCasesWithTheNominalFasciaLaw) {
   EXPECT_EQ(c.cases[0].model_overrides.back(), "plantar_fascia.law=\"PlantarFasciaLinear\"");
   // The edited model loads: the override meets the model file's rules.
   const Model m = load_model(default_model_path(), c.cases[0].model_overrides);
-  EXPECT_STREQ(law_name(m.plantar_fascia->law), "PlantarFasciaLinear");
+  EXPECT_STREQ(law_name(m.plantar_fascia()->law), "PlantarFasciaLinear");
 }
 
 TEST(FitParameter, StartAndBoundsAreRead) {

@@ -37,9 +37,9 @@ void write_natali_table(const std::filesystem::path& file, double slack_length) 
 TEST(TabulatedLaw, NataliSampledAsATableReproducesNataliKerIntact) {
   TempDir tmp("tab_natali");
   const Model nominal = load_model(default_model_path());
-  ASSERT_STREQ(law_name(nominal.plantar_fascia->law), "PlantarFasciaNatali2010");
+  ASSERT_STREQ(law_name(nominal.plantar_fascia()->law), "PlantarFasciaNatali2010");
   const std::filesystem::path table = tmp.path() / "natali.csv";
-  write_natali_table(table, nominal.plantar_fascia->slack_length);
+  write_natali_table(table, nominal.plantar_fascia()->slack_length);
 
   const Experiment ker = test::ker_intact_8_loads();
   const LawChoice choice =
@@ -47,7 +47,7 @@ TEST(TabulatedLaw, NataliSampledAsATableReproducesNataliKerIntact) {
   const Experiment tab = apply_edits(ker, "PlantarFasciaNatali2010", law_choice_edits(nominal, {choice}));
   const ExperimentResult a = run_experiment(ker, RunSettings{});
   const ExperimentResult b = run_experiment(tab, RunSettings{});
-  ASSERT_STREQ(law_name(b.cases[0].model->plantar_fascia->law), "TabulatedStressStrain");
+  ASSERT_STREQ(law_name(b.cases[0].model->plantar_fascia()->law), "TabulatedStressStrain");
 
   const CaseResult& ca = a.cases[0];
   const CaseResult& cb = b.cases[0];

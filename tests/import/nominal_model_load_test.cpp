@@ -22,7 +22,7 @@ TEST(NominalModelLoad, StrictReaderAcceptsTheImportedModel) {
   EXPECT_EQ(m.coordinates.size(), 11u);  // 6 rig + knee, ankle, subtalar, mtj, mtp
   EXPECT_EQ(m.muscles.size(), 13u);
   EXPECT_EQ(m.ligaments.size(), 12u);
-  ASSERT_TRUE(m.plantar_fascia.has_value());
+  ASSERT_TRUE((m.plantar_fascia() != nullptr));
   EXPECT_EQ(m.contact_spheres.size(), 5u);
   EXPECT_EQ(m.coordinate_moments.size(), 5u);
   EXPECT_EQ(m.stations.size(), 5u);

@@ -149,8 +149,8 @@ TEST_F(SmallModel, StationsAndContactSpheres) {
 }
 
 TEST_F(SmallModel, PathElementsWithWrapAndLaw) {
-  ASSERT_TRUE(model.plantar_fascia.has_value());
-  const PathForceElement& pf = *model.plantar_fascia;
+  ASSERT_TRUE((model.plantar_fascia() != nullptr));
+  const PathForceElement& pf = *model.plantar_fascia();
   EXPECT_EQ(pf.group, "plantar_fascia");
   EXPECT_EQ(pf.slack_length, 0.146);
   EXPECT_EQ(pf.area, 7.0e-5);

@@ -26,7 +26,7 @@ std::string override_error(const std::vector<std::string>& overrides) {
 TEST(ModelOverrides, SetANumber) {
   const Model m = load_with({"bodies[foot].mass=2.5", "plantar_fascia.area = 2.4e-5"});
   EXPECT_EQ(m.bodies[m.body_index("foot")].mass, 2.5);
-  EXPECT_EQ(m.plantar_fascia->area, 2.4e-5);
+  EXPECT_EQ(m.plantar_fascia()->area, 2.4e-5);
 }
 
 TEST(ModelOverrides, LaterEditOfTheSameKeyWins) {
@@ -53,8 +53,8 @@ TEST(ModelOverrides, LockACoordinate) {
 TEST(ModelOverrides, AddALawParameterWithoutParametersTable) {
   // The fascia has no `parameters` table in the file: it is created.
   const Model m = load_with({"plantar_fascia.parameters.mu=2e6"});
-  EXPECT_EQ(m.plantar_fascia->law_spec.parameters.at("mu"), 2e6);
-  EXPECT_EQ(std::get<PlantarFasciaNatali2010>(m.plantar_fascia->law).mu, 2e6);
+  EXPECT_EQ(m.plantar_fascia()->law_spec.parameters.at("mu"), 2e6);
+  EXPECT_EQ(std::get<PlantarFasciaNatali2010>(m.plantar_fascia()->law).mu, 2e6);
 }
 
 TEST(ModelOverrides, ChangeAnExistingLawParameter) {

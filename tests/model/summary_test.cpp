@@ -84,7 +84,7 @@ TEST(NominalModel, LoadsWithThePublishedBodiesAndForces) {
   EXPECT_EQ(frames, 1);
   EXPECT_EQ(m.muscles.size(), 13u);
   EXPECT_EQ(m.ligaments.size(), 12u);
-  EXPECT_TRUE(m.plantar_fascia.has_value());
+  EXPECT_TRUE((m.plantar_fascia() != nullptr));
   EXPECT_EQ(m.contact_spheres.size(), 5u);
   // Sum of the six masses of the §1 table, and the 10 digits the spec gives for it.
   const double spec_sum = 3.0056463803283915 + 0.1146107610586188 + 0.61234489257640645 +

@@ -56,7 +56,7 @@
 // only on the -y side", without OpenSim's rule (spec §10.6). On the nominal model they agree with
 // this implementation to their printed precision (PF grid of §5.1: max 4.8e-6 m, identical
 // wrapped/unwrapped cells; flex_hal and FDB rows of §7.4: 4.4e-6 m), see
-// tests/kinematics/nominal_model_test.cpp. Re-doing OpenSim's plane construction of the tangent
+// tests/multibody/nominal_model_test.cpp. Re-doing OpenSim's plane construction of the tangent
 // points on the same inputs (a throw-away check, not part of the code) adds at most 2.5e-7 m to the
 // PF length on the §5.1 grid and 3.4e-6 m over q_mtj in [-30, 30] deg, q_mtp in [-40, 60] deg;
 // In that range the PF's status turns from "mandatory" to "wrapped" (step 4, neither end point on

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/kinematics.hpp"
-#include "kinematics/wrap_cylinder.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/wrap_cylinder.hpp"
 #include "laws/registry.hpp"
 #include "model/model.hpp"
 
@@ -44,6 +44,17 @@ template <typename T>
 T soft_norm(const Vec3T<T>& d) {
   using std::sqrt;
   return sqrt(d.squaredNorm() + T(1e-24));
+}
+
+// Location of a path point in its body: fixed, or (moving path point) functions of coordinates.
+template <typename T>
+Vec3T<T> location_in_body(const PathPoint& p, const std::vector<T>& q) {
+  Vec3T<T> r = to_T<T>(p.location_B);
+  if (!p.is_moving()) return r;
+  for (int i = 0; i < 3; ++i)
+    if (p.moving_coordinate[i] >= 0)
+      r[i] = p.moving[i](q.at(static_cast<std::size_t>(p.moving_coordinate[i])));
+  return r;
 }
 
 template <typename T>
@@ -79,6 +90,7 @@ struct PathGeometry {
   std::vector<bool> wrapped;  // per Path::wraps entry
   std::vector<T> arc_length;  // per Path::wraps entry: length on the cylinder [m] (0 if unwrapped)
   T length = T(0.0);          // total path length [m]
+  const Path* path = nullptr;  // the path this geometry is of (moving points need it)
 
   // Scratch of calc_path, kept to avoid allocations in solver loops.
   std::vector<int> active_;   // indices of the active path points
@@ -109,7 +121,7 @@ T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, Path
     const PathPoint& pp = path.points[i];
     if (!path_detail::is_active(pp, kin.q)) continue;
     active.push_back(i);
-    p_W.push_back(point_in_ground(kin, pp.body, pp.location_B));
+    p_W.push_back(point_in_ground(kin, pp.body, path_detail::location_in_body(pp, kin.q)));
   }
   const int na = static_cast<int>(active.size());
   if (na < 2)
@@ -165,6 +177,7 @@ T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, Path
   }
 
   // Points in order, tangent points inserted, and the length.
+  geom.path = &path;
   geom.points.clear();
   geom.length = T(0.0);
   for (int k = 0; k < na; ++k) {
@@ -229,6 +242,30 @@ void add_path_tension(const Model& model, const Kinematics<T>& kin, const PathGe
     add(pts[i + 1].body, pts[i + 1].p_W, Vec3T<T>(-f));
   }
   for (int b : g.touched_) add_wrench(model, kin, b, g.body_torque_[b], g.body_force_[b], Q);
+  // A moving path point also moves in its body with its coordinates: the force on it does work
+  // f . R_W_B dp_B/dq_c on each coordinate c of its location functions.
+  if (!geom.path) return;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (pts[i].path_point < 0) continue;
+    const PathPoint& pp = geom.path->points[static_cast<std::size_t>(pts[i].path_point)];
+    if (!pp.is_moving()) continue;
+    // The pull of the two neighbouring pieces on point i (also from a point on the same body:
+    // the moving point moves relative to it).
+    Vec3T<T> f = Vec3T<T>::Zero();
+    if (i + 1 < pts.size()) {
+      const Vec3T<T> d = pts[i + 1].p_W - pts[i].p_W;
+      f += d * (tension / path_detail::soft_norm<T>(d));
+    }
+    if (i > 0) {
+      const Vec3T<T> d = pts[i - 1].p_W - pts[i].p_W;
+      f += d * (tension / path_detail::soft_norm<T>(d));
+    }
+    const Vec3T<T> f_B = kin.X_W[pp.body].R_W_B.transpose() * f;
+    for (int k = 0; k < 3; ++k) {
+      const int c = pp.moving_coordinate[k];
+      if (c >= 0) Q[c] += f_B[k] * pp.moving[k].derivative(kin.q[static_cast<std::size_t>(c)]);
+    }
+  }
 }
 
 // Moment arms r_j = -dl/dq_j [m] (rotational coordinates) or [-] (translations), one per coordinate.

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/kinematics.hpp"
-#include "kinematics/paths.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/paths.hpp"
 #include "laws/registry.hpp"
 #include "model/load_model.hpp"
 #include "test_models.hpp"
@@ -139,7 +139,7 @@ TEST(NominalReferencePose, GravityOnTibiaTyIsMinusTotalWeight) {
 
 TEST(NominalPlantarFascia, LengthTableMatchesSpec51) {
   const Model& m = nominal();
-  ASSERT_TRUE(m.plantar_fascia.has_value());
+  ASSERT_TRUE((m.plantar_fascia() != nullptr));
   const double mtp_deg[] = {-30, -15, 0, 15, 30, 45};
   const double mtj_deg[] = {-10, 0, 10};
   const double spec[3][6] = {
@@ -158,7 +158,7 @@ TEST(NominalPlantarFascia, LengthTableMatchesSpec51) {
       q[m.require_coordinate("mtp_angle_r")] = mtp_deg[j] * kDeg;
       const auto kin = kinematics_at(m, q);
       PathGeometry<double> g;
-      const double l = calc_path(m, kin, m.plantar_fascia->path, g);
+      const double l = calc_path(m, kin, m.plantar_fascia()->path, g);
       const std::string at = "q_mtj " + std::to_string(int(mtj_deg[i])) + " deg, q_mtp " +
                              std::to_string(int(mtp_deg[j])) + " deg";
       // Printed to 1e-5 m (rounding 5e-6); the spec's wrap is the same geodesic, and its "-y side
@@ -182,16 +182,16 @@ TEST(NominalPlantarFascia, MomentArmsAtReferencePoseMatchSpec51) {
     std::vector<double> q = reference_q(m);
     q[mtj] = q_mtj;
     q[mtp] = q_mtp;
-    return testing::path_length(m, m.plantar_fascia->path, q);
+    return testing::path_length(m, m.plantar_fascia()->path, q);
   };
   const double l0 = pf_length(0, 0);
   EXPECT_NEAR(l0, 0.14612, 5e-6);
-  EXPECT_NEAR(l0 / m.plantar_fascia->slack_length - 1, 0.0008, 5e-5);  // "strain = +0.08 %"
+  EXPECT_NEAR(l0 / m.plantar_fascia()->slack_length - 1, 0.0008, 5e-5);  // "strain = +0.08 %"
   const double secant_mtj = -(pf_length(10 * kDeg, 0) - pf_length(-10 * kDeg, 0)) / (20 * kDeg);
   const double secant_mtp = -(pf_length(0, 15 * kDeg) - pf_length(0, -15 * kDeg)) / (30 * kDeg);
   EXPECT_NEAR(secant_mtj, -0.0414, 5e-5);
   EXPECT_NEAR(secant_mtp, -0.0067, 5e-5);
-  const auto r = testing::path_moment_arms(m, m.plantar_fascia->path, reference_q(m));
+  const auto r = testing::path_moment_arms(m, m.plantar_fascia()->path, reference_q(m));
   EXPECT_NEAR(r[mtj], -0.04146, 1e-5);  // §7.4 FDB row
   EXPECT_NEAR(r[mtp], -0.00666, 1e-5);
   std::printf("SPEC-DIFF §5.1 PF moment arms: secants r_mtj = %.6f (spec -0.0414), r_mtp = %.6f "
@@ -205,7 +205,7 @@ TEST(NominalPlantarFascia, MomentArmsAtReferencePoseMatchSpec51) {
 TEST(NominalPlantarFascia, NoJumpWhereTheQuadrantBranchSwitches) {
   const Model& m = nominal();
   const int mtj = m.require_coordinate("mtj_angle_r"), mtp = m.require_coordinate("mtp_angle_r");
-  const WrapCylinder& cyl = m.cylinders.at(m.plantar_fascia->path.wraps[0].cylinder);
+  const WrapCylinder& cyl = m.cylinders.at(m.plantar_fascia()->path.wraps[0].cylinder);
   std::vector<double> q = reference_q(m);
   q[mtj] = 25 * kDeg;
   const double step = 0.01 * kDeg;
@@ -215,7 +215,7 @@ TEST(NominalPlantarFascia, NoJumpWhereTheQuadrantBranchSwitches) {
     q[mtp] = a;
     const auto kin = kinematics_at(m, q);
     PathGeometry<double> g;
-    const double l = calc_path(m, kin, m.plantar_fascia->path, g);
+    const double l = calc_path(m, kin, m.plantar_fascia()->path, g);
     ASSERT_TRUE(g.wrapped[0]);
     // Status of the wrap, recomputed in the cylinder frame.
     const path_detail::CylinderPose<double> pose = path_detail::cylinder_pose(kin, cyl);
@@ -314,8 +314,8 @@ TEST(NominalPaths, MomentArmsEqualMinusLengthDerivativeForEveryPathAndCoordinate
     paths.push_back(&e.path);
     names.push_back(e.name);
   }
-  paths.push_back(&m.plantar_fascia->path);
-  names.push_back(m.plantar_fascia->name);
+  paths.push_back(&m.plantar_fascia()->path);
+  names.push_back(m.plantar_fascia()->name);
 
   std::vector<double> displaced = reference_q(m);
   displaced[m.require_coordinate("tibia_tilt")] = -0.1;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/kinematics.hpp"
-#include "kinematics/paths.hpp"
+#include "multibody/kinematics.hpp"
+#include "multibody/paths.hpp"
 #include "model/model.hpp"
 
 namespace footbench::testing {
@@ -45,6 +45,7 @@ class ModelBuilder {
     j.location_in_parent = location_in_parent;
     j.axis = axis.normalized();
     j.coordinates = {static_cast<int>(model_.coordinates.size()) - 1};
+    j.transform = standard_joint_transform(j);
     model_.joints.push_back(j);
 
     Body b;

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "kinematics/paths.hpp"
-#include "kinematics/wrap_cylinder.hpp"
+#include "multibody/paths.hpp"
+#include "multibody/wrap_cylinder.hpp"
 #include "laws/registry.hpp"
 #include "test_models.hpp"
 
