@@ -32,6 +32,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(Boost REQUIRED COMPONENTS iostreams filesystem system)
 find_package(GTest REQUIRED)
+# Simbody: only the tests use it, as an independent oracle of the body-tree dynamics.
+find_package(Simbody REQUIRED)
 find_package(benchmark QUIET)
 
 # Git revision, written into every results manifest: a generated .cpp refreshed at every build
@@ -67,7 +69,17 @@ include(GoogleTest)
 file(GLOB_RECURSE FOOTBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 add_executable(footbench_tests ${FOOTBENCH_TEST_SOURCES})
 target_compile_options(footbench_tests PRIVATE ${FOOTBENCH_WARNINGS})
-target_link_libraries(footbench_tests PRIVATE footbench_core GTest::gtest GTest::gtest_main GTest::gmock)
+# The Simbody oracle: its headers do not compile as C++20, so it is one C++17 library behind a
+# plain interface (tests/multibody/simbody_oracle.hpp).
+add_library(footbench_simbody_oracle STATIC tests/multibody/simbody_oracle.cpp)
+set_target_properties(footbench_simbody_oracle PROPERTIES CXX_STANDARD 17)
+# Debian's Simbody 3.7 is built without NDEBUG and its inline state classes differ with it
+# (compiled with -DNDEBUG, realizeTopology() crashes in ListOfDependents): match the library.
+target_compile_options(footbench_simbody_oracle PRIVATE -UNDEBUG)
+target_include_directories(footbench_simbody_oracle SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(footbench_simbody_oracle PRIVATE ${Simbody_LIBRARIES})
+target_link_libraries(footbench_tests PRIVATE footbench_core GTest::gtest GTest::gtest_main GTest::gmock
+  footbench_simbody_oracle)
 target_compile_definitions(footbench_tests PRIVATE
   FOOTBENCH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   FOOTBENCH_CLI="$<TARGET_FILE:footbench>")

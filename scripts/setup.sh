@@ -16,6 +16,7 @@ PACKAGES=(
   nlohmann-json3-dev       # report.json, manifest.json
   libpugixml-dev           # OpenSim .osim import (XML)
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsimbody-dev           # tests only: Simbody as an independent oracle of the body-tree dynamics
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

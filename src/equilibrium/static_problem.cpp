@@ -41,7 +41,24 @@ StaticCoordinates find_static_coordinates(const Model& m) {
   return c;
 }
 
-StaticLayout make_static_layout(const Model& m, const StaticCase& c) {
+ForceSelection static_force_selection(const Model& m, const StaticCase& c,
+                                      const MonotoneCubicTable* ligament_table) {
+  ForceSelection s;
+  s.gravity = true;
+  for (const ContactSphere& sp : m.contact_spheres) s.spheres.push_back(sp.in_static_tests);
+  for (std::size_t i = 0; i < m.ligaments.size(); ++i)
+    s.ligaments.push_back(!ligament_table && c.ligament_present[i]);
+  for (std::size_t i = 0; i < m.plantar_fasciae.size(); ++i) s.fasciae.push_back(c.fascia_present);
+  for (std::size_t i = 0; i < m.muscles.size(); ++i) s.muscles.push_back(c.muscle_present[i]);
+  for (const CoordinateMoment& cm : m.coordinate_moments) s.coordinate_moments.push_back(cm.in_static_tests);
+  s.actuators = false;
+  if (ligament_table) s.lumped_ligament_moments.push_back({m.require_coordinate("mtj_angle_r"), ligament_table});
+  s.conditional_point_blend_width = 0;
+  return s;
+}
+
+StaticLayout make_static_layout(const Model& m, const StaticCase& c,
+                                const MonotoneCubicTable* ligament_table) {
   StaticLayout L;
   L.c = find_static_coordinates(m);
   if (c.muscle_present.size() != m.muscles.size() || c.ligament_present.size() != m.ligaments.size())
@@ -68,6 +85,8 @@ StaticLayout make_static_layout(const Model& m, const StaticCase& c) {
   if (rows != L.size)
     throw std::logic_error("static layout: " + std::to_string(rows) + " residuals for " +
                            std::to_string(L.size) + " unknowns");
+  L.ligament_table = ligament_table;
+  L.forces = static_force_selection(m, c, ligament_table);
   return L;
 }
 
@@ -106,7 +125,7 @@ FOOTBENCH_FLATTEN void static_residuals_and_jacobian(const Model& m, const Stati
       xj[i] = PoseJet(x[i], next++);
     }
   }
-  ws.keep_unit_tension = true;
+  ws.forces.keep_muscle_moment_arms = true;
   static_residuals(m, c, L, load, xj.data(), rj.data(), ws);
   std::fill(J, J + static_cast<std::size_t>(n) * n, 0.0);
   for (int i = 0; i < n; ++i) {
@@ -120,7 +139,7 @@ FOOTBENCH_FLATTEN void static_residuals_and_jacobian(const Model& m, const Stati
     const Muscle& mu = m.muscles[L.muscles[k]];
     const double fmax = mu.hill.max_isometric_force;
     const int col = L.first_muscle + k;
-    const std::vector<PoseJet>& Qk = ws.unit_tension_Q[k];
+    const std::vector<PoseJet>& Qk = ws.forces.muscle_moment_arms[L.muscles[k]];
     for (std::size_t row = 0; row < L.balance_coordinates.size(); ++row)
       J[row * n + col] = fmax * Qk[L.balance_coordinates[row]].a;
     const J1 h = hill::static_equilibrium_residual(mu.hill, J1(ws.lmt[k].a), J1(x[col], 0), c.activation);

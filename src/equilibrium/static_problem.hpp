@@ -13,8 +13,10 @@
 //   two horizontal conditions (x, z of the ankle / midtarsal centre = 0, or tilt = list = 0),
 //   scaled by kHorizontalScale [N/m] so that they read in N,
 //   the toe-orientation condition when the toes are held exactly (scaled by kAngleScale [N m/rad]).
-// The generalized forces gather gravity, contact, ligaments, plantar fascia, muscle tendons and
-// the coordinate moments active in the static tests (spec §8).
+// The generalized forces are the applied-force assembly (forces/applied_forces.hpp) at rest with
+// the case's selection (static_force_selection): gravity, the contact spheres of the static tests,
+// the present ligaments (or their lumped moment), the plantar fascia, the present muscles' tendon
+// forces and the coordinate moments active in the static tests (spec §8).
 #pragma once
 
 #include <cmath>
@@ -25,9 +27,9 @@
 #include <ceres/jet.h>
 
 #include "equilibrium/static_case.hpp"
-#include "multibody/kinematics.hpp"
-#include "multibody/paths.hpp"
+#include "forces/applied_forces.hpp"
 #include "laws/monotone_table.hpp"
+#include "multibody/kinematics.hpp"
 
 namespace footbench {
 
@@ -57,22 +59,28 @@ struct StaticLayout {
   int first_hill_row = 0, horizontal_row = 0, toe_row = -1;
   // Midtarsal ligament moment table (static_test.midtarsal_ligaments = "table").
   const MonotoneCubicTable* ligament_table = nullptr;
+  // The applied forces of the case (static_force_selection).
+  ForceSelection forces;
 };
 
-StaticLayout make_static_layout(const Model& m, const StaticCase& c);
+// Which applied forces act in a static test: gravity, the spheres with in_static_tests, the
+// present ligaments (none when `ligament_table` stands in for them), the fascia when present,
+// the present muscles, the coordinate moments with in_static_tests, no actuators; conditional
+// path points switch sharply (OpenSim).
+ForceSelection static_force_selection(const Model& m, const StaticCase& c,
+                                      const MonotoneCubicTable* ligament_table);
+
+// The layout; its force selection uses `ligament_table` (may be null: the individual bundles).
+StaticLayout make_static_layout(const Model& m, const StaticCase& c,
+                                const MonotoneCubicTable* ligament_table = nullptr);
 
 // Scratch space of one residual evaluation (one per thread / scalar type).
 template <typename T>
 struct StaticWorkspace {
-  Kinematics<T> kin;
-  PathGeometry<T> geom;
-  std::vector<T> q;  // all model coordinates
-  std::vector<T> Q;  // generalized forces
-  std::vector<T> tendon, lmt;  // per present muscle: tendon force [N], muscle-tendon length [m]
-  // Per present muscle, when `keep_unit_tension` is set: the generalized forces of a unit tendon
-  // tension (Q_k = -dl_k/dq, N m/N or N/N), and the muscle's contribution is F_k Q_k.
-  bool keep_unit_tension = false;
-  std::vector<std::vector<T>> unit_tension_Q;
+  ForceWorkspace<T> forces;  // the applied-force assembly (poses, element outputs, Q)
+  std::vector<T> q;          // all model coordinates
+  std::vector<T> tendon;     // per model muscle: tendon force [N] (0 for absent muscles)
+  std::vector<T> lmt;        // per present muscle: muscle-tendon length [m]
   // Scratch of static_residuals_and_jacobian (unknowns and residuals as T, Jet slot per unknown).
   std::vector<T> x_scratch, r_scratch;
   std::vector<int> slot;
@@ -97,16 +105,6 @@ void fill_coordinates(const Model& m, const StaticCase& c, const StaticLayout& L
   }
 }
 
-// Sphere indentation [m] (> 0 when penetrating the floor) and the contact point on the floor.
-template <typename T>
-T sphere_indentation(const Model& m, const Kinematics<T>& kin, const ContactSphere& s,
-                     Vec3T<T>* contact_point = nullptr) {
-  const Vec3T<T> C = point_in_ground(kin, s.body, s.center_B);
-  const T d = T(s.radius) - (C.y() - T(m.floor.height));
-  if (contact_point) *contact_point = Vec3T<T>(C.x(), T(m.floor.height) - d / T(2.0), C.z());
-  return d;
-}
-
 // Pitch of the toes segment relative to the ground [rad] (positive: toes dorsiflexed, tip up).
 template <typename T>
 T toe_pitch(const Kinematics<T>& kin, int toes) {
@@ -116,48 +114,13 @@ T toe_pitch(const Kinematics<T>& kin, int toes) {
 }
 
 // Generalized forces of everything but the rig load and the toe torque, at coordinates ws.q,
-// with tendon forces F_T [N] of the present muscles. Also returns the muscle-tendon lengths.
+// with the present muscles' tendon forces in ws.tendon (per model muscle); also fills ws.lmt.
 template <typename T>
-void add_static_forces(const Model& m, const StaticCase& c, const StaticLayout& L,
-                       const T* tendon_forces, StaticWorkspace<T>& ws, T* muscle_lengths) {
-  calc_kinematics(m, std::span<const T>(ws.q), ws.kin);
-  ws.Q.assign(m.coordinates.size(), T(0.0));
-  std::span<T> Q(ws.Q);
-  add_gravity(m, ws.kin, Q);
-  // Contact: only the spheres of the static tests; zero velocity, so no friction (spec §4.2).
-  for (const ContactSphere& s : m.contact_spheres) {
-    if (!s.in_static_tests) continue;
-    Vec3T<T> P;
-    const T d = sphere_indentation(m, ws.kin, s, &P);
-    const T f = contact_normal_force(s.law, d, T(0.0), s.radius);
-    add_point_force(m, ws.kin, s.body, P, Vec3T<T>(T(0.0), f, T(0.0)), Q);
-  }
-  // Midtarsal ligaments: each bundle, or their tabulated lumped moment.
-  if (L.ligament_table) {
-    Q[L.c.midtarsal] += (*L.ligament_table)(ws.q[L.c.midtarsal]);
-  } else {
-    for (std::size_t i = 0; i < m.ligaments.size(); ++i)
-      if (c.ligament_present[i]) add_path_force_element(m, ws.kin, m.ligaments[i], Q, ws.geom);
-  }
-  if (c.fascia_present && m.plantar_fascia())
-    add_path_force_element(m, ws.kin, *m.plantar_fascia(), Q, ws.geom);
-  // Muscles: tendon force along the path.
-  if (ws.keep_unit_tension) ws.unit_tension_Q.resize(L.muscles.size());
-  for (std::size_t k = 0; k < L.muscles.size(); ++k) {
-    const Muscle& mu = m.muscles[L.muscles[k]];
-    muscle_lengths[k] = calc_path(m, ws.kin, mu.path, ws.geom);
-    if (ws.keep_unit_tension) {
-      std::vector<T>& Qk = ws.unit_tension_Q[k];
-      Qk.assign(m.coordinates.size(), T(0.0));
-      add_path_tension(m, ws.kin, ws.geom, T(1.0), std::span<T>(Qk));
-      for (std::size_t j = 0; j < Qk.size(); ++j) Q[j] += tendon_forces[k] * Qk[j];
-    } else {
-      add_path_tension(m, ws.kin, ws.geom, tendon_forces[k], Q);
-    }
-  }
-  // Coordinate moments of the static tests (limit torques; spec §8).
-  for (const CoordinateMoment& cm : m.coordinate_moments)
-    if (cm.in_static_tests) Q[cm.coordinate] += coordinate_moment(cm.law, ws.q[cm.coordinate]);
+void add_static_forces(const Model& m, const StaticLayout& L, StaticWorkspace<T>& ws) {
+  calc_applied_forces(m, L.forces, std::span<const T>(ws.q), std::span<const T>(),
+                      std::span<const T>(ws.tendon), std::span<const T>(), ws.forces);
+  ws.lmt.resize(L.muscles.size());
+  for (std::size_t k = 0; k < L.muscles.size(); ++k) ws.lmt[k] = ws.forces.muscles[L.muscles[k]].length;
 }
 
 // The residual vector r (size L.size) at unknowns x for a vertical load [N].
@@ -166,16 +129,16 @@ void static_residuals(const Model& m, const StaticCase& c, const StaticLayout& L
                       const T* x, T* r, StaticWorkspace<T>& ws) {
   fill_coordinates(m, c, L, x, ws.q);
   const std::size_t nm = L.muscles.size();
-  ws.tendon.resize(nm);
-  ws.lmt.resize(nm);
+  ws.tendon.assign(m.muscles.size(), T(0.0));
   for (std::size_t k = 0; k < nm; ++k)
-    ws.tendon[k] = x[L.first_muscle + k] * T(m.muscles[L.muscles[k]].hill.max_isometric_force);
-  add_static_forces(m, c, L, ws.tendon.data(), ws, ws.lmt.data());
+    ws.tendon[L.muscles[k]] = x[L.first_muscle + k] * T(m.muscles[L.muscles[k]].hill.max_isometric_force);
+  add_static_forces(m, L, ws);
   const std::vector<T>& lmt = ws.lmt;
+  const std::vector<T>& Q = ws.forces.Q;
   // Generalized-force balance of the free coordinates; T_toe closes the MTP balance.
   for (std::size_t k = 0; k < L.balance_coordinates.size(); ++k) {
     const int j = L.balance_coordinates[k];
-    T v = ws.Q[j];
+    T v = Q[j];
     if (j == L.c.ty) v -= T(load);  // the rig pushes the tibia down with the load
     if (j == L.c.mtp) v += x[L.toe_torque];
     r[k] = v;
@@ -197,12 +160,14 @@ void static_residuals(const Model& m, const StaticCase& c, const StaticLayout& L
     r[L.horizontal_row + 1] = ws.q[L.c.list] * T(kHorizontalScale);
   } else {
     const int b = h == HorizontalCondition::kAnkleBelowKnee ? L.c.talus : L.c.midfoot;
-    const Vec3T<T>& p = ws.kin.X_W[b].p_W_B;
-    const Vec3T<T>& knee = ws.kin.X_W[m.joints[m.bodies[L.c.talus].parent_joint].parent].p_W_B;
+    const Kinematics<T>& kin = ws.forces.kin;
+    const Vec3T<T>& p = kin.X_W[b].p_W_B;
+    const Vec3T<T>& knee = kin.X_W[m.joints[m.bodies[L.c.talus].parent_joint].parent].p_W_B;
     r[L.horizontal_row] = (p.x() - knee.x()) * T(kHorizontalScale);
     r[L.horizontal_row + 1] = (p.z() - knee.z()) * T(kHorizontalScale);
   }
-  if (L.toe_row >= 0) r[L.toe_row] = (toe_pitch(ws.kin, L.c.toes) - T(c.toe_angle)) * T(kAngleScale);
+  if (L.toe_row >= 0)
+    r[L.toe_row] = (toe_pitch(ws.forces.kin, L.c.toes) - T(c.toe_angle)) * T(kAngleScale);
 }
 
 // Width of the Jets of static_residuals_and_jacobian: every unknown but the tendon forces (at

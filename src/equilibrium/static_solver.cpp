@@ -84,15 +84,15 @@ bool is_moment_row(const StaticLayout& L, int row) {
 
 StaticSolver::StaticSolver(const Model& model, StaticCase c, SolveOptions options)
     : model_(model), case_(std::move(c)), options_(options) {
-  layout_ = make_static_layout(model_, case_);
+  if (model_.static_test.midtarsal_ligaments == "table" &&
+      model_.coordinate_index("mtj_angle_r") >= 0 &&
+      !model_.coordinates[model_.coordinate_index("mtj_angle_r")].locked)
+    ligament_table_ =
+        std::make_unique<MonotoneCubicTable>(make_midtarsal_ligament_table(model_, case_));
+  layout_ = make_static_layout(model_, case_, ligament_table_.get());
   if (layout_.size > kMaxUnknowns)
     throw std::invalid_argument("static problem has " + std::to_string(layout_.size) +
                                 " unknowns; at most " + std::to_string(kMaxUnknowns));
-  if (model_.static_test.midtarsal_ligaments == "table" && layout_.c.midtarsal >= 0) {
-    ligament_table_ =
-        std::make_unique<MonotoneCubicTable>(make_midtarsal_ligament_table(model_, case_));
-    layout_.ligament_table = ligament_table_.get();
-  }
   const StaticLayout& L = layout_;
   lower_.assign(L.size, -HUGE_VAL);
   upper_.assign(L.size, HUGE_VAL);
@@ -124,11 +124,11 @@ std::vector<double> StaticSolver::initial_guess() const {
   // Tendon forces from the static Hill equilibrium at the initial pose.
   StaticWorkspace<double> ws;
   fill_coordinates(model_, case_, L, x.data(), ws.q);
-  calc_kinematics(model_, std::span<const double>(ws.q), ws.kin);
+  ws.tendon.assign(model_.muscles.size(), 0.0);
+  add_static_forces(model_, L, ws);
   for (std::size_t k = 0; k < L.muscles.size(); ++k) {
     const Muscle& mu = model_.muscles[L.muscles[k]];
-    const double lmt = calc_path(model_, ws.kin, mu.path, ws.geom);
-    const auto f = hill::solve_static_equilibrium(mu.hill, lmt, case_.activation);
+    const auto f = hill::solve_static_equilibrium(mu.hill, ws.lmt[k], case_.activation);
     x[L.first_muscle + k] = f ? *f : 0.0;
   }
   return x;
@@ -311,19 +311,21 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
 MonotoneCubicTable make_midtarsal_ligament_table(const Model& m, const StaticCase& c, double q_min,
                                                  double q_max, int points) {
   const int mtj = m.require_coordinate("mtj_angle_r");
-  std::vector<double> q(m.coordinates.size(), 0.0), Q;
+  std::vector<double> q(m.coordinates.size(), 0.0);
   for (std::size_t i = 0; i < q.size(); ++i) q[i] = m.coordinates[i].default_value;
-  Kinematics<double> kin;
-  PathGeometry<double> geom;
+  // Only the present ligament bundles act.
+  ForceSelection only_ligaments = static_force_selection(m, c, nullptr);
+  only_ligaments.gravity = false;
+  for (auto* mask : {&only_ligaments.spheres, &only_ligaments.fasciae, &only_ligaments.muscles,
+                     &only_ligaments.coordinate_moments})
+    std::fill(mask->begin(), mask->end(), 0);
+  ForceWorkspace<double> ws;
   std::vector<double> xs(points), ys(points);
   for (int k = 0; k < points; ++k) {
     q[mtj] = q_min + (q_max - q_min) * k / (points - 1);
-    calc_kinematics(m, std::span<const double>(q), kin);
-    Q.assign(q.size(), 0.0);
-    for (std::size_t i = 0; i < m.ligaments.size(); ++i)
-      if (c.ligament_present[i]) add_path_force_element(m, kin, m.ligaments[i], std::span<double>(Q), geom);
+    calc_applied_forces(m, only_ligaments, std::span<const double>(q), {}, {}, {}, ws);
     xs[k] = q[mtj];
-    ys[k] = Q[mtj];
+    ys[k] = ws.Q[mtj];
   }
   return MonotoneCubicTable(std::move(xs), std::move(ys), Extrapolation::kLinear,
                             Extrapolation::kLinear, "midtarsal ligament moment table");

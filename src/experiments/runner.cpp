@@ -20,13 +20,16 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Generalized forces of everything acting at q, by finite differences of positions and lengths
 // (virtual work), independent of the analytic Jacobians used by the solver: the free-body check.
+// The element forces are the assembly's outputs at the solved pose (`at`); their points of
+// application (CoMs, contact points fixed in the sphere's body, path lengths) are moved by +-h.
 double virtual_work_imbalance(const Model& m, const StaticSolver& s, const PointResult& p,
-                              const std::vector<double>& q, const std::vector<double>& tendon) {
+                              const std::vector<double>& q, const ForceWorkspace<double>& at) {
   const StaticLayout& L = s.layout();
-  const StaticCase& c = s.static_case();
+  const ForceSelection& sel = L.forces;
   const double h = 1e-6;
   Kinematics<double> kp, kn;
   PathGeometry<double> g;
+  const Kinematics<double>& k0 = at.kin;
   double worst = 0;
   for (int j : L.balance_coordinates) {
     std::vector<double> qp = q, qn = q;
@@ -41,36 +44,28 @@ double virtual_work_imbalance(const Model& m, const StaticSolver& s, const Point
       return (calc_path(m, kp, path, g) - calc_path(m, kn, path, g)) / (2 * h);
     };
     double Q = 0;
-    for (std::size_t b = 1; b < m.bodies.size(); ++b)
-      if (!m.bodies[b].is_frame)
-        Q += (m.gravity * m.bodies[b].mass).dot(dpos(static_cast<int>(b), m.bodies[b].com_B));
+    if (sel.gravity)
+      for (std::size_t b = 1; b < m.bodies.size(); ++b)
+        if (!m.bodies[b].is_frame)
+          Q += (m.gravity * m.bodies[b].mass).dot(dpos(static_cast<int>(b), m.bodies[b].com_B));
     // Contact force at the contact point, fixed in the sphere's body at the solved pose.
-    Kinematics<double> k0;
-    calc_kinematics(m, std::span<const double>(q), k0);
-    for (const ContactSphere& sp : m.contact_spheres) {
-      if (!sp.in_static_tests) continue;
-      Vec3 P;
-      const double d = sphere_indentation(m, k0, sp, &P);
-      const double f = contact_normal_force(sp.law, d, 0.0, sp.radius);
-      const Vec3 P_B = k0.X_W[sp.body].R_W_B.transpose() * (P - k0.X_W[sp.body].p_W_B);
-      Q += f * dpos(sp.body, P_B).y();
+    for (std::size_t i = 0; i < m.contact_spheres.size(); ++i) {
+      if (!sel.spheres[i]) continue;
+      const ContactSphere& sp = m.contact_spheres[i];
+      const SphereContact<double>& c = at.contact[i];
+      const Vec3 P_B = k0.X_W[sp.body].R_W_B.transpose() * (c.point - k0.X_W[sp.body].p_W_B);
+      Q += c.force.dot(dpos(sp.body, P_B));
     }
-    auto element_force = [&](const PathForceElement& e) {
-      const double l = calc_path(m, k0, e.path, g);
-      return path_force(e.law, l, e.slack_length, e.area);
-    };
-    if (L.ligament_table) {
-      if (j == L.c.midtarsal) Q += (*L.ligament_table)(q[j]);
-    } else {
-      for (std::size_t i = 0; i < m.ligaments.size(); ++i)
-        if (c.ligament_present[i]) Q -= element_force(m.ligaments[i]) * dlen(m.ligaments[i].path);
-    }
-    if (c.fascia_present && m.plantar_fascia())
-      Q -= element_force(*m.plantar_fascia()) * dlen(m.plantar_fascia()->path);
-    for (std::size_t k = 0; k < L.muscles.size(); ++k)
-      Q -= tendon[k] * dlen(m.muscles[L.muscles[k]].path);
-    for (const CoordinateMoment& cm : m.coordinate_moments)
-      if (cm.in_static_tests && cm.coordinate == j) Q += coordinate_moment(cm.law, q[j]);
+    for (std::size_t k = 0; k < sel.lumped_ligament_moments.size(); ++k)
+      if (sel.lumped_ligament_moments[k].first == j) Q += at.lumped_ligament_moments[k];
+    for (std::size_t i = 0; i < m.ligaments.size(); ++i)
+      if (sel.ligaments[i]) Q -= at.ligaments[i].tension * dlen(m.ligaments[i].path);
+    for (std::size_t i = 0; i < m.plantar_fasciae.size(); ++i)
+      if (sel.fasciae[i]) Q -= at.fasciae[i].tension * dlen(m.plantar_fasciae[i].path);
+    for (std::size_t i = 0; i < m.muscles.size(); ++i)
+      if (sel.muscles[i]) Q -= at.muscles[i].tension * dlen(m.muscles[i].path);
+    for (std::size_t i = 0; i < m.coordinate_moments.size(); ++i)
+      if (sel.coordinate_moments[i] && m.coordinate_moments[i].coordinate == j) Q += at.coordinate_moments[i];
     if (j == L.c.ty) Q -= p.load;
     if (j == L.c.mtp) Q += p.x[L.toe_torque];
     worst = std::max(worst, std::abs(Q));
@@ -110,11 +105,12 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   const StaticCase& c = s.static_case();
   StaticWorkspace<double> ws;
   fill_coordinates(m, c, L, p.x.data(), ws.q);
-  std::vector<double> tendon(L.muscles.size()), lmt(L.muscles.size());
+  ws.tendon.assign(m.muscles.size(), 0.0);
   for (std::size_t k = 0; k < L.muscles.size(); ++k)
-    tendon[k] = p.x[L.first_muscle + k] * m.muscles[L.muscles[k]].hill.max_isometric_force;
-  add_static_forces(m, c, L, tendon.data(), ws, lmt.data());
-  const Kinematics<double>& kin = ws.kin;
+    ws.tendon[L.muscles[k]] = p.x[L.first_muscle + k] * m.muscles[L.muscles[k]].hill.max_isometric_force;
+  add_static_forces(m, L, ws);
+  const ForceWorkspace<double>& F = ws.forces;
+  const Kinematics<double>& kin = F.kin;
   const double bw = m.static_test.body_weight();
 
   OutputRow row;
@@ -129,10 +125,11 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   // Free-body checks: vertical balance of the whole chain, and every balance by virtual work.
   double contact_total = 0, weight = 0, heel_indentation = -HUGE_VAL;
   std::vector<std::pair<std::string, double>> contact_cols;
-  for (const ContactSphere& sp : m.contact_spheres) {
-    if (!sp.in_static_tests) continue;
-    const double d = sphere_indentation(m, kin, sp);
-    const double f = contact_normal_force(sp.law, d, 0.0, sp.radius);
+  for (std::size_t i = 0; i < m.contact_spheres.size(); ++i) {
+    if (!L.forces.spheres[i]) continue;
+    const ContactSphere& sp = m.contact_spheres[i];
+    const double d = F.contact[i].indentation;
+    const double f = F.contact[i].force.y();
     contact_total += f;
     if (sp.body == L.c.calcn) heel_indentation = std::max(heel_indentation, d);
     contact_cols.emplace_back("contact_" + sp.name + "_N", f);
@@ -140,7 +137,7 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   }
   for (const Body& b : m.bodies) weight += b.is_frame ? 0.0 : b.mass * -m.gravity.y();
   row.add("free_body_vertical_N", contact_total - weight - p.load);
-  row.add("free_body_max_Nm", virtual_work_imbalance(m, s, p, ws.q, tendon));
+  row.add("free_body_max_Nm", virtual_work_imbalance(m, s, p, ws.q, F));
   row.add("solve_time_ms", p.solve_time_ms);
   row.add("solve_cpu_ms", p.solve_cpu_ms);
   // Measured points.
@@ -167,27 +164,23 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   for (auto& [k, v] : contact_cols) row.add(k, v);
   row.add("ground_reaction_N", contact_total);
   // Passive structures.
-  PathGeometry<double> g;
-  if (m.plantar_fascia()) {
-    const PathForceElement& pf = *m.plantar_fascia();
-    const double l = calc_path(m, kin, pf.path, g);
-    row.add("plantar_fascia_force_N",
-            c.fascia_present ? path_force(pf.law, l, pf.slack_length, pf.area) : 0.0);
-    row.add("plantar_fascia_strain_1", l / pf.slack_length - 1.0);
+  if (const PathForceElement* pf = m.plantar_fascia()) {
+    row.add("plantar_fascia_force_N", F.fasciae[0].tension);
+    row.add("plantar_fascia_strain_1", F.fasciae[0].length / pf->slack_length - 1.0);
   }
   for (std::size_t i = 0; i < m.ligaments.size(); ++i) {
     const PathForceElement& e = m.ligaments[i];
-    const double l = calc_path(m, kin, e.path, g);
-    row.add("ligament_" + e.name + "_force_N",
-            c.ligament_present[i] ? path_force(e.law, l, e.slack_length, e.area) : 0.0);
-    row.add("ligament_" + e.name + "_strain_1", l / e.slack_length - 1.0);
+    // With the lumped table the bundles do not act one by one; each still has the force its law
+    // gives at its length, which is what the table sums.
+    const double force = L.ligament_table && c.ligament_present[i]
+                             ? path_force(e.law, F.ligaments[i].length, e.slack_length, e.area)
+                             : F.ligaments[i].tension;
+    row.add("ligament_" + e.name + "_force_N", force);
+    row.add("ligament_" + e.name + "_strain_1", F.ligaments[i].length / e.slack_length - 1.0);
   }
-  if (L.ligament_table) row.add("midtarsal_ligament_moment_Nm", (*L.ligament_table)(ws.q[L.c.midtarsal]));
-  for (std::size_t i = 0, k = 0; i < m.muscles.size(); ++i) {
-    const bool present = k < L.muscles.size() && L.muscles[k] == static_cast<int>(i);
-    row.add("muscle_" + m.muscles[i].name + "_force_N", present ? tendon[k] : 0.0);
-    if (present) ++k;
-  }
+  if (L.ligament_table) row.add("midtarsal_ligament_moment_Nm", F.lumped_ligament_moments.at(0));
+  for (std::size_t i = 0; i < m.muscles.size(); ++i)
+    row.add("muscle_" + m.muscles[i].name + "_force_N", ws.tendon[i]);
   // Pose.
   for (int j : {L.c.ankle, L.c.subtalar, L.c.midtarsal, L.c.mtp, L.c.tilt, L.c.list})
     if (j >= 0) row.add("q_" + m.coordinates[j].name + "_rad", ws.q[j]);

@@ -56,6 +56,14 @@ struct SmoothHuntCrossleyContact {
            ad::smooth_step(T(bv) * (normal_velocity + T(2.0 / (3.0 * dissipation))));
   }
 
+  // Regularised slip speed v_s = sqrt(|v_t|^2 + cf) [m/s]; the friction force on the floor points
+  // along v_t / v_s.
+  template <typename T>
+  T slip_speed(const T& tangential_speed_sq) const {
+    using ad::sqrt;
+    return sqrt(tangential_speed_sq + T(cf));
+  }
+
   // Friction magnitude [N] for normal force f_HC and tangential speed squared |v_t|^2.
   template <typename T>
   T friction_force(const T& f_hc, const T& tangential_speed_sq) const {

@@ -119,6 +119,11 @@ T contact_friction_force(const ContactLaw& law, const T& normal_force, const T& 
   return std::visit([&](const auto& f) { return f.friction_force(normal_force, v_t_squared); }, law);
 }
 
+template <typename T>
+T contact_slip_speed(const ContactLaw& law, const T& v_t_squared) {
+  return std::visit([&](const auto& f) { return f.slip_speed(v_t_squared); }, law);
+}
+
 // The moment [N m or N] at coordinate value q and speed qdot (statics: qdot = 0).
 template <typename T>
 T coordinate_moment(const CoordinateMomentLaw& law, const T& q, const T& qdot) {

@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,12 @@ Vec3T<T> location_in_body(const PathPoint& p, const std::vector<T>& q) {
     if (p.moving_coordinate[i] >= 0)
       r[i] = p.moving[i](q.at(static_cast<std::size_t>(p.moving_coordinate[i])));
   return r;
+}
+
+inline double scalar(double v) { return v; }
+template <typename J>
+double scalar(const J& v) {
+  return v.a;
 }
 
 template <typename T>
@@ -106,8 +113,10 @@ struct PathGeometry {
 
 // Computes the active points, wraps and length of `path` at the pose in `kin` (from
 // calc_kinematics). Returns the length [m] (also in geom.length).
+// `forced` (optional, one entry per path point): -1 decide by the condition, 0 inactive, 1 active.
 template <typename T>
-T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, PathGeometry<T>& geom) {
+T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, PathGeometry<T>& geom,
+            const std::vector<signed char>* forced = nullptr) {
   using P = typename PathGeometry<T>::Point;
   const int np = static_cast<int>(path.points.size());
   const int nw = static_cast<int>(path.wraps.size());
@@ -119,7 +128,8 @@ T calc_path(const Model& model, const Kinematics<T>& kin, const Path& path, Path
   p_W.clear();
   for (int i = 0; i < np; ++i) {
     const PathPoint& pp = path.points[i];
-    if (!path_detail::is_active(pp, kin.q)) continue;
+    const signed char f = forced ? (*forced)[static_cast<std::size_t>(i)] : -1;
+    if (f == 0 || (f < 0 && !path_detail::is_active(pp, kin.q))) continue;
     active.push_back(i);
     p_W.push_back(point_in_ground(kin, pp.body, path_detail::location_in_body(pp, kin.q)));
   }
@@ -276,6 +286,132 @@ std::vector<T> moment_arms(const Model& model, const Kinematics<T>& kin,
   add_path_tension(model, kin, geom, T(1.0), std::span<T>(r));
   return r;
 }
+
+// Length and generalized forces of a unit tension of a path, with the conditional points blended
+// in and out of their ranges (spec gait.md §1.5 [decision]): each group of conditional points with
+// the same coordinate and range has the weight S(q) = s((q - min)/w) s((max - q)/w),
+// s(x) = (1 + tanh x)/2, and
+//   l = sum over the on/off combinations A of the groups of w_A(q) l_A(q),
+//   w_A = prod_{g in A} S_g prod_{g not in A} (1 - S_g),
+//   unit_Q_j = -dl/dq_j = sum_A (w_A unit_Q_A,j - l_A dw_A/dq_j).
+// A group is blended only while its coordinate lies within 20 w of a range end; farther away
+// S is 0 or 1 to double precision and the point switches as OpenSim's. w = 0: OpenSim's sharp
+// switch everywhere. At most 3 groups may be in transition at once (8 combinations).
+template <typename T>
+struct PathState {
+  T length = T(0.0);     // m
+  std::vector<T> unit_Q;  // per coordinate: -dl/dq_j (m or 1): generalized force of a 1 N tension
+  int combinations = 1;  // path evaluations the blend needed
+};
+
+template <typename T>
+struct BlendScratch {
+  PathGeometry<T> geom;
+  std::vector<signed char> forced;
+  std::vector<T> unit_Q;
+  struct Group {
+    int coordinate;
+    double lo, hi;
+    T S, dS;  // weight and dS/dq
+  };
+  std::vector<Group> groups;
+  std::vector<int> group_of_point;
+};
+
+namespace path_detail {
+template <typename T>
+[[gnu::noinline]] void calc_blended_path_state(const Model& model, const Kinematics<T>& kin,
+                                               const Path& path, double blend_width,
+                                               PathState<T>& out, BlendScratch<T>& scratch);
+}  // namespace path_detail
+
+template <typename T>
+void calc_path_state(const Model& model, const Kinematics<T>& kin, const Path& path,
+                     double blend_width, PathState<T>& out, BlendScratch<T>& scratch) {
+  out.unit_Q.assign(model.coordinates.size(), T(0.0));
+  out.combinations = 1;
+  if (blend_width > 0) {
+    path_detail::calc_blended_path_state(model, kin, path, blend_width, out, scratch);
+    return;
+  }
+  out.length = calc_path(model, kin, path, scratch.geom);
+  add_path_tension(model, kin, scratch.geom, T(1.0), std::span<T>(out.unit_Q));
+}
+
+namespace path_detail {
+// The blend of calc_path_state (out.unit_Q is zero on entry).
+template <typename T>
+[[gnu::noinline]] void calc_blended_path_state(const Model& model, const Kinematics<T>& kin,
+                                               const Path& path, double blend_width,
+                                               PathState<T>& out, BlendScratch<T>& scratch) {
+  using std::tanh;
+  const std::size_t n = model.coordinates.size();
+  // Groups in transition.
+  scratch.groups.clear();
+  scratch.group_of_point.assign(path.points.size(), -1);
+  {
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      const PathPoint& pp = path.points[i];
+      if (pp.condition_coordinate < 0) continue;
+      const T& x = kin.q[static_cast<std::size_t>(pp.condition_coordinate)];
+      const double xv = scalar(x);
+      const bool near = std::abs(xv - pp.condition_min) < 20 * blend_width ||
+                        std::abs(pp.condition_max - xv) < 20 * blend_width;
+      if (!near) continue;
+      int g = -1;
+      for (std::size_t k = 0; k < scratch.groups.size(); ++k)
+        if (scratch.groups[k].coordinate == pp.condition_coordinate &&
+            scratch.groups[k].lo == pp.condition_min && scratch.groups[k].hi == pp.condition_max)
+          g = static_cast<int>(k);
+      if (g < 0) {
+        const T z1 = (x - T(pp.condition_min)) / T(blend_width);
+        const T z2 = (T(pp.condition_max) - x) / T(blend_width);
+        const T s1 = T(0.5) * (T(1.0) + tanh(z1)), s2 = T(0.5) * (T(1.0) + tanh(z2));
+        // ds/dz = (1 - tanh^2)/2; dz1/dq = 1/w, dz2/dq = -1/w.
+        const T d1 = T(0.5) * (T(1.0) - tanh(z1) * tanh(z1)) / T(blend_width);
+        const T d2 = -T(0.5) * (T(1.0) - tanh(z2) * tanh(z2)) / T(blend_width);
+        scratch.groups.push_back({pp.condition_coordinate, pp.condition_min, pp.condition_max,
+                                  s1 * s2, d1 * s2 + s1 * d2});
+        g = static_cast<int>(scratch.groups.size()) - 1;
+      }
+      scratch.group_of_point[i] = g;
+    }
+  }
+  const int ng = static_cast<int>(scratch.groups.size());
+  if (ng == 0) {
+    out.length = calc_path(model, kin, path, scratch.geom);
+    add_path_tension(model, kin, scratch.geom, T(1.0), std::span<T>(out.unit_Q));
+    return;
+  }
+  if (ng > 3)
+    throw std::invalid_argument("calc_path_state: " + std::to_string(ng) +
+                                " conditional point groups in transition at once (at most 3)");
+  out.length = T(0.0);
+  out.combinations = 1 << ng;
+  scratch.forced.assign(path.points.size(), -1);
+  for (int A = 0; A < (1 << ng); ++A) {
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      const int g = scratch.group_of_point[i];
+      scratch.forced[i] = g < 0 ? -1 : static_cast<signed char>((A >> g) & 1);
+    }
+    // Weight and its derivative per group coordinate.
+    T w = T(1.0);
+    for (int g = 0; g < ng; ++g) w *= ((A >> g) & 1) ? scratch.groups[g].S : T(1.0) - scratch.groups[g].S;
+    const T l = calc_path(model, kin, path, scratch.geom, &scratch.forced);
+    scratch.unit_Q.assign(n, T(0.0));
+    add_path_tension(model, kin, scratch.geom, T(1.0), std::span<T>(scratch.unit_Q));
+    out.length += w * l;
+    for (std::size_t j = 0; j < n; ++j) out.unit_Q[j] += w * scratch.unit_Q[j];
+    for (int g = 0; g < ng; ++g) {
+      // dw/dq_c for the group's coordinate: the product rule over the groups.
+      T dw = ((A >> g) & 1) ? scratch.groups[g].dS : -scratch.groups[g].dS;
+      for (int h = 0; h < ng; ++h)
+        if (h != g) dw *= ((A >> h) & 1) ? scratch.groups[h].S : T(1.0) - scratch.groups[h].S;
+      out.unit_Q[static_cast<std::size_t>(scratch.groups[g].coordinate)] -= l * dw;
+    }
+  }
+}
+}  // namespace path_detail
 
 // Tension [N] of a ligament / plantar fascia at the pose in `kin`, from its law; adds its
 // generalized forces -F dl/dq to Q. `scratch` receives the path geometry.

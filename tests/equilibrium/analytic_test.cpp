@@ -1,7 +1,7 @@
 // Equilibria with answers known independently of the solver: tiny models written as TOML, solved
-// with Ceres from the same building blocks as the static problem (calc_kinematics, add_gravity,
-// sphere_indentation + contact_normal_force + add_point_force, add_path_force_element), and
-// compared with the laws written out by hand here and solved by bisection.
+// with Ceres from the same building blocks as the static problem (the applied-force assembly,
+// forces/applied_forces.hpp, and the path geometry), and compared with the laws written out by
+// hand here and solved by bisection.
 //   (a) a ball on a vertical slider pressed into the floor: f_contact(d) = W + m g, so the
 //       penetration is the inverse of the smooth Hertz law (foot-model.md §4.2);
 //   (b) a lever on a hinge held by one linear ligament under a known moment: F(l(q)) r(q) = M.
@@ -161,17 +161,14 @@ struct BallResidual {
   bool operator()(const T* y, T* r) const {
     std::vector<T> q(m->coordinates.size(), T(0.0));
     q[ty] = y[0];
-    Kinematics<T> kin;
-    calc_kinematics(*m, std::span<const T>(q), kin);
-    std::vector<T> Q(q.size(), T(0.0));
-    add_gravity(*m, kin, std::span<T>(Q));
-    for (const ContactSphere& s : m->contact_spheres) {
-      Vec3T<T> P;
-      const T d = sphere_indentation(*m, kin, s, &P);
-      const T f = contact_normal_force(s.law, d, T(0.0), s.radius);
-      add_point_force(*m, kin, s.body, P, Vec3T<T>(T(0.0), f, T(0.0)), std::span<T>(Q));
-    }
-    r[0] = Q[ty] - T(load);
+    // Gravity and contact only, at rest.
+    ForceSelection sel = gait_force_selection(*m);
+    for (auto* mask : {&sel.ligaments, &sel.fasciae, &sel.muscles, &sel.coordinate_moments})
+      std::fill(mask->begin(), mask->end(), 0);
+    sel.actuators = false;
+    ForceWorkspace<T> ws;
+    calc_applied_forces(*m, sel, std::span<const T>(q), {}, {}, {}, ws);
+    r[0] = ws.Q[ty] - T(load);
     return true;
   }
 };
