@@ -5,17 +5,39 @@
 //   k    = E^(2/3) / 2
 //   f_H  = 4/3 k sqrt(R k) (d^2 + cf)^(3/4) * 1/2 (1 + tanh(bd d))                  [N]
 //   f_HC = f_H (1 + 3/2 c v_n) * 1/2 (1 + tanh(bv (v_n + 2/(3 c))))                 [N]
-//   friction magnitude, slip speed v_s = sqrt(|v_t|^2 + cf), v_r = v_s / v_t0:
-//   f_f  = f_HC [min(v_r, 1) (mu_d + 2 (mu_s - mu_d) / (1 + v_r^2)) + mu_v v_s]        [N]
+//   friction magnitude, slip speed v_s = sqrt(|v_t|^2 + cf) [m/s], v_r = v_s / v_t0:
+//   f_f  = f_HC [s(v_r) (mu_d + 2 (mu_s - mu_d) / (1 + v_r^2)) + mu_v v_s]            [N]
+// with the saturation s(v_r) chosen by the text parameter friction_saturation (spec gait.md
+// §1.4.3, §9 Q1):
+//   "simbody_source" (default)  s = min(v_r, 1)  (SB SmoothSphereHalfSpaceForce.cpp @f312d0dd);
+//   "as_compiled"               s = v_r, no saturation: the function PredSim's generator records
+//                               at all-zero inputs (AD writeCppFile.m), where v_r < 1 picks the
+//                               first branch of the min. With mu_s = mu_d this is
+//                               f_f = f_HC (mu_d / v_t0 + mu_v) v_s.
+// The two agree for v_s <= v_t0. The min is a branch on the scalar part (ad::value), so under a
+// ceres::Jet the law differentiates as its active branch: with mu_s = mu_d, d f_f / d v_s jumps
+// at v_r = 1 from f_HC (mu_d / v_t0 + mu_v) to f_HC mu_v, as in the Simbody source (f_f itself
+// is continuous).
+// Why a text parameter and not a second law name: the spec asks for one law with a flag, the
+// flag is part of the law's recorded LawSpec (manifests say which was used), and the registry
+// already carries enumerated text parameters (the table laws' extrapolation rules).
 // Defaults: E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s
 // [PredSim DHondt_et_al_2024_4seg.osim]; cf = 1e-5, bd = 300 1/m, bv = 50 s/m [OpenSim
 // SmoothSphereHalfSpaceForce defaults]. The law divides by c: c <= 0 is rejected.
 // With v = 0 the friction is exactly 0 and the dissipation factor is 1 to 1e-14 (spec §4.2).
 #pragma once
 
+#include <string>
+
 #include "laws/law_common.hpp"
 
 namespace footbench {
+
+// How the friction coefficient saturates above the transition velocity (spec gait.md §1.4.3).
+enum class FrictionSaturation {
+  kSimbodySource,  // min(v_rel, 1): Simbody's source (default)
+  kAsCompiled,     // v_rel: no saturation, as PredSim's recorded function
+};
 
 struct SmoothHuntCrossleyContact {
   static constexpr const char* kName = "SmoothHuntCrossleyContact";
@@ -31,13 +53,32 @@ struct SmoothHuntCrossleyContact {
       {"hertz_smoothing", 300.0, "1/m", 0.0, HUGE_VAL, true},
       {"hunt_crossley_smoothing", 50.0, "s/m", 0.0, HUGE_VAL, true},
   };
+  static constexpr TextParamSpec kTextParams[] = {
+      {"friction_saturation", "simbody_source",
+       "\"simbody_source\" (min(v_rel, 1), Simbody) or \"as_compiled\" (no saturation, as "
+       "PredSim evaluates it)"},
+  };
 
   double stiffness, dissipation, static_friction, dynamic_friction, viscous_friction,
       transition_velocity, cf, bd, bv;
+  FrictionSaturation friction_saturation = FrictionSaturation::kSimbodySource;
 
-  explicit SmoothHuntCrossleyContact(const ParamValues& p)
+  explicit SmoothHuntCrossleyContact(
+      const ParamValues& p, FrictionSaturation saturation = FrictionSaturation::kSimbodySource)
       : stiffness(p[0]), dissipation(p[1]), static_friction(p[2]), dynamic_friction(p[3]),
-        viscous_friction(p[4]), transition_velocity(p[5]), cf(p[6]), bd(p[7]), bv(p[8]) {}
+        viscous_friction(p[4]), transition_velocity(p[5]), cf(p[6]), bd(p[7]), bv(p[8]),
+        friction_saturation(saturation) {}
+
+  // For the registry: the text parameter friction_saturation (already defaulted) names the
+  // saturation; any other value is an InputError at key + ".friction_saturation".
+  static SmoothHuntCrossleyContact make(const ParamValues& p, const TextValues& text,
+                                        const std::string& file, const std::string& key) {
+    const std::string& s = text.at("friction_saturation");
+    if (s == "simbody_source") return SmoothHuntCrossleyContact(p, FrictionSaturation::kSimbodySource);
+    if (s == "as_compiled") return SmoothHuntCrossleyContact(p, FrictionSaturation::kAsCompiled);
+    throw InputError(file, key + ".friction_saturation", "\"" + s + "\"",
+                     "must be \"simbody_source\" or \"as_compiled\"");
+  }
 
   // Hertz part f_H [N] at indentation d [m] for a sphere of radius R [m].
   template <typename T>
@@ -56,15 +97,19 @@ struct SmoothHuntCrossleyContact {
            ad::smooth_step(T(bv) * (normal_velocity + T(2.0 / (3.0 * dissipation))));
   }
 
-  // Friction magnitude [N] for normal force f_HC and tangential speed squared |v_t|^2.
+  // Friction magnitude [N] for normal force f_HC [N] and tangential speed squared |v_t|^2
+  // [m^2/s^2]; it acts along -v_t / v_slip on the sphere.
   template <typename T>
   T friction_force(const T& f_hc, const T& tangential_speed_sq) const {
     using ad::sqrt;
     const T v_slip = sqrt(tangential_speed_sq + T(cf));
     const T v_rel = v_slip / T(transition_velocity);
-    const T capped = v_rel < T(1.0) ? v_rel : T(1.0);
-    return f_hc * (capped * (T(dynamic_friction) +
-                             T(2.0 * (static_friction - dynamic_friction)) / (T(1.0) + v_rel * v_rel)) +
+    // Saturation: a branch on the scalar part (the active branch's derivative under Jets).
+    const bool saturated =
+        friction_saturation == FrictionSaturation::kSimbodySource && ad::value(v_rel) >= 1.0;
+    const T s = saturated ? T(1.0) : v_rel;
+    return f_hc * (s * (T(dynamic_friction) +
+                        T(2.0 * (static_friction - dynamic_friction)) / (T(1.0) + v_rel * v_rel)) +
                    T(viscous_friction) * v_slip);
   }
 };

@@ -36,11 +36,21 @@ ContactLaw make_contact_law(const std::string& name, const std::map<std::string,
                             const std::string& file, const std::string& key) {
   return detail::make_by_name<ContactLaw>(name, overrides, file, key, kContact);
 }
+ContactLaw make_contact_law(const std::string& name, const std::map<std::string, double>& overrides,
+                            const TextValues& text, const std::string& file,
+                            const std::string& key) {
+  return detail::make_by_name<ContactLaw>(name, overrides, text, file, key, kContact);
+}
 std::vector<std::string> contact_law_names() { return detail::names<ContactLaw>(); }
 std::vector<LawInfo> contact_laws() { return detail::infos<ContactLaw>(); }
 std::span<const ParamSpec> contact_law_parameters(const std::string& name, const std::string& file,
                                                   const std::string& key) {
   return detail::params_by_name<ContactLaw>(name, file, key, kContact);
+}
+std::span<const TextParamSpec> contact_law_text_parameters(const std::string& name,
+                                                           const std::string& file,
+                                                           const std::string& key) {
+  return detail::info_by_name<ContactLaw>(name, file, key, kContact).text_parameters;
 }
 
 CoordinateMomentLaw make_coordinate_moment_law(const std::string& name,

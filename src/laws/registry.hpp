@@ -4,7 +4,8 @@
 // std::visit, so every law serves double, ceres::Jet and any other scalar.
 // Table-based laws (Tabulated*) also declare kTextParams (the table file, extrapolation rules)
 // and are built by the overloads that take TextValues; they can also be built directly from
-// vectors and assigned to the variant.
+// vectors and assigned to the variant. The contact law declares one enumerated text parameter
+// (friction_saturation) the same way.
 #pragma once
 
 #include <map>
@@ -51,6 +52,7 @@ using PathForceLaw =
 // Sphere-plane contact laws:
 //   template <class T> T normal_force(const T& indentation, const T& v_n, double radius) const;
 //   template <class T> T friction_force(const T& normal_force, const T& v_t_squared) const;
+// Text parameters here are enumerated flags (friction_saturation), not tables.
 using ContactLaw = std::variant<SmoothHuntCrossleyContact>;
 
 // Moments on one coordinate: template <class T> T moment(const T& q) const, or, for a law that
@@ -87,11 +89,18 @@ std::span<const TextParamSpec> path_force_law_text_parameters(const std::string&
 
 ContactLaw make_contact_law(const std::string& name, const std::map<std::string, double>& overrides,
                             const std::string& file, const std::string& key);
+// With text parameters (SmoothHuntCrossleyContact: friction_saturation).
+ContactLaw make_contact_law(const std::string& name, const std::map<std::string, double>& overrides,
+                            const TextValues& text, const std::string& file,
+                            const std::string& key);
 std::vector<std::string> contact_law_names();
 std::vector<LawInfo> contact_laws();
 std::span<const ParamSpec> contact_law_parameters(const std::string& name,
                                                   const std::string& file = "",
                                                   const std::string& key = "law");
+std::span<const TextParamSpec> contact_law_text_parameters(const std::string& name,
+                                                           const std::string& file = "",
+                                                           const std::string& key = "law");
 
 CoordinateMomentLaw make_coordinate_moment_law(const std::string& name,
                                                const std::map<std::string, double>& overrides,

@@ -74,15 +74,6 @@ TEST(SmoothHuntCrossleyContact, ApproachingIncreasesForceByDissipationFactor) {
   EXPECT_NEAR(law.normal_force(0.004, 0.1, 0.032) / law.hertz_force(0.004, 0.032), 1.3, 1e-14);
 }
 
-// At slip speed v_t0 (|v_t|^2 = v_t0^2 - cf, so v_slip = 0.2 m/s, v_rel = 1) with mu_s = mu_d:
-// f_f = f_HC (1 * mu_d + mu_v v_slip) = f_HC (0.8 + 0.5 * 0.2) = 0.9 f_HC.
-TEST(SmoothHuntCrossleyContact, FrictionAtTransitionVelocityIsMuPlusViscous) {
-  const SmoothHuntCrossleyContact law = default_contact();
-  EXPECT_NEAR(law.friction_force(100.0, 0.04 - 1e-5), 90.0, 1e-12);
-  // Far above: v_slip = sqrt(1 + 1e-5), capped at 1: f_f = f_HC (0.8 + 0.5 v_slip).
-  EXPECT_NEAR(law.friction_force(100.0, 1.0), 100.0 * (0.8 + 0.5 * std::sqrt(1.0 + 1e-5)), 1e-12);
-}
-
 // d f_HC / d delta: step 1e-8 m (forces ~100 N vary on the 1/bd = 3 mm scale: truncation ~1e-16
 // relative, round-off ~1e-16 * 1000 N / 1e-8 m = 1e-5 N/m against slopes >= 1e3 N/m); rtol 1e-6.
 TEST(SmoothHuntCrossleyContact, JetDerivativesMatchFiniteDifferences) {
@@ -96,12 +87,134 @@ TEST(SmoothHuntCrossleyContact, JetDerivativesMatchFiniteDifferences) {
     auto f = [&](auto x) { return law.normal_force(decltype(x)(0.003), x, 0.032); };
     expect_derivative_matches_fd(f, v, 1e-7, 1e-6, 1e-9, "dF/dv_n");
   }
-  // d f_f / d |v_t|^2 either side of the v_rel = 1 kink (|v_t|^2 = 0.04 - cf), stencil 1e-8
-  // inside one side, and in the stick and slip regions.
-  for (double s : {0.0, 0.01, 0.04 - 1e-5 - 1e-6, 0.04 - 1e-5 + 1e-6, 0.2}) {
-    auto f = [&](auto x) { return law.friction_force(decltype(x)(100.0), x); };
-    expect_derivative_matches_fd(f, s, 1e-9, 1e-6, 0.0, "df_f/d|v_t|^2");
+}
+
+SmoothHuntCrossleyContact contact_with(const std::map<std::string, double>& p,
+                                       const std::string& saturation) {
+  return std::get<SmoothHuntCrossleyContact>(
+      make_contact_law("SmoothHuntCrossleyContact", p, {{"friction_saturation", saturation}}, "t", "c"));
+}
+
+// |v_t|^2 that gives the slip speed v_s exactly: v_s = sqrt(|v_t|^2 + cf), cf = 1e-5.
+double tangential_speed_sq(double v_slip) { return v_slip * v_slip - 1e-5; }
+
+// Spec gait.md §1.4.3, f_HC = 100 N, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s:
+//   simbody_source  f_f = 100 [min(v_s/0.2, 1) 0.8 + 0.5 v_s]
+//     v_s = 0.05: 100 (0.25*0.8 + 0.025) = 22.5 N;  0.2: 100 (0.8 + 0.1) = 90 N;
+//     v_s = 0.5:  100 (0.8 + 0.25) = 105 N
+//   as_compiled     f_f = 100 (0.8/0.2 + 0.5) v_s = 450 v_s: 22.5 N, 90 N, 225 N.
+// Tolerance 1e-12 N: the only error is rounding in sqrt(v_s^2 - cf + cf) (~1e-17 m/s).
+TEST(SmoothHuntCrossleyContact, FrictionMatchesHandValuesForBothSaturations) {
+  const SmoothHuntCrossleyContact source = contact_with({}, "simbody_source");
+  const SmoothHuntCrossleyContact compiled = contact_with({}, "as_compiled");
+  EXPECT_EQ(source.friction_saturation, FrictionSaturation::kSimbodySource);
+  EXPECT_EQ(compiled.friction_saturation, FrictionSaturation::kAsCompiled);
+  EXPECT_EQ(default_contact().friction_saturation, FrictionSaturation::kSimbodySource);
+  const double v[3] = {0.05, 0.2, 0.5}, f_source[3] = {22.5, 90.0, 105.0},
+               f_compiled[3] = {22.5, 90.0, 225.0};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(source.friction_force(100.0, tangential_speed_sq(v[i])), f_source[i], 1e-12) << v[i];
+    EXPECT_NEAR(compiled.friction_force(100.0, tangential_speed_sq(v[i])), f_compiled[i], 1e-12) << v[i];
   }
+  // Far above: v_slip = sqrt(1 + 1e-5), saturated: f_f = f_HC (0.8 + 0.5 v_slip).
+  EXPECT_NEAR(source.friction_force(100.0, 1.0), 100.0 * (0.8 + 0.5 * std::sqrt(1.0 + 1e-5)), 1e-12);
+}
+
+// With a Stribeck term (mu_s = 1.0, mu_d = 0.8): f_f = f_HC [s (0.8 + 0.4/(1 + v_r^2)) + 0.5 v_s].
+//   v_s = 0.05, v_r = 0.25 (both variants): 0.25 (0.8 + 0.4/1.0625) + 0.025 = 0.3191176470588 f_HC
+//   v_s = 0.5, v_r = 2.5: source 1 (0.8 + 0.4/7.25) + 0.25 = 1.1051724137931 f_HC,
+//                         as_compiled 2.5 (0.8 + 0.4/7.25) + 0.25 = 2.3879310344828 f_HC.
+TEST(SmoothHuntCrossleyContact, StribeckFrictionMatchesHandValues) {
+  const std::map<std::string, double> p = {{"static_friction", 1.0}};
+  const SmoothHuntCrossleyContact source = contact_with(p, "simbody_source");
+  const SmoothHuntCrossleyContact compiled = contact_with(p, "as_compiled");
+  EXPECT_NEAR(source.friction_force(100.0, tangential_speed_sq(0.05)), 31.91176470588235, 1e-11);
+  EXPECT_NEAR(compiled.friction_force(100.0, tangential_speed_sq(0.05)), 31.91176470588235, 1e-11);
+  EXPECT_NEAR(source.friction_force(100.0, tangential_speed_sq(0.5)), 110.5172413793103, 1e-10);
+  EXPECT_NEAR(compiled.friction_force(100.0, tangential_speed_sq(0.5)), 238.7931034482759, 1e-10);
+}
+
+// Jet derivatives of the friction in |v_t|^2 and f_HC against central differences, both variants,
+// sticking (v_s < v_t0) and sliding, and 1e-6 m^2/s^2 either side of the v_r = 1 kink of the
+// source variant (|v_t|^2 = 0.04 - cf). Step 1e-9 m^2/s^2: the stencil stays on one side, and the
+// law is smooth on the 1e-2 scale there (truncation ~1e-14 relative, round-off 1e-16*100/1e-9 =
+// 1e-5 N against slopes >= 100 N s^2/m^2); rtol 1e-6.
+TEST(SmoothHuntCrossleyContact, FrictionJetDerivativesMatchFiniteDifferencesBothSidesOfTransition) {
+  for (const char* saturation : {"simbody_source", "as_compiled"}) {
+    const SmoothHuntCrossleyContact law = contact_with({{"static_friction", 1.0}}, saturation);
+    for (double s : {0.0, 0.01, 0.04 - 1e-5 - 1e-6, 0.04 - 1e-5 + 1e-6, 0.2, 1.0}) {
+      auto by_speed = [&](auto x) { return law.friction_force(decltype(x)(100.0), x); };
+      expect_derivative_matches_fd(by_speed, s, 1e-9, 1e-6, 0.0,
+                                   std::string(saturation) + " df_f/d|v_t|^2");
+      auto by_normal = [&](auto f) { return law.friction_force(f, decltype(f)(s)); };
+      expect_derivative_matches_fd(by_normal, 100.0, 1e-4, 1e-9, 0.0,
+                                   std::string(saturation) + " df_f/df_HC");
+    }
+  }
+}
+
+// The source variant's derivative jumps at v_r = 1 (mu_s = mu_d): d f_f / d v_s is
+// f_HC (mu_d/v_t0 + mu_v) = 450 N s/m just below and f_HC mu_v = 50 N s/m just above, i.e.
+// d f_f / d|v_t|^2 = (d f_f / d v_s) / (2 v_s) = 1125 and 125 N s^2/m^2 at v_s = 0.2 m/s.
+// The value is continuous (90 N on both sides). as_compiled keeps 1125 above.
+TEST(SmoothHuntCrossleyContact, SourceSaturationKinksAtTransitionVelocity) {
+  const SmoothHuntCrossleyContact source = contact_with({}, "simbody_source");
+  const SmoothHuntCrossleyContact compiled = contact_with({}, "as_compiled");
+  const double below = tangential_speed_sq(0.2 * (1.0 - 1e-12));
+  const double above = tangential_speed_sq(0.2 * (1.0 + 1e-12));
+  using test::jet_derivative;
+  auto f_source = [&](auto x) { return source.friction_force(decltype(x)(100.0), x); };
+  auto f_compiled = [&](auto x) { return compiled.friction_force(decltype(x)(100.0), x); };
+  EXPECT_NEAR(jet_derivative(f_source, below), 1125.0, 1e-6);
+  EXPECT_NEAR(jet_derivative(f_source, above), 125.0, 1e-6);
+  EXPECT_NEAR(jet_derivative(f_compiled, above), 1125.0, 1e-6);
+  EXPECT_NEAR(f_source(below), f_source(above), 1e-9);
+}
+
+// An unknown saturation name is rejected with the exact message.
+TEST(SmoothHuntCrossleyContact, UnknownFrictionSaturationIsRejected) {
+  try {
+    make_contact_law("SmoothHuntCrossleyContact", {}, {{"friction_saturation", "smooth"}},
+                     "models/m.toml", "contact_spheres[heel_r]");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "models/m.toml: contact_spheres[heel_r].parameters.friction_saturation = "
+                 "\"smooth\": must be \"simbody_source\" or \"as_compiled\"");
+  }
+}
+
+// A point mass m = 1 kg on a sphere (R = 32 mm) meets the floor at 1 m/s without gravity; RK4
+// (dt = 5e-6 s; omega dt <= 2e-3 in contact) until it is back at its start height d0 = -50 mm (where f_H ~ 1e-9 N). The
+// Hertz force alone is conservative: exit speed = entry speed to the integration error (checked
+// to 1e-9 m/s). With Hunt-Crossley dissipation the exit speed is lower (energy lost, never
+// gained) and still positive (it bounces).
+double exit_speed(const SmoothHuntCrossleyContact& law, bool dissipative) {
+  const double m = 1.0, R = 0.032, d0 = -0.05, dt = 5e-6;
+  double d = d0, v = 1.0;  // v = d(d)/dt = v_n, into the floor
+  auto acc = [&](double dd, double vv) {
+    const double f = dissipative ? law.normal_force(dd, vv, R) : law.hertz_force(dd, R);
+    return -f / m;
+  };
+  for (int i = 0; i < 1000000 && !(d < d0 && v < 0.0); ++i) {
+    const double k1d = v, k1v = acc(d, v);
+    const double k2d = v + 0.5 * dt * k1v, k2v = acc(d + 0.5 * dt * k1d, v + 0.5 * dt * k1v);
+    const double k3d = v + 0.5 * dt * k2v, k3v = acc(d + 0.5 * dt * k2d, v + 0.5 * dt * k2v);
+    const double k4d = v + dt * k3v, k4v = acc(d + dt * k3d, v + dt * k3v);
+    d += dt / 6.0 * (k1d + 2.0 * k2d + 2.0 * k3d + k4d);
+    v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+  EXPECT_LT(d, d0) << "did not come back";
+  return -v;
+}
+
+TEST(SmoothHuntCrossleyContact, BounceDissipatesEnergyAndHertzAloneConservesIt) {
+  const SmoothHuntCrossleyContact law = default_contact();
+  const double elastic = exit_speed(law, false);
+  const double damped = exit_speed(law, true);
+  EXPECT_NEAR(elastic, 1.0, 1e-9);
+  EXPECT_LT(damped, 0.99);
+  EXPECT_GT(damped, 0.0);
 }
 
 // The law divides by the dissipation: 0 is rejected at load with the exact message.
