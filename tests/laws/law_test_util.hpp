@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -73,6 +74,31 @@ void expect_derivative_matches_fd(const F& f, double x, double h, double rtol, d
   EXPECT_TRUE(std::isfinite(j.v[0])) << what << ": non-finite derivative at x = " << x;
   EXPECT_NEAR(j.v[0], fd, rtol * std::max(std::abs(j.v[0]), std::abs(fd)) + atol)
       << what << " at x = " << x << " (step " << h << ")";
+}
+
+// EXPECT every partial derivative of a function of N inputs (a generic lambda taking
+// std::array<T, N> for T = double and ceres::Jet<double, N>) to equal the central difference with
+// step h[i] in input i, within rtol * max(|jet|, |fd|) + atol; and the Jet value to equal the
+// double value to rounding (as expect_derivative_matches_fd).
+template <std::size_t N, typename F>
+void expect_gradient_matches_fd(const F& f, const std::array<double, N>& x,
+                                const std::array<double, N>& h, double rtol, double atol,
+                                const std::string& what) {
+  using JetN = ceres::Jet<double, static_cast<int>(N)>;
+  std::array<JetN, N> xj;
+  for (std::size_t i = 0; i < N; ++i) xj[i] = JetN(x[i], static_cast<int>(i));
+  const JetN j = f(xj);
+  const double v = f(x);
+  EXPECT_NEAR(j.a, v, 1e-12 * std::abs(v) + 1e-15) << what << ": Jet value differs from double value";
+  for (std::size_t i = 0; i < N; ++i) {
+    std::array<double, N> xp = x, xm = x;
+    xp[i] += h[i];
+    xm[i] -= h[i];
+    const double fd = (f(xp) - f(xm)) / (2.0 * h[i]);
+    EXPECT_TRUE(std::isfinite(j.v[i])) << what << ": non-finite derivative in input " << i;
+    EXPECT_NEAR(j.v[i], fd, rtol * std::max(std::abs(j.v[i]), std::abs(fd)) + atol)
+        << what << ", derivative in input " << i << " (step " << h[i] << ")";
+  }
 }
 
 }  // namespace footbench::test
