@@ -29,9 +29,11 @@ class StorageFile : public ::testing::Test {
   }
   // The message of the InputError reading `text` as file `name` gives (labelled "bad.mot" etc.).
   std::string error_of(const std::string& name, const std::string& text) {
-    const std::filesystem::path p = write(name, text);
+    return error_reading(write(name, text), name);
+  }
+  static std::string error_reading(const std::filesystem::path& p, const std::string& label) {
     try {
-      read_storage(p, name);
+      read_storage(p, label);
     } catch (const InputError& e) {
       return e.what();
     }
@@ -149,63 +151,64 @@ TEST_F(StorageFile, ReadsWhitespaceVariantsAndStorageWithoutInDegrees) {
 
 const std::string kHead = "m\nversion=1\ninDegrees=yes\nendheader\n";
 
+// One bad file per rule: file name, text, the exact message.
+struct BadFile {
+  const char* name;
+  std::string text;
+  const char* message;
+};
+
 TEST_F(StorageFile, NamedErrorsForBadFiles) {
-  EXPECT_EQ(error_of("bad.mot", "m\nversion=1\ninDegrees=yes\ntime\ta\n0\t1\n"),
-            "bad.mot: endheader: missing: the header must end with a line `endheader`");
-  EXPECT_EQ(error_of("bad.mot", kHead + "Time\ta\n0\t1\n"),
-            "bad.mot: line 5, column 1 = \"Time\": the first column must be named time");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\tb\ta\n0\t1\t2\t3\n"),
-            "bad.mot: line 5, column 4 = \"a\": duplicate column name (also column 2)");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\t\tb\n0\t1\t2\n"),
-            "bad.mot: line 5, column 2 = \"\": empty column name");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t1\n0.1\tabc\n"),
-            "bad.mot: line 7, column 2 (a) = \"abc\": must be a number");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t1\n0.1\t1.5x\n"),
-            "bad.mot: line 7, column 2 (a) = \"1.5x\": must be a number");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\tNaN\n"),
-            "bad.mot: line 6, column 2 (a) = NaN: must be a finite number");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t-inf\n"),
-            "bad.mot: line 6, column 2 (a) = -inf: must be a finite number");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t1e999\n"),
-            "bad.mot: line 6, column 2 (a) = 1e999: must be a finite number");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\tb\n0\t1\t2\n0.1\t1\n"),
-            "bad.mot: line 7 = 2 values: a row must have 3 values, one per column of the header "
-            "row (line 5)");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t1\t2\n"),
-            "bad.mot: line 6 = 3 values: a row must have 2 values, one per column of the header "
-            "row (line 5)");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0\t1\n0.1\t1\n0.1\t1\n"),
-            "bad.mot: line 8, column 1 (time) = 0.1: time must be strictly increasing (previous "
-            "row: 0.1)");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n0.2\t1\n0.1\t1\n"),
-            "bad.mot: line 7, column 1 (time) = 0.1: time must be strictly increasing (previous "
-            "row: 0.2)");
-  EXPECT_EQ(error_of("bad.mot", "m\nversion=1\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: inDegrees: missing: a .mot file must say inDegrees=yes or inDegrees=no");
-  EXPECT_EQ(error_of("bad.mot", "m\ninDegrees=true\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: inDegrees = true: must be yes or no");
-  EXPECT_EQ(error_of("bad.mot", kHead + "time\ta\n"),
-            "bad.mot: line 5: no data rows after the header row");
-  EXPECT_EQ(error_of("bad.mot", kHead + "\n\n"),
-            "bad.mot: header row: missing: no column names after endheader");
-  EXPECT_EQ(error_of("bad.mot", "m\nnRows=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n1\t2\n"),
-            "bad.mot: nRows = 3: disagrees with the data: 2 data rows");
-  EXPECT_EQ(error_of("bad.mot", "m\nnColumns=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: nColumns = 3: disagrees with the data: 2 columns (time included)");
-  EXPECT_EQ(error_of("bad.mot", "m\nnRows=two\ninDegrees=no\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: nRows = two: must be an integer");
-  EXPECT_EQ(error_of("bad.mot", "m\ninDegrees=no\ninDegrees=yes\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: line 3 = \"inDegrees=yes\": metadata key inDegrees given twice");
-  EXPECT_EQ(error_of("bad.mot", "m\n=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n"),
-            "bad.mot: line 2 = \"=3\": metadata line without a key");
-  EXPECT_EQ(error_of("bad.csv", kHead + "time\ta\n0\t1\n"),
-            "bad.csv: file = \"bad.csv\": an OpenSim storage file must end in .mot or .sto");
-  try {
-    read_storage(dir_ / "absent.sto", "absent.sto");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "absent.sto: file: cannot open for reading");
-  }
+  const BadFile cases[] = {
+      {"bad.mot", "m\nversion=1\ninDegrees=yes\ntime\ta\n0\t1\n",
+       "bad.mot: endheader: missing: the header must end with a line `endheader`"},
+      {"bad.mot", kHead + "Time\ta\n0\t1\n",
+       "bad.mot: line 5, column 1 = \"Time\": the first column must be named time"},
+      {"bad.mot", kHead + "time\ta\tb\ta\n0\t1\t2\t3\n",
+       "bad.mot: line 5, column 4 = \"a\": duplicate column name (also column 2)"},
+      {"bad.mot", kHead + "time\t\tb\n0\t1\t2\n",
+       "bad.mot: line 5, column 2 = \"\": empty column name"},
+      {"bad.mot", kHead + "time\ta\n0\t1\n0.1\tabc\n",
+       "bad.mot: line 7, column 2 (a) = \"abc\": must be a number"},
+      {"bad.mot", kHead + "time\ta\n0\t1\n0.1\t1.5x\n",
+       "bad.mot: line 7, column 2 (a) = \"1.5x\": must be a number"},
+      {"bad.mot", kHead + "time\ta\n0\tNaN\n",
+       "bad.mot: line 6, column 2 (a) = NaN: must be a finite number"},
+      {"bad.mot", kHead + "time\ta\n0\t-inf\n",
+       "bad.mot: line 6, column 2 (a) = -inf: must be a finite number"},
+      {"bad.mot", kHead + "time\ta\n0\t1e999\n",
+       "bad.mot: line 6, column 2 (a) = 1e999: must be a finite number"},
+      {"bad.mot", kHead + "time\ta\tb\n0\t1\t2\n0.1\t1\n",
+       "bad.mot: line 7 = 2 values: a row must have 3 values, one per column of the header row (line 5)"},
+      {"bad.mot", kHead + "time\ta\n0\t1\t2\n",
+       "bad.mot: line 6 = 3 values: a row must have 2 values, one per column of the header row (line 5)"},
+      {"bad.mot", kHead + "time\ta\n0\t1\n0.1\t1\n0.1\t1\n",
+       "bad.mot: line 8, column 1 (time) = 0.1: time must be strictly increasing (previous row: 0.1)"},
+      {"bad.mot", kHead + "time\ta\n0.2\t1\n0.1\t1\n",
+       "bad.mot: line 7, column 1 (time) = 0.1: time must be strictly increasing (previous row: 0.2)"},
+      {"bad.mot", "m\nversion=1\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: inDegrees: missing: a .mot file must say inDegrees=yes or inDegrees=no"},
+      {"bad.mot", "m\ninDegrees=true\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: inDegrees = true: must be yes or no"},
+      {"bad.mot", kHead + "time\ta\n",
+       "bad.mot: line 5: no data rows after the header row"},
+      {"bad.mot", kHead + "\n\n",
+       "bad.mot: header row: missing: no column names after endheader"},
+      {"bad.mot", "m\nnRows=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n1\t2\n",
+       "bad.mot: nRows = 3: disagrees with the data: 2 data rows"},
+      {"bad.mot", "m\nnColumns=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: nColumns = 3: disagrees with the data: 2 columns (time included)"},
+      {"bad.mot", "m\nnRows=two\ninDegrees=no\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: nRows = two: must be an integer"},
+      {"bad.mot", "m\ninDegrees=no\ninDegrees=yes\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: line 3 = \"inDegrees=yes\": metadata key inDegrees given twice"},
+      {"bad.mot", "m\n=3\ninDegrees=no\nendheader\ntime\ta\n0\t1\n",
+       "bad.mot: line 2 = \"=3\": metadata line without a key"},
+      {"bad.csv", kHead + "time\ta\n0\t1\n",
+       "bad.csv: file = \"bad.csv\": an OpenSim storage file must end in .mot or .sto"},
+  };
+  for (const BadFile& c : cases) EXPECT_EQ(error_of(c.name, c.text), c.message);
+  EXPECT_EQ(error_reading(dir_ / "absent.sto", "absent.sto"), "absent.sto: file: cannot open for reading");
 }
 
 }  // namespace
