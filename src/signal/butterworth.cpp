@@ -1,5 +1,6 @@
 #include "signal/butterworth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -55,8 +56,35 @@ Eigen::VectorXd filter_forward_backward(const Biquad& f, const Eigen::VectorXd& 
   return backward.reverse().segment(kPad, n);
 }
 
-Eigen::MatrixXd lowpass_zero_phase(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
-                                   double cutoff_hz) {
+Eigen::VectorXd filter_forward_backward_periodic(const Biquad& f, const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  if (n < 3) throw std::invalid_argument("periodic zero-phase filter: needs >= 3 samples");
+  if (x(n - 1) != x(0))
+    throw std::invalid_argument("periodic zero-phase filter: the last sample " +
+                                std::to_string(x(n - 1)) + " must close the cycle (equal the first " +
+                                std::to_string(x(0)) + ")");
+  const Eigen::Index period = n - 1;
+  // Padding: r^L <= 1e-17 for the pole radius r = sqrt(a2) (complex pair), and >= one period.
+  const double r = std::sqrt(f.a2);
+  const Eigen::Index decay = r > 0.0 ? static_cast<Eigen::Index>(std::ceil(-39.2 / std::log(r))) : 1;
+  const Eigen::Index pad = std::max(period, decay);
+  Eigen::VectorXd ext(period + 2 * pad);
+  for (Eigen::Index k = 0; k < ext.size(); ++k) {
+    const Eigen::Index i = ((k - pad) % period + period) % period;
+    ext(k) = x(i);
+  }
+  const Eigen::VectorXd forward = filter_from_steady_state(f, ext);
+  const Eigen::VectorXd backward = filter_from_steady_state(f, forward.reverse()).reverse();
+  Eigen::VectorXd y(n);
+  y.head(period) = backward.segment(pad, period);
+  y(period) = y(0);
+  return y;
+}
+
+namespace {
+
+// fs = (n - 1) / (t_last - t_0) after checking the sizes and the times.
+double sample_rate_of(const Eigen::VectorXd& time, const Eigen::MatrixXd& values) {
   const Eigen::Index n = time.size();
   if (values.rows() != n)
     throw std::invalid_argument("zero-phase filter: " + std::to_string(values.rows()) +
@@ -66,10 +94,25 @@ Eigen::MatrixXd lowpass_zero_phase(const Eigen::VectorXd& time, const Eigen::Mat
     if (!(time(i) > time(i - 1)))
       throw std::invalid_argument("zero-phase filter: time must be strictly increasing (sample " +
                                   std::to_string(i) + ")");
-  const double fs = static_cast<double>(n - 1) / (time(n - 1) - time(0));
-  const Biquad f = butterworth_lowpass2(cutoff_hz, fs);
+  return static_cast<double>(n - 1) / (time(n - 1) - time(0));
+}
+
+}  // namespace
+
+Eigen::MatrixXd lowpass_zero_phase(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
+                                   double cutoff_hz) {
+  const Biquad f = butterworth_lowpass2(cutoff_hz, sample_rate_of(time, values));
   Eigen::MatrixXd out(values.rows(), values.cols());
   for (Eigen::Index c = 0; c < values.cols(); ++c) out.col(c) = filter_forward_backward(f, values.col(c));
+  return out;
+}
+
+Eigen::MatrixXd lowpass_zero_phase_periodic(const Eigen::VectorXd& time,
+                                            const Eigen::MatrixXd& values, double cutoff_hz) {
+  const Biquad f = butterworth_lowpass2(cutoff_hz, sample_rate_of(time, values));
+  Eigen::MatrixXd out(values.rows(), values.cols());
+  for (Eigen::Index c = 0; c < values.cols(); ++c)
+    out.col(c) = filter_forward_backward_periodic(f, values.col(c));
   return out;
 }
 

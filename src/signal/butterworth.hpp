@@ -14,6 +14,15 @@
 // each pass starts from the filter's steady state for a constant input equal to its first sample
 // (so a constant passes unchanged to rounding); the padding is cut off afterwards. Needs more
 // than 6 samples. Time steps are taken as uniform; the sampling rate is 1 / (mean time step).
+// The reflection leaves end transients (a ramp of slope s per sample comes out up to ~0.2 s off
+// at its first and last samples for fc/fs = 6/96), as MATLAB's.
+//
+// Periodic variant, for a trajectory that repeats: samples 0..n-1 of one cycle plus the closing
+// sample n-1 == 0 of the next cycle (the same convention as the periodic spline). The cycle is
+// extended periodically by L >= n samples at each end, L long enough for the filter's transient
+// (pole radius r = sqrt(a2)) to decay below 1e-17 (r^L); the closing sample is given the first
+// sample's result. A sinusoid with a whole number of periods per cycle comes out multiplied by
+// G(f) exactly, ends included.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,9 +44,17 @@ Eigen::VectorXd filter_from_steady_state(const Biquad& f, const Eigen::VectorXd&
 // Forward-backward (zero-phase) filtering with odd-reflection padding (see above).
 Eigen::VectorXd filter_forward_backward(const Biquad& f, const Eigen::VectorXd& x);
 
+// Forward-backward filtering of one closed cycle (x(n-1) == x(0) required, std::invalid_argument
+// otherwise; n >= 3) with periodic extension (see above).
+Eigen::VectorXd filter_forward_backward_periodic(const Biquad& f, const Eigen::VectorXd& x);
+
 // Each column of `values` (rows = samples at `time`, strictly increasing) low-passed at
 // cutoff_hz with the 2nd-order Butterworth forward and backward; fs = (n - 1) / (t_last - t_0).
 Eigen::MatrixXd lowpass_zero_phase(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
                                    double cutoff_hz);
+
+// The same for one closed cycle per column (filter_forward_backward_periodic).
+Eigen::MatrixXd lowpass_zero_phase_periodic(const Eigen::VectorXd& time,
+                                            const Eigen::MatrixXd& values, double cutoff_hz);
 
 }  // namespace footbench::signal

@@ -110,5 +110,33 @@ TEST(Butterworth, LowpassUsesMeanTimeStep) {
   EXPECT_THROW(lowpass_zero_phase(bad, v, 6.0), std::invalid_argument);
 }
 
+// Periodic variant: one closed cycle of 100 samples at fs = 99/1.0277 Hz (the IK file's grid)
+// holding m = 1, 4, 6 and 15 whole periods of cos(2 pi m k/100 + 0.3) comes out as G(f) times
+// itself at every sample, ends included (f = m fs/100; circular filtering of a sinusoid is
+// exact): to 1e-12. A ramp is not periodic: the open cycle is refused.
+TEST(Butterworth, PeriodicCycleFiltersSinusoidsExactlyIncludingEnds) {
+  const double fs = 99.0 / 1.0277, fc = 6.0;
+  const Biquad filt = butterworth_lowpass2(fc, fs);
+  for (int m : {1, 4, 6, 15}) {
+    Eigen::VectorXd x(101);
+    for (int k = 0; k <= 100; ++k) x(k) = std::cos(2.0 * std::numbers::pi * m * k / 100.0 + 0.3);
+    x(100) = x(0);
+    const Eigen::VectorXd y = filter_forward_backward_periodic(filt, x);
+    const double f = m * fs / 100.0;
+    const double ratio = std::tan(std::numbers::pi * f / fs) / std::tan(std::numbers::pi * fc / fs);
+    const double gain = 1.0 / (1.0 + std::pow(ratio, 4));
+    EXPECT_LT((y - gain * x).cwiseAbs().maxCoeff(), 1e-12) << m << " periods, gain " << gain;
+  }
+  Eigen::VectorXd ramp = Eigen::VectorXd::LinSpaced(101, 0.0, 1.0);
+  EXPECT_THROW(filter_forward_backward_periodic(filt, ramp), std::invalid_argument);
+  // Per column with the sampling rate from the time grid.
+  Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(101, 0.0, 1.0277 * 100.0 / 99.0);
+  Eigen::MatrixXd v(101, 1);
+  for (int k = 0; k <= 100; ++k) v(k, 0) = std::sin(2.0 * std::numbers::pi * 4 * k / 100.0);
+  v(100, 0) = v(0, 0);
+  const Eigen::MatrixXd y = lowpass_zero_phase_periodic(t, v, fc);
+  EXPECT_LT((y.col(0) - filter_forward_backward_periodic(filt, v.col(0))).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 }  // namespace
 }  // namespace footbench::signal
