@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   footbench::cli::add_plot_command(app);
   footbench::cli::add_validate_command(app);
   footbench::cli::add_fit_command(app);
+  footbench::cli::add_gait_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

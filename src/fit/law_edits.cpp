@@ -60,7 +60,7 @@ std::span<const ParamSpec> law_params(Part part, const std::string& law) {
 }
 
 std::span<const TextParamSpec> law_text_params(Part part, const std::string& law) {
-  if (is_contact(part)) return {};
+  if (is_contact(part)) return contact_law_text_parameters(law, kCommandLine);
   return path_force_law_text_parameters(law, kCommandLine);
 }
 

@@ -401,13 +401,13 @@ class Validator {
                                                  const std::string& k) {
       return contact_law_parameters(n, f, k);
     }
-    static std::span<const TextParamSpec> text_parameters(const std::string&, const std::string&,
-                                                          const std::string&) {
-      return {};  // no contact law takes text parameters
+    static std::span<const TextParamSpec> text_parameters(const std::string& n, const std::string& f,
+                                                          const std::string& k) {
+      return contact_law_text_parameters(n, f, k);
     }
     static Law make(const std::string& n, const std::map<std::string, double>& p,
-                    const TextValues&, const std::string& f, const std::string& k) {
-      return make_contact_law(n, p, f, k);
+                    const TextValues& t, const std::string& f, const std::string& k) {
+      return make_contact_law(n, p, t, f, k);
     }
   };
   struct CoordinateMomentKind {

@@ -1,0 +1,70 @@
+// A measured or simulated walking trajectory as coordinate values over time, matched to a model
+// and differentiated to speeds and accelerations (footbench gait analyze; part 2's data-informed
+// guess).
+//
+// Reading (read_coordinate_trajectory): an OpenSim .mot/.sto (io/storage.hpp, strict). Columns are
+// matched to the model's coordinates by name; with inDegrees=yes the rotational coordinates are
+// converted to rad, translations stay in m (as OpenSim writes them). A model coordinate without a
+// column is an InputError naming it, unless it is locked (held at its default) or the caller asks
+// for missing coordinates to be held at their defaults (listed in `held_at_default`). Other
+// columns (e.g. `<muscle>/activation`) are listed by name in `unused_columns`.
+//
+// Differentiation (differentiate): each coordinate is low-passed (2nd-order Butterworth forward
+// and backward, default 6 Hz as PredSim's data-informed guess, spec gait.md §4.8.2; 0 = none) and
+// interpolated by a cubic spline whose first and second derivatives at the sample times are qdot
+// and qddot.
+//   * A trajectory that repeats (one cycle) is treated as periodic: its period is taken as
+//     T = n dt (the cycle's end one step after the last sample, dt the mean step); each coordinate
+//     is split into a ramp e t / T and a periodic part, e the mismatch between the value
+//     extrapolated one step past the last sample and the first value (for pelvis_tx the distance
+//     walked in a cycle, for the angles the small closure error of measured data); the periodic
+//     part is filtered with periodic extension and interpolated by a periodic spline; qdot gets
+//     e / T back. The samples are then reproduced exactly (before filtering) and the derivatives
+//     are continuous across the cycle's end.
+//   * "Repeats": for every coordinate, the closure jump min(|q_last - q_first|,
+//     |2 q_last - q_{last-1} - q_first|) is at most 5 times that coordinate's largest step between
+//     samples, or the coordinate is the forward translation (whose jump is the distance walked).
+//     Otherwise (or with periodic = kNo) the ends are reflected (filtfilt) and the spline has
+//     not-a-knot ends.
+// Units: s, rad, m (and per s, per s^2).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "model/model.hpp"
+
+namespace footbench {
+
+enum class Periodicity { kAuto, kYes, kNo };
+
+struct TrajectoryOptions {
+  bool hold_missing_at_default = false;  // false: a missing unlocked coordinate is an error
+  double filter_cutoff_hz = 6.0;          // 0: no filter
+  Periodicity periodic = Periodicity::kAuto;
+  std::string forward_coordinate = "pelvis_tx";  // excluded from the repeat test
+};
+
+struct CoordinateTrajectory {
+  std::string file;
+  Eigen::VectorXd time;  // s, n samples
+  Eigen::MatrixXd q, qdot, qddot;  // n x n_coordinates, SI (rad, m)
+  bool periodic = false;
+  double period_s = 0;   // when periodic
+  std::vector<std::string> unused_columns;
+  std::vector<std::string> held_at_default;  // model coordinates not in the file
+  std::string method;    // how it was differentiated, for the report
+};
+
+// Reads the file and fills time and q (qdot, qddot empty until differentiate()).
+CoordinateTrajectory read_coordinate_trajectory(const std::filesystem::path& file, const Model& model,
+                                                const TrajectoryOptions& options);
+
+// Fills qdot and qddot (and periodic, period_s, method) as described above.
+void differentiate(CoordinateTrajectory& trajectory, const Model& model,
+                   const TrajectoryOptions& options);
+
+}  // namespace footbench
