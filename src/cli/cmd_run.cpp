@@ -1,5 +1,5 @@
 // footbench run <ker1987|yawar2021|welte2018|all|FILE.toml> [--model FILE] [--set KEY=VALUE ...]
-//               [--case-set KEY=VALUE ...] [--out DIR] [--threads N]
+//               [--law PART=LAW[:k=v,...] ...] [--case-set KEY=VALUE ...] [--out DIR] [--threads N]
 // Solves every case of the experiments, writes DIR/<experiment>/<case>.csv, DIR/report.md,
 // DIR/report.json and DIR/manifest.json, and prints the comparison table.
 #include <chrono>
@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "experiments/runner.hpp"
+#include "fit/study.hpp"
 #include "model/load_model.hpp"
 #include "report/report.hpp"
 
@@ -16,7 +17,7 @@ void add_run_command(CLI::App& app) {
   struct Options {
     std::string which;
     std::string model;
-    std::vector<std::string> set, case_set;
+    std::vector<std::string> set, case_set, laws;
     std::string out = "results";
     int threads = 0;
   };
@@ -27,6 +28,8 @@ void add_run_command(CLI::App& app) {
       ->required();
   cmd->add_option("--model", opt->model, "model file (default models/dhondt2024_4seg.toml)");
   cmd->add_option("--set", opt->set, "model override KEY=VALUE (repeatable)");
+  cmd->add_option("--law", opt->laws,
+                  "candidate law PART=LAW[:NAME=VALUE,...] as in validate, in the cases it concerns (repeatable)");
   cmd->add_option("--case-set", opt->case_set,
                   "experiment-file override KEY=VALUE, e.g. defaults.toe_hold=fixed_orientation");
   cmd->add_option("--out", opt->out, "output folder (default: results)");
@@ -39,6 +42,15 @@ void add_run_command(CLI::App& app) {
     req.settings.threads = opt->threads;
     req.experiment_overrides = opt->case_set;
     req.out_dir = opt->out;
+    if (!opt->laws.empty()) {
+      std::vector<fit::LawChoice> laws;
+      for (const std::string& l : opt->laws) laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
+      fit::StudySettings st;
+      st.model_file = req.settings.model_file;
+      st.model_overrides = opt->set;
+      const fit::CandidateLaws candidate = fit::check_candidate_laws(st, laws);
+      req.edit_experiment = [candidate](Experiment e) { return candidate.apply(std::move(e)); };
+    }
     if (opt->which == "all") {
       req.experiment_files = {experiment_path("ker1987"), experiment_path("yawar2021"),
                               experiment_path("welte2018")};

@@ -1,6 +1,7 @@
 // Each footbench subcommand registers itself on the CLI11 app; one file per subcommand
 // (src/cli/cmd_*.cpp). The registered callback does the work and may throw: main() turns
-// InputError and other exceptions into a message and exit status 2 (bad input) or 1 (failure).
+// InputError and other exceptions into a message and exit status 2 (bad input) or 1 (failure);
+// a command that finishes with failures sets exit status 3 (cli/exit_status.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,5 +14,6 @@ void add_run_command(CLI::App& app);         // footbench run <experiment|all> .
 void add_plot_command(CLI::App& app);        // footbench plot fig2|ker1987|law|result ...
 void add_validate_command(CLI::App& app);    // footbench validate --law PART=LAW ...
 void add_fit_command(CLI::App& app);         // footbench fit ...
+void add_sweep_command(CLI::App& app);       // footbench sweep plan|run|task|slurm|collect|resume ...
 
 }  // namespace footbench::cli

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -14,16 +15,17 @@ int main(int argc, char** argv) {
   footbench::cli::add_plot_command(app);
   footbench::cli::add_validate_command(app);
   footbench::cli::add_fit_command(app);
+  footbench::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const footbench::InputError& e) {
     std::cerr << "footbench: error: " << e.what() << "\n";
-    return 2;
+    return footbench::cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "footbench: failed: " << e.what() << "\n";
-    return 1;
+    return footbench::cli::kExitInternalError;
   }
-  return 0;
+  return footbench::cli::exit_status();
 }

@@ -48,6 +48,16 @@ Model load_edited_model(const StudySettings& settings, const ModelEdits& edits) 
   return load_model(settings.model_path(), o);
 }
 
+CandidateLaws check_candidate_laws(const StudySettings& settings, const std::vector<LawChoice>& laws) {
+  const Model base = load_model(settings.model_path(), settings.model_overrides);
+  check_law_choices(base, laws);
+  CandidateLaws c;
+  c.edits = law_choice_edits(base, laws);
+  load_edited_model(settings, c.edits);
+  c.nominal_fascia_law = base.plantar_fascia() ? base.plantar_fascia()->law_spec.name : "";
+  return c;
+}
+
 std::vector<std::filesystem::path> experiment_files(const std::vector<std::string>& names) {
   std::vector<std::string> list = names;
   if (list.empty()) list = {"ker1987", "yawar2021", "welte2018"};

@@ -52,6 +52,19 @@ std::vector<std::filesystem::path> experiment_files(const std::vector<std::strin
 // any solve (inside a fit, a failing load would only be a penalty).
 Model load_edited_model(const StudySettings& settings, const ModelEdits& edits);
 
+// Candidate laws checked against the base model (check_law_choices) and turned into edits, the
+// edited model loaded once (load_edited_model): a bad law, parameter or table file is an
+// InputError before any solve. Used by validate, run --law and the sweep tasks.
+struct CandidateLaws {
+  ModelEdits edits;
+  std::string nominal_fascia_law;  // the base model's fascia law ("" without a fascia)
+  // The experiment with the edits in the cases they concern (apply_edits).
+  Experiment apply(Experiment e, std::vector<bool>* changed = nullptr) const {
+    return apply_edits(std::move(e), nominal_fascia_law, edits, changed);
+  }
+};
+CandidateLaws check_candidate_laws(const StudySettings& settings, const std::vector<LawChoice>& laws);
+
 // One fit target: an experiment case and the curve it is compared with.
 struct Target {
   std::string text;        // as given

@@ -107,11 +107,9 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   const auto t0 = std::chrono::steady_clock::now();
   if (req.laws.empty()) throw InputError("command line", "--law", "", "at least one --law is needed");
   const std::filesystem::path model_file = req.settings.model_path();
-  const Model base = load_model(model_file, req.settings.model_overrides);
-  check_law_choices(base, req.laws);
-  const ModelEdits edits = law_choice_edits(base, req.laws);
-  load_edited_model(req.settings, edits);  // a bad law, parameter or table fails here, named
-  const std::string nominal_law = base.plantar_fascia() ? base.plantar_fascia()->law_spec.name : "";
+  const CandidateLaws candidate_laws = check_candidate_laws(req.settings, req.laws);
+  const ModelEdits& edits = candidate_laws.edits;
+  const std::string& nominal_law = candidate_laws.nominal_fascia_law;
   const std::filesystem::path ref_dir = req.settings.reference_path();
   const RunSettings rs = req.settings.run_settings();
   std::vector<std::filesystem::path> files = req.experiment_files;
@@ -157,7 +155,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
     const Experiment e = load_experiment(file);
     names.insert(e.name);
     std::vector<bool> changed;
-    const Experiment ce = apply_edits(e, nominal_law, edits, &changed);
+    const Experiment ce = candidate_laws.apply(e, &changed);
     const ExperimentResult nominal = run_experiment(e, rs);
     const ExperimentResult candidate = run_experiment(ce, rs);
     write_case_csvs(nominal, nominal_dir);

@@ -241,7 +241,8 @@ RunOutcome run_and_report(const RunRequest& req) {
   json report = {{"model", req.settings.model_file.string()}, {"git_revision", git_revision()},
                  {"experiments", json::array()}};
   for (const auto& file : req.experiment_files) {
-    const Experiment e = load_experiment(file, req.experiment_overrides);
+    Experiment e = load_experiment(file, req.experiment_overrides);
+    if (req.edit_experiment) e = req.edit_experiment(std::move(e));
     ExperimentResult r = run_experiment(e, req.settings);
     write_case_csvs(r, req.out_dir);
     json cases = json::array();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct RunRequest {
   RunSettings settings;
   std::filesystem::path out_dir = "results";
   std::filesystem::path reference_dir;  // default: <source>/reference_data
+  // Applied to every experiment once loaded (run --law: candidate laws in the cases they concern).
+  std::function<Experiment(Experiment)> edit_experiment;
 };
 
 struct RunOutcome {

@@ -1,0 +1,212 @@
+#include "sweep/task_kinds.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/experiment.hpp"
+#include "fit/law_edits.hpp"
+#include "fit/study.hpp"
+#include "io/toml_reader.hpp"
+#include "model/load_model.hpp"
+#include "plot/result_table.hpp"
+
+namespace footbench::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void check_experiment_name(const std::string& e, const std::string& file, const std::string& key) {
+  if (e == "all") return;
+  const fs::path p = e.ends_with(".toml") ? fs::path(e) : experiment_path(e);
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw InputError(file, key, quote(e),
+                     e.ends_with(".toml") ? "no such experiment file"
+                                          : "no experiment of that name in " + default_experiments_dir().string() +
+                                                " (ker1987, yawar2021, welte2018, all, or a .toml file)");
+}
+
+// The model loads and validates with the task's overrides and law choices.
+void check_model_edits(const TaskSpec& spec, const TaskEdits& e) {
+  fit::StudySettings st;
+  st.model_file = spec.model;
+  st.model_overrides = e.set;
+  if (e.laws.empty()) {
+    load_model(st.model_path(), e.set);
+    return;
+  }
+  std::vector<fit::LawChoice> laws;
+  for (const std::string& t : e.laws) laws.push_back(fit::parse_law_choice(t));
+  fit::check_candidate_laws(st, laws);
+}
+
+void add_common(std::vector<std::string>& a, const TaskSpec& spec, const TaskEdits& e, int threads,
+                const fs::path& out) {
+  a.push_back("--out=" + out.string());
+  a.push_back("--threads=" + std::to_string(threads));
+  if (!spec.model.empty()) a.push_back("--model=" + spec.model.string());
+  for (const std::string& s : e.set) a.push_back("--set=" + s);
+  for (const std::string& l : e.laws) a.push_back("--law=" + l);
+}
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "report", "", "missing: the command wrote no report");
+  try {
+    return json::parse(in);
+  } catch (const json::exception& ex) {
+    throw InputError(file.string(), "report", "", std::string("not valid JSON (") + ex.what() + ")");
+  }
+}
+
+// "elongation_mm" -> ("elongation_mm", "elongation_at_max_load_mm"); Welte's normalised
+// compression -> its compression in mm.
+std::pair<std::string, std::string> end_measure(const std::string& measure) {
+  std::string col = measure == "compression_norm_1" ? "compression_mm" : measure;
+  const std::size_t u = col.rfind('_');
+  return {col, col.substr(0, u) + "_at_max_load" + col.substr(u)};
+}
+
+// The measure at the case's highest load (within compression_max_load_bw, when given).
+double measure_at_max_load(const fs::path& csv, const std::string& column) {
+  const plot::ResultTable t = plot::ResultTable::read(csv);
+  const std::vector<double>& load = t.column("load_N");
+  const std::vector<double>& value = t.column(column);
+  double max_bw = HUGE_VAL;
+  if (t.has_meta("compression_max_load_bw")) max_bw = t.meta_number("compression_max_load_bw");
+  const std::vector<double>& bw = t.column("force_bw");
+  std::size_t best = t.rows();
+  for (std::size_t i = 0; i < t.rows(); ++i)
+    if (bw[i] <= max_bw * (1 + 1e-12) && (best == t.rows() || load[i] > load[best])) best = i;
+  if (best == t.rows() || !t.converged(best)) return kNaN;
+  return value[best];
+}
+
+std::string unit_suffix(const json& agreement) {
+  const std::string u = agreement.value("deformation_unit", "1");
+  return u.empty() ? "1" : u;
+}
+
+}  // namespace
+
+KeyResults run_results(const fs::path& dir) {
+  const json report = read_json(dir / "report.json");
+  KeyResults r;
+  try {
+    for (const json& ex : report.at("experiments")) {
+      const std::string en = ex.at("name").get<std::string>();
+      const auto [column, result_name] = end_measure(ex.at("measure").get<std::string>());
+      for (const json& c : ex.at("cases")) {
+        const std::string cn = c.at("name").get<std::string>();
+        const std::string id = en + "/" + cn;
+        if (c.contains("agreement"))
+          r.values.emplace_back(id + "/rms_" + unit_suffix(c["agreement"]), c["agreement"].at("rms").get<double>());
+        if (c.contains("agreement_error"))
+          r.problems.push_back(id + ": not compared (" + c["agreement_error"].get<std::string>() + ")");
+        const int failed = c.value("failed", 0);
+        if (failed > 0) {
+          std::string first;
+          if (c.contains("failures") && !c["failures"].empty())
+            first = ", first at " + number_text(c["failures"][0].value("load_N", kNaN)) + " N: " +
+                    c["failures"][0].value("status", "");
+          r.problems.push_back(id + ": " + std::to_string(failed) + " of " +
+                               std::to_string(c.value("points", 0)) + " load points failed" + first);
+        }
+        r.values.emplace_back(id + "/" + result_name, measure_at_max_load(dir / en / (cn + ".csv"), column));
+      }
+      for (const json& s : ex.value("shifts", json::array())) {
+        const std::string id = en + "/shift_" + s.at("second").get<std::string>() + "_vs_" +
+                               s.at("first").get<std::string>() + "_mm";
+        if (s.contains("simulated")) r.values.emplace_back(id, s["simulated"].at("mean_shift").get<double>());
+        else r.values.emplace_back(id, kNaN);
+        if (s.contains("simulated_error"))
+          r.problems.push_back(id + ": not computed (" + s["simulated_error"].get<std::string>() + ")");
+      }
+      for (const json& s : ex.value("stiffness_ratios", json::array())) {
+        const std::string id = en + "/stiffness_ratio_" + s.at("group").get<std::string>() + "_1";
+        if (s.contains("simulated")) r.values.emplace_back(id, s["simulated"].at("slope_ratio").get<double>());
+        else r.values.emplace_back(id, kNaN);
+        if (s.contains("simulated_error"))
+          r.problems.push_back(id + ": not computed (" + s["simulated_error"].get<std::string>() + ")");
+      }
+    }
+  } catch (const json::exception& ex) {
+    throw InputError((dir / "report.json").string(), "experiments", "", std::string("unexpected content (") + ex.what() + ")");
+  }
+  return r;
+}
+
+const std::vector<TaskKind>& task_kinds() {
+  static const std::vector<TaskKind> kinds = [] {
+    std::vector<TaskKind> k;
+    TaskKind run;
+    run.name = "run";
+    run.task_keys = {"experiment", "model", "set", "laws", "case_set", "threads"};
+    run.required_keys = {"experiment"};
+    run.takes_laws = true;
+    run.check_spec = [](const TaskSpec& s, const std::string& file) {
+      check_experiment_name(s.experiment, file, "task.experiment");
+    };
+    run.check_edits = check_model_edits;
+    run.arguments = [](const TaskSpec& s, const TaskEdits& e, int threads, const fs::path& out) {
+      std::vector<std::string> a = {"run", s.experiment};
+      add_common(a, s, e, threads, out);
+      for (const std::string& c : s.case_set) a.push_back("--case-set=" + c);
+      return a;
+    };
+    run.results = run_results;
+    k.push_back(run);
+
+    TaskKind validate;
+    validate.name = "validate";
+    validate.task_keys = {"experiments", "model", "set", "laws", "threads"};
+    validate.takes_laws = true;
+    validate.check_spec = [](const TaskSpec& s, const std::string& file) {
+      for (const std::string& e : s.experiments) {
+        if (e == "all") throw InputError(file, "task.experiments", quote(e), "list experiments by name (omit the key for all)");
+        check_experiment_name(e, file, "task.experiments");
+      }
+    };
+    validate.check_edits = [](const TaskSpec& s, const TaskEdits& e) {
+      if (e.laws.empty())
+        throw InputError("study", "task.laws", "", "validate needs a law: task.laws or a parameter with law = PART.NAME");
+      check_model_edits(s, e);
+    };
+    validate.arguments = [](const TaskSpec& s, const TaskEdits& e, int threads, const fs::path& out) {
+      std::vector<std::string> a = {"validate", "--no-figure"};
+      add_common(a, s, e, threads, out);
+      if (!s.experiments.empty()) {
+        std::string list;
+        for (const std::string& x : s.experiments) list += (list.empty() ? "" : ",") + x;
+        a.push_back("--experiments=" + list);
+      }
+      return a;
+    };
+    validate.results = [](const fs::path& out) { return run_results(out / "candidate"); };
+    k.push_back(validate);
+    return k;
+  }();
+  return kinds;
+}
+
+const TaskKind* find_task_kind(const std::string& name) {
+  for (const TaskKind& k : task_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::string task_kind_names() {
+  std::string s;
+  const auto& k = task_kinds();
+  for (std::size_t i = 0; i < k.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == k.size() ? " or " : ", ") + k[i].name;
+  return s;
+}
+
+}  // namespace footbench::sweep
