@@ -350,7 +350,7 @@ Plan make_plan(const Study& study) {
     try {
       kind.check_edits(plan.task, t.edits);
     } catch (const InputError& e) {
-      throw InputError(file, "task " + task_id(r), values_text(plan, t), e.what());
+      throw InputError(file, "task " + task_id(r) + " (" + values_text(plan, t) + ")", "", e.what());
     }
     plan.tasks.push_back(std::move(t));
   }

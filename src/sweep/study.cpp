@@ -139,7 +139,7 @@ Parameter read_parameter(const TableEntry& e, const std::string& file, Method me
   if (r.has("levels")) {
     if (method != Method::kGrid || !p.has_range) r.fail("levels", "applies to a grid over a range");
     const std::int64_t n = r.get_int("levels");
-    if (n < 2 || n > static_cast<std::int64_t>(kMaxTasks)) r.fail("levels", "must be an integer >= 2");
+    if (n < 2 || n > static_cast<std::int64_t>(kMaxTasks)) r.fail("levels", "must be an integer from 2 to " + std::to_string(kMaxTasks));
     p.levels = static_cast<std::size_t>(n);
   }
   if (method == Method::kList && p.values.empty()) r.node("values");
