@@ -16,6 +16,7 @@ PACKAGES=(
   nlohmann-json3-dev       # report.json, manifest.json
   libpugixml-dev           # OpenSim .osim import (XML)
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge          # footbench sweep slurm: the single-node cluster of tests/slurm/run_cluster_test.sh
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

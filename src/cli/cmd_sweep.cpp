@@ -243,7 +243,9 @@ void add_sweep_command(CLI::App& app) {
         report_local_run(opt->dir, s);
         return;
       }
-      sweep::SlurmOptions o = record.last_options;  // the earlier submission's, unless given now
+      // The earlier submission's options, unless given now; a hold belonged to that submission.
+      sweep::SlurmOptions o = record.last_options;
+      std::erase_if(o.sbatch_args, [](const std::string& a) { return a == "--hold" || a == "-H"; });
       const sweep::SlurmOptions& given = opt->slurm.o;
       o.dry_run = given.dry_run;
       if (cmd->count("--partition")) o.partition = given.partition;
