@@ -59,7 +59,7 @@ void draw_indices(const Collected& c, const plot::OutputPaths& out) {
   for (const ResultIndices& r : c.sobol)
     if (r.computed && panels.size() < kMaxPanels) panels.push_back(&r);
   const std::size_t n = std::max<std::size_t>(panels.size(), 1);
-  Layout l{std::min<std::size_t>(n, 4), (n + 3) / 4, std::max(2.2, 0.5 * k + 0.8), 2.1, 0.35, 0.55};
+  Layout l{std::min<std::size_t>(n, 4), (n + 3) / 4, std::max(2.2, 0.32 * k + 0.9), 2.7, 0.35, 0.55};
   if (n < 4) l.cols = n;
   plot::Script s(out, l.size(), "footbench sweep collect: Sobol indices of " + c.plan.study_name);
   const int pct = static_cast<int>(std::lround(c.plan.collect.confidence * 100));
@@ -70,6 +70,12 @@ void draw_indices(const Collected& c, const plot::OutputPaths& out) {
   if (c.sobol.size() > panels.size())
     legend += " " + std::to_string(c.sobol.size() - panels.size()) + " results not drawn (not computed or beyond " +
               std::to_string(kMaxPanels) + " panels): see sweep.md.";
+  bool clipped = false;
+  for (const ResultIndices* r : panels)
+    for (std::size_t i = 0; i < k; ++i)
+      clipped = clipped || std::min(r->indices.first[i].lo, r->indices.total[i].lo) < -0.5 ||
+                std::max(r->indices.first[i].hi, r->indices.total[i].hi) > 1.5;
+  if (clipped) legend += " Intervals beyond [-0.5, 1.5] are cut at the frame (sweep.md has them).";
   caption(s, l, legend);
   s << "set key at screen 0.99," + gp_number(1 - 0.05 / l.size().height_in) + " right top horizontal samplen 1.5";
   s << "set style fill solid 0.85 noborder";
@@ -77,27 +83,31 @@ void draw_indices(const Collected& c, const plot::OutputPaths& out) {
   s << "set xrange [0.4:" + gp_number(k + 0.6) + "]";
   std::string tics = "set xtics (";
   for (std::size_t i = 0; i < k; ++i) tics += (i ? ", " : "") + gp_quote(c.plan.parameters[i].name) + " " + std::to_string(i + 1);
-  s << tics + ") rotate by 30 right font ',7'";
-  s << "set ytics 0.25 font ',7'";
-  s << "set grid ytics lw 0.4 lc '#dddddd'";
+  s << tics + ") rotate by 40 right font ',7'";
+  s << "unset mxtics";
+  s << "set grid noxtics nomxtics ytics lw 0.4 lc '#dddddd'";
   s << "set tmargin 2.4";
-  s << "set bmargin 3.2";
+  s << "set bmargin 4.6";
   s << "set lmargin 6";
   s << "set rmargin 1";
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const ResultIndices& r = *panels[p];
     place(s, l, p / l.cols, p % l.cols);
+    // Indices live in [0, 1]; estimates and intervals of a small sample stray beyond, drawn up
+    // to [-0.5, 1.5] and clipped at the frame further out.
     double lo = 0, hi = 1;
     for (std::size_t i = 0; i < k; ++i)
       lo = std::min({lo, r.indices.first[i].lo, r.indices.total[i].lo}),
       hi = std::max({hi, r.indices.first[i].hi, r.indices.total[i].hi});
-    s << "set yrange [" + gp_number(std::floor(lo * 10) / 10) + ":" + gp_number(std::ceil(hi * 10) / 10) + "]";
+    const plot::AxisRange y = plot::nice_axis(std::max(lo, -0.5), std::min(hi, 1.5));
+    s << "set yrange [" + gp_number(y.lo) + ":" + gp_number(y.hi) + "]";
+    s << "set ytics " + gp_number(y.lo) + "," + gp_number(y.step) + "," + gp_number(y.hi) + " font ',7'";
     s << "set title " + panel_title(r.result) + " font ',7'";
     s << "set xzeroaxis lw 0.6";
     s << "plot '-' using 1:2 with boxes lc rgb '" + plot::palette()[0] + "' title " + (p == 0 ? "'S'" : "''") +
-             ", '-' using 1:2:3:4 with yerrorbars lc rgb '#000000' pt 0 lw 0.8 notitle" +
+             ", '-' using 1:3:(0):($4-$3) with vectors nohead lc rgb '#000000' lw 0.8 notitle" +
              ", '-' using 1:2 with boxes lc rgb '" + plot::palette()[1] + "' title " + (p == 0 ? "'ST'" : "''") +
-             ", '-' using 1:2:3:4 with yerrorbars lc rgb '#000000' pt 0 lw 0.8 notitle";
+             ", '-' using 1:3:(0):($4-$3) with vectors nohead lc rgb '#000000' lw 0.8 notitle";
     for (int which = 0; which < 2; ++which) {
       const std::vector<IndexEstimate>& e = which == 0 ? r.indices.first : r.indices.total;
       const double dx = which == 0 ? -0.18 : 0.18;
