@@ -10,9 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=results/example_sobol
 build/footbench sweep plan experiments/sweeps/sobol_static.toml --out "$out" --force
-build/footbench sweep run "$out" --workers "${WORKERS:-$(nproc)}" > "$out.log"
-tail -n 2 "$out.log"
-build/footbench sweep collect "$out"
+# Exit status 3 (some tasks incomplete: a load point that failed) still gives a table; collect
+# lists those tasks with their reasons in sweep.md.
+build/footbench sweep run "$out" --workers "${WORKERS:-$(nproc)}" > "$out.log" || [ $? -eq 3 ]
+grep -A5 '^ran ' "$out.log"
+build/footbench sweep collect "$out" || [ $? -eq 3 ]
 cp "$out/sweep.png" docs/examples/sobol_static.png
 sed 's|!\[sweep\](sweep.png)|![sweep](sobol_static.png)|' "$out/sweep.md" > docs/examples/sobol_static.md
 echo "tables in $out/sweep.md (copied to docs/examples/sobol_static.md), figure docs/examples/sobol_static.png"

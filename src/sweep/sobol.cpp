@@ -27,7 +27,7 @@ SobolIndices estimate(const SaltelliValues& v, const std::vector<std::size_t>& r
   for (std::size_t i = 0; i < k; ++i) {
     double first = 0, total = 0;
     for (std::size_t j : rows) {
-      first += v.b[j] * (v.ab[i][j] - v.a[j]);
+      first += (v.b[j] - mean) * (v.ab[i][j] - v.a[j]);
       total += (v.a[j] - v.ab[i][j]) * (v.a[j] - v.ab[i][j]);
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -5,8 +5,13 @@
 // the estimators of Saltelli et al. (2010, Comput Phys Commun 181:259, Table 2, items (b) and (f))
 // are
 //   V     = variance of the 2n values f_A, f_B (divided by 2n)
-//   S_i   = (1/n)  sum_j f_B[j] (f_ABi[j] - f_A[j]) / V          first order   (Saltelli 2010)
+//   S_i   = (1/n)  sum_j (f_B[j] - m) (f_ABi[j] - f_A[j]) / V    first order   (Saltelli 2010)
 //   ST_i  = (1/2n) sum_j (f_A[j] - f_ABi[j])^2 / V               total         (Jansen 1999)
+// with m the mean of the 2n values. Saltelli's estimator has f_B[j] where this has f_B[j] - m;
+// since E[f_ABi - f_A] = 0 the expectation is the same, but the variance of the plain form grows
+// with m^2: for a result of mean 2 mm and spread 0.4 mm (Ker's elongation) its 95 % interval of a
+// dominant S was [-0.3, 2.5] at 128 base rows, centred it is a tenth as wide. (SALib centres the
+// outputs the same way before estimating.)
 // S_i is the share of V explained by parameter i alone, ST_i the share in which parameter i takes
 // part (alone or with others); sum_i S_i <= 1 <= sum_i ST_i for an exact model.
 //

@@ -59,7 +59,7 @@ void draw_indices(const Collected& c, const plot::OutputPaths& out) {
   for (const ResultIndices& r : c.sobol)
     if (r.computed && panels.size() < kMaxPanels) panels.push_back(&r);
   const std::size_t n = std::max<std::size_t>(panels.size(), 1);
-  Layout l{std::min<std::size_t>(n, 4), (n + 3) / 4, std::max(2.2, 0.32 * k + 0.9), 2.7, 0.35, 0.55};
+  Layout l{std::min<std::size_t>(n, 4), (n + 3) / 4, std::max(2.2, 0.32 * k + 0.9), 2.9, 0.35, 0.55};
   if (n < 4) l.cols = n;
   plot::Script s(out, l.size(), "footbench sweep collect: Sobol indices of " + c.plan.study_name);
   const int pct = static_cast<int>(std::lround(c.plan.collect.confidence * 100));

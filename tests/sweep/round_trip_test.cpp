@@ -210,6 +210,38 @@ values = [7.9884e6, 7.9884e6]
   for (const auto& [name, v] : run_results(tmp.path() / "nominal").values) EXPECT_EQ(c.value(0, name), v) << name;
 }
 
+TEST(SweepRoundTrip, AValidateTaskGivesTheCandidatesResults) {
+  TempDir tmp("sweep_validate");
+  write(tmp.path() / "ker_small.toml", kKerSmall);
+  write(tmp.path() / "study.toml", R"(format = "footbench-study-1"
+name = "v"
+[task]
+command = "validate"
+experiments = ["ker_small.toml"]
+[sampling]
+method = "list"
+[[parameters]]
+name = "fascia_k"
+unit = "Pa"
+law = "plantar_fascia.k"
+values = [6e8]
+)");
+  const Study study = load_study(tmp.path() / "study.toml");
+  const fs::path dir = tmp.path() / "sweep";
+  write_plan(make_plan(study), study.text, dir, false);
+  EXPECT_EQ(run_cli("sweep run " + dir.string(), tmp.path() / "run.log"), 0) << slurp(tmp.path() / "run.log");
+  const Collected c = gather(dir);
+  ASSERT_TRUE(c.all_done());
+  const fs::path direct = tmp.path() / "direct";
+  ASSERT_EQ(run_cli("validate --law plantar_fascia=PlantarFasciaNatali2010:k=6e+08 --no-figure --threads 1 --experiments " +
+                        (tmp.path() / "ker_small.toml").string() + " --out " + direct.string(),
+                    tmp.path() / "direct.log"),
+            0);
+  const KeyResults want = run_results(direct / "candidate");
+  ASSERT_EQ(want.values.size(), 4u);
+  for (const auto& [name, v] : want.values) EXPECT_EQ(c.value(0, name), v) << name;
+}
+
 // CSV rows of a file as maps column -> cell.
 std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
   std::ifstream in(p);

@@ -54,13 +54,13 @@ Known ishigami_indices() {
 
 TEST(SweepSobol, EstimatorsMatchAHandComputedCase) {
   // One parameter, two base rows: f_A = {1, 3}, f_B = {2, 4}, f_AB = {2, 5}.
-  // V = variance of {1, 3, 2, 4} (mean 2.5) = (2.25 + 0.25 + 0.25 + 2.25) / 4 = 1.25
-  // S  = (1/2) [2 (2 - 1) + 4 (5 - 3)] / V = 5 / 1.25 = 4
+  // m = 2.5, V = variance of {1, 3, 2, 4} = (2.25 + 0.25 + 0.25 + 2.25) / 4 = 1.25
+  // S  = (1/2) [(2 - 2.5)(2 - 1) + (4 - 2.5)(5 - 3)] / V = (1/2)(2.5) / 1.25 = 1
   // ST = (1/4) [(1 - 2)^2 + (3 - 5)^2] / V = 1.25 / 1.25 = 1
   SaltelliValues v{{1, 3}, {2, 4}, {{2, 5}}};
   const SobolIndices s = sobol_point_estimates(v);
   EXPECT_DOUBLE_EQ(s.variance, 1.25);
-  EXPECT_DOUBLE_EQ(s.first[0].value, 4.0);
+  EXPECT_DOUBLE_EQ(s.first[0].value, 1.0);
   EXPECT_DOUBLE_EQ(s.total[0].value, 1.0);
 }
 
