@@ -16,6 +16,7 @@ PACKAGES=(
   nlohmann-json3-dev       # report.json, manifest.json
   libpugixml-dev           # OpenSim .osim import (XML)
   libgtest-dev libgmock-dev libbenchmark-dev
+  libsimbody-dev           # tests only: Simbody as an independent oracle of the body-tree dynamics
   slurm-wlm munge          # footbench sweep slurm: the single-node cluster of tests/slurm/run_cluster_test.sh
 )
 missing=()
