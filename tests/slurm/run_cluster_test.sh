@@ -40,12 +40,13 @@ cleanup() {
   exit "$rc"
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM HUP  # stop the daemons on an interrupt too
 fail() { echo "slurm test: FAIL: $*"; exit 1; }
 
-# A free TCP port from `first` upward.
+# A free TCP port from $1 upward (nothing accepts a connection on it).
 free_port() {
   local p=$1
-  while ss -Htln "sport = :$p" | grep -q .; do p=$((p + 1)); done
+  while (exec 3<> "/dev/tcp/127.0.0.1/$p") 2> /dev/null; do p=$((p + 1)); done
   echo "$p"
 }
 
