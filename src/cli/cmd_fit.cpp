@@ -9,10 +9,11 @@
 #include "cli/commands.hpp"
 #include "cli/study_options.hpp"
 #include "fit/fit.hpp"
+#include "io/output_dir.hpp"
 
 namespace footbench::cli {
 
-void add_fit_command(CLI::App& app) {
+void add_fit_command(CLI::App& app, VerbOutcome& outcome) {
   struct Options {
     StudyOptions study;
     std::vector<std::string> params, targets, laws, experiments;
@@ -33,8 +34,10 @@ void add_fit_command(CLI::App& app) {
       ->required();
   cmd->add_option("--law", opt->laws, "candidate law the parameters belong to, PART=LAW[:NAME=VALUE,...]");
   cmd->add_option("--algorithm", opt->algorithm, "bobyqa (default), sbplx, neldermead, cobyla; global: crs2, isres, direct, esch");
-  cmd->add_option("--max-evals", opt->max_evals, "objective evaluations of the optimiser (default 60)");
-  cmd->add_option("--xtol", opt->xtol, "stop when a step moves every scaled parameter by less (default 1e-4)");
+  cmd->add_option("--max-evals", opt->max_evals, "objective evaluations of the optimiser (default 60)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--xtol", opt->xtol, "stop when a step moves every scaled parameter by less (default 1e-4)")
+      ->check(positive_number());
   cmd->add_option("--seed", opt->seed, "random seed of the global methods (default 1)");
   cmd->add_option("--experiments", opt->experiments,
                   "experiments the targets come from (default ker1987, yawar2021, welte2018)")
@@ -42,10 +45,11 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "output folder (default results/fit)");
   add_study_options(cmd, opt->study, "model override KEY=VALUE (repeatable)");
   cmd->add_flag("--no-analysis", opt->no_analysis, "skip curvature and profiles");
-  cmd->callback([opt] {
+  cmd->callback([opt, &outcome] {
     fit::FitRequest req;
     apply_study_options(opt->study, req.settings);
-    for (const auto& f : fit::experiment_files(opt->experiments)) req.experiments.push_back(load_experiment(f));
+    const std::vector<std::filesystem::path> files = fit::experiment_files(opt->experiments);
+    for (const auto& f : files) req.experiments.push_back(load_experiment(f));
     req.target_tokens = opt->targets;
     for (const std::string& l : opt->laws)
       req.laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
@@ -55,11 +59,18 @@ void add_fit_command(CLI::App& app) {
     req.options.seed = opt->seed;
     req.options.xtol_scaled = opt->xtol;
     req.options.analyse = !opt->no_analysis;
+    std::vector<std::filesystem::path> inputs = {req.settings.model_path(), req.settings.reference_path()};
+    inputs.insert(inputs.end(), files.begin(), files.end());
+    for (const fit::LawChoice& c : req.laws)
+      for (const auto& [k, v] : c.text_parameters) inputs.push_back(v);
+    OutputDir staged(opt->out, inputs);  // a bad --out is refused before the fit
     std::vector<ExperimentResult> fitted;
     const fit::FitResult r = fit::run_fit(req, &fitted);
-    fit::write_fit(opt->out, req, r, fitted);
+    fit::write_fit(staged.path(), req, r, fitted);
+    staged.commit();
     std::cout << fit::fit_markdown(req, r);
     std::cout << "wrote " << opt->out << "/fit.md, fit.json, fitted/\n";
+    outcome.add(r.shortfalls);
   });
 }
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "plot/fig2.hpp"
 #include "plot/law_plot.hpp"
 #include "plot/result_plot.hpp"
@@ -43,28 +44,31 @@ void add_from_out(CLI::App* sub, PlotOptions& o, const std::string& default_out)
 
 }  // namespace
 
-void add_plot_command(CLI::App& app) {
+void add_plot_command(CLI::App& app, VerbOutcome& outcome) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* plot = app.add_subcommand("plot", "draw figures (png, svg, pdf) with gnuplot");
   plot->require_subcommand(1);
 
   CLI::App* fig2 = plot->add_subcommand("fig2", "the paper's Fig 2: Ker 1987, Yawar 2021, Welte 2018");
   add_from_out(fig2, *o, "plots/fig2.png");
-  fig2->callback([o] {
+  fig2->callback([o, &outcome] {
     const auto out = plot::output_paths(o->out, "plots/fig2.png");
-    plot::draw_fig2(plot::load_fig2_data(o->from), nullptr, out);
+    const plot::Fig2Data d = plot::load_fig2_data(o->from);
+    plot::draw_fig2(d, nullptr, out);
     report(out);
+    for (const plot::Panel* p : {&d.ker, &d.yawar, &d.welte}) outcome.add(p->not_drawn);
   });
 
   for (const char* experiment : {"ker1987", "yawar2021", "welte2018"}) {
     const std::string name = experiment;
     CLI::App* sub = plot->add_subcommand(name, "one panel of Fig 2 as its own figure");
     add_from_out(sub, *o, "plots/" + name + ".png");
-    sub->callback([o, name] {
+    sub->callback([o, name, &outcome] {
       const auto out = plot::output_paths(o->out, "plots/" + name + ".png");
       const plot::Panel p = plot::load_panel(o->from, name, plot::project_reference_lookup());
       plot::draw_panel(p, nullptr, "simulation", "", out);
       report(out);
+      outcome.add(p.not_drawn);
     });
   }
 
@@ -76,9 +80,14 @@ void add_plot_command(CLI::App& app) {
                   "x range a:b in the plotted unit (strain %, indentation mm, angle deg, "
                   "normalised length)");
   law->add_option("--slack-length", o->slack_length, "path-force laws: slack length (m)")
+      ->check(positive_number())
       ->capture_default_str();
-  law->add_option("--area", o->area, "path-force laws: cross-section (m^2)")->capture_default_str();
-  law->add_option("--radius", o->radius, "contact laws: sphere radius (m)")->capture_default_str();
+  law->add_option("--area", o->area, "path-force laws: cross-section (m^2)")
+      ->check(positive_number())
+      ->capture_default_str();
+  law->add_option("--radius", o->radius, "contact laws: sphere radius (m)")
+      ->check(positive_number())
+      ->capture_default_str();
   law->add_option("--out", o->out, "output file; default plots/law_<NAME>.png");
   law->footer([] {
     std::string names;

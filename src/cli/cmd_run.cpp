@@ -6,13 +6,14 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "experiments/runner.hpp"
 #include "model/load_model.hpp"
 #include "report/report.hpp"
 
 namespace footbench::cli {
 
-void add_run_command(CLI::App& app) {
+void add_run_command(CLI::App& app, VerbOutcome& outcome) {
   struct Options {
     std::string which;
     std::string model;
@@ -30,8 +31,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--case-set", opt->case_set,
                   "experiment-file override KEY=VALUE, e.g. defaults.toe_hold=fixed_orientation");
   cmd->add_option("--out", opt->out, "output folder (default: results)");
-  cmd->add_option("--threads", opt->threads, "cases solved in parallel (default: all cores)");
-  cmd->callback([opt] {
+  add_threads_option(cmd, opt->threads);
+  cmd->callback([opt, &outcome] {
     const auto t0 = std::chrono::steady_clock::now();
     RunRequest req;
     req.settings.model_file = opt->model.empty() ? default_model_path() : std::filesystem::path(opt->model);
@@ -52,11 +53,12 @@ void add_run_command(CLI::App& app) {
                              " (ker1987, yawar2021, welte2018, all, or a .toml file)");
       req.experiment_files = {p};
     }
-    const RunOutcome outcome = run_and_report(req);
-    std::cout << outcome.summary_text;
+    const RunOutcome run = run_and_report(req);
+    std::cout << run.summary_text;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "wrote " << opt->out << "/ (" << outcome.points << " load points, "
-              << outcome.failed << " failed) in " << s << " s\n";
+    std::cout << "wrote " << opt->out << "/ (" << run.points << " load points, " << run.failed
+              << " failed) in " << s << " s\n";
+    outcome.add(run.shortfalls);
   });
 }
 

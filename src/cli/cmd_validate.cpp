@@ -12,7 +12,7 @@
 
 namespace footbench::cli {
 
-void add_validate_command(CLI::App& app) {
+void add_validate_command(CLI::App& app, VerbOutcome& outcome) {
   struct Options {
     StudyOptions study;
     std::vector<std::string> laws, experiments;
@@ -33,7 +33,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--name", opt->name, "legend name of the candidate (default: the --law texts)");
   add_study_options(cmd, opt->study, "model override KEY=VALUE for both runs (repeatable)");
   cmd->add_flag("--no-figure", opt->no_figure, "skip Fig 2");
-  cmd->callback([opt] {
+  cmd->callback([opt, &outcome] {
     fit::ValidateRequest req;
     apply_study_options(opt->study, req.settings);
     req.experiment_files = fit::experiment_files(opt->experiments);
@@ -48,6 +48,7 @@ void add_validate_command(CLI::App& app) {
     for (const std::string& f : out.figures) std::cout << ", " << std::filesystem::path(f).filename().string();
     std::cout << " (" << 2 * out.points << " load points, failed: nominal " << out.failed_nominal
               << ", candidate " << out.failed_candidate << ") in " << out.wall_time_s << " s\n";
+    outcome.add(out.shortfalls);
   });
 }
 

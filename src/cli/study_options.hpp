@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "fit/study.hpp"
 
 namespace footbench::cli {
@@ -21,7 +22,7 @@ inline void add_study_options(CLI::App* cmd, StudyOptions& o, const std::string&
   cmd->add_option("--model", o.model, "model file (default models/dhondt2024_4seg.toml)");
   cmd->add_option("--set", o.set, set_help);
   cmd->add_option("--reference-dir", o.reference_dir, "reference curves (default reference_data/)");
-  cmd->add_option("--threads", o.threads, "cases solved in parallel (default: all cores)");
+  add_threads_option(cmd, o.threads);
 }
 
 inline void apply_study_options(const StudyOptions& o, fit::StudySettings& s) {

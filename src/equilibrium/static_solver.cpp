@@ -187,7 +187,8 @@ PointResult StaticSolver::check(double load, std::vector<double> x, const std::s
   return p;
 }
 
-PointResult StaticSolver::solve(double load, const std::vector<double>& x0) const {
+PointResult StaticSolver::solve(double load, const std::vector<double>& x0, int max_iterations,
+                                double max_seconds) const {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_ms();
   const StaticLayout& L = layout_;
@@ -214,7 +215,9 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   opt.minimizer_type = ceres::TRUST_REGION;
   opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   opt.linear_solver_type = ceres::DENSE_QR;
-  opt.max_num_iterations = options_.max_iterations;
+  opt.max_num_iterations = max_iterations > 0 ? max_iterations : options_.max_iterations;
+  opt.max_num_line_search_step_size_iterations = options_.max_line_search_steps;
+  if (max_seconds > 0) opt.max_solver_time_in_seconds = max_seconds;
   opt.initial_trust_region_radius = options_.initial_trust_region_radius;
   opt.function_tolerance = 1e-16;
   opt.gradient_tolerance = 1e-20;
@@ -240,46 +243,84 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   return p;
 }
 
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A failed point that was not solved, at the last converged state.
+PointResult not_attempted(double load, const std::vector<double>& x, const std::string& why) {
+  PointResult p;
+  p.load = load;
+  p.status = "not attempted: " + why;
+  p.x = x;
+  return p;
+}
+
+}  // namespace
+
 std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) const {
+  const auto sweep_start = std::chrono::steady_clock::now();
   std::vector<PointResult> out;
   std::vector<double> x = initial_guess();
   bool have_previous = false, have_two = false;
   double previous_load = 0, second_load = 0;
   std::vector<double> second_x;  // the converged point before `x`
+  int failures_in_a_row = 0;
   for (double load : loads) {
+    if (failures_in_a_row >= options_.max_consecutive_failures) {
+      out.push_back(not_attempted(load, x, "the " + std::to_string(failures_in_a_row) +
+                                               " loads before it failed"));
+      continue;
+    }
+    if (seconds_since(sweep_start) >= options_.sweep_time_budget_s) {
+      std::ostringstream why;
+      why << "the sweep's time budget of " << options_.sweep_time_budget_s << " s was used up";
+      out.push_back(not_attempted(load, x, why.str()));
+      continue;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_ms();
-    PointResult p;
+    const double seconds_left = std::min(options_.point_time_budget_s,
+                                         options_.sweep_time_budget_s - seconds_since(sweep_start));
     int iterations = 0, substeps = 0;
+    // One bounded solve: what is left of the point's iterations and time.
+    auto attempt = [&](double target, const std::vector<double>& start) {
+      const int it = std::min(options_.max_iterations, options_.max_point_iterations - iterations);
+      PointResult r = solve(target, start, std::max(it, 1), std::max(seconds_left - seconds_since(t0), 1e-3));
+      iterations += r.iterations;
+      return r;
+    };
+    auto budget_left = [&] {
+      return iterations < options_.max_point_iterations && seconds_since(t0) < seconds_left &&
+             substeps < options_.max_substeps;
+    };
+    PointResult p = not_attempted(load, x, "no solve");
     if (options_.extrapolate && have_two && previous_load != second_load) {
       // Secant predictor: x + (x - x_before) (load - l) / (l - l_before), inside the bounds.
       const double s = (load - previous_load) / (previous_load - second_load);
       std::vector<double> guess(x.size());
       for (std::size_t i = 0; i < x.size(); ++i)
         guess[i] = std::clamp(x[i] + s * (x[i] - second_x[i]), lower_[i], upper_[i]);
-      p = solve(load, guess);
-      iterations += p.iterations;
+      p = attempt(load, guess);
     }
-    if (!p.converged) {
-      p = solve(load, x);
-      iterations += p.iterations;
-    }
+    if (!p.converged && budget_left()) p = attempt(load, x);
     // Sub-step: bisect from the last converged load towards this one.
     if (!p.converged && have_previous) {
       std::vector<double> xs = x;
       double reached = previous_load;
       double step = (load - previous_load) / 2.0;
       int depth = 0;
-      while (!p.converged && depth <= options_.max_substep_depth) {
+      while (!p.converged && depth <= options_.max_substep_depth && budget_left()) {
         const double target = reached + step;
-        PointResult mid = solve(target, xs);
-        iterations += mid.iterations;
+        PointResult mid = attempt(target, xs);
         ++substeps;
         if (mid.converged) {
           xs = mid.x;
           reached = target;
-          p = solve(load, xs);
-          iterations += p.iterations;
+          if (!budget_left()) break;
+          p = attempt(load, xs);
           step = std::min(step, load - reached);
         } else {
           step /= 2.0;
@@ -288,12 +329,23 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
         if (std::abs(load - reached) < 1e-12) break;
       }
     }
+    if (!p.converged) {
+      std::ostringstream why;
+      if (iterations >= options_.max_point_iterations)
+        why << "gave up after " << iterations << " LM iterations (the point's budget): ";
+      else if (seconds_since(t0) >= seconds_left)
+        why << "gave up after " << seconds_left << " s (the point's time budget): ";
+      else if (substeps >= options_.max_substeps)
+        why << "gave up after " << substeps << " sub-steps: ";
+      p.status = why.str() + p.status;
+    }
     p.iterations = iterations;
     p.substeps = substeps;
     p.solve_time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     p.solve_cpu_ms = thread_cpu_ms() - c0;
     if (p.converged) {
+      failures_in_a_row = 0;
       if (have_previous) {
         second_x = x;
         second_load = previous_load;
@@ -302,6 +354,8 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
       x = p.x;
       have_previous = true;
       previous_load = load;
+    } else {
+      ++failures_in_a_row;
     }
     out.push_back(std::move(p));
   }

@@ -19,12 +19,24 @@ namespace footbench {
 // cheaper.
 enum class JacobianMethod { kStructured, kAutoDiff };
 
+// Every solve is bounded (no input can make a sweep hang): LM iterations per solve, line-search
+// steps per LM step, sub-steps and LM iterations per load point, wall time per point and per
+// sweep, and consecutive failed points. A point that hits a bound fails with that bound as its
+// reason; the points of a sweep after its budget is used up, or after max_consecutive_failures
+// failed points in a row, fail as "not attempted" with the reason. The nominal experiments need
+// at most 8 iterations and no sub-step per point (`run all`, 379 points): the bounds are far above.
 struct SolveOptions {
-  int max_iterations = 200;
+  int max_iterations = 200;        // LM iterations of one solve
   double force_tolerance = 1e-6;   // N, on force rows (vertical balance, Hill x Fmax)
   double moment_tolerance = 1e-6;  // N m, on generalized-moment rows
   double offset_tolerance = 1e-9;  // m, on the horizontal conditions (1e-9 rad for tilt/list)
   int max_substep_depth = 6;       // load bisections before a point is declared failed
+  int max_substeps = 64;           // intermediate loads solved for one point, in all
+  int max_point_iterations = 2000;  // LM iterations for one point, sub-steps included
+  int max_line_search_steps = 20;  // Armijo steps of Ceres' projection onto the bounds, per LM step
+  double point_time_budget_s = 20;   // wall time for one point, sub-steps included
+  double sweep_time_budget_s = 120;  // wall time for one sweep (one case)
+  int max_consecutive_failures = 5;  // failed points in a row before the rest are not attempted
   // Sweep start of each load: the secant through the last two converged points, extrapolated to
   // the new load (clamped into the bounds); false: the last converged point as it is. A failed
   // extrapolated start is retried from the last point before any bisection.
@@ -69,11 +81,14 @@ class StaticSolver {
   // equilibrium at that pose, T_toe = 0.
   std::vector<double> initial_guess() const;
 
-  // One load from a starting point (no sub-stepping).
-  PointResult solve(double load, const std::vector<double>& x0) const;
+  // One load from a starting point (no sub-stepping), at most `max_iterations` LM iterations
+  // (default: options.max_iterations) and `max_seconds` of wall time (default: no limit).
+  PointResult solve(double load, const std::vector<double>& x0, int max_iterations = 0,
+                    double max_seconds = 0) const;
 
   // Loads in the given order, each warm-started from the last converged point, bisecting the load
-  // step when a solve fails. Failed points are kept (converged = false) with their reason.
+  // step when a solve fails. Failed points are kept (converged = false) with their reason; the
+  // bounds of SolveOptions hold.
   std::vector<PointResult> sweep(const std::vector<double>& loads) const;
 
   // Residuals in double at x (for checks and reports).

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace footbench {
 namespace {
@@ -106,11 +107,7 @@ class Parser {
   static std::string line_key(size_t line) { return "line " + std::to_string(line); }
 
   void read_lines() {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) fail("file", "", "cannot be opened for reading");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
+    const std::string text = read_input_file(path_, file_);
     if (text.empty()) fail("file", "", "is empty");
     size_t start = 0;
     while (start < text.size()) {

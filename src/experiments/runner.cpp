@@ -395,6 +395,8 @@ void write_case_csvs(const ExperimentResult& r, const std::filesystem::path& dir
       }
       out << "\n";
     }
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + file.string());
   }
 }
 

@@ -13,7 +13,9 @@
 #include <nlopt.hpp>
 
 #include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/toml_reader.hpp"
+#include "report/report.hpp"
 
 namespace footbench::fit {
 namespace {
@@ -377,6 +379,17 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
   r.load_points = objective.load_points;
   r.substeps = objective.substeps;
   r.failed_points = objective.failed_points;
+  for (const TargetEvaluation& te : r.best.targets)
+    if (!te.compared) r.shortfalls.push_back({"fit target " + te.target + " at the fitted parameters", te.error});
+  if (best_results)
+    for (const ExperimentResult& er : *best_results)
+      for (const CaseResult& cr : er.cases)
+        for (const PointResult& p : cr.points)
+          if (!p.converged)
+            r.shortfalls.push_back({"fitted " + er.experiment.name + "/" + cr.experiment_case->name + " at " +
+                                        number_text(p.load) + " N",
+                                    p.status});
+  if (r.nlopt_result.starts_with("FAILURE")) r.shortfalls.push_back({"optimiser", r.nlopt_result});
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -465,7 +478,9 @@ json fit_json(const FitRequest& req, const FitResult& r) {
           {"failed_points", r.failed_points},
           {"optimiser_time_s", r.optimiser_time_s},
           {"wall_time_s", r.wall_time_s},
-          {"history", history}};
+          {"history", history},
+          {"complete", r.shortfalls.empty()},
+          {"shortfalls", shortfalls_json(r.shortfalls)}};
 }
 
 std::string fit_markdown(const FitRequest& req, const FitResult& r) {
@@ -546,8 +561,8 @@ std::string fit_markdown(const FitRequest& req, const FitResult& r) {
 void write_fit(const std::filesystem::path& dir, const FitRequest& req, const FitResult& r,
                const std::vector<ExperimentResult>& best_results) {
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "fit.md") << fit_markdown(req, r);
-  std::ofstream(dir / "fit.json") << fit_json(req, r).dump(2) << "\n";
+  write_output_file(dir / "fit.md", fit_markdown(req, r) + shortfalls_markdown(r.shortfalls));
+  write_output_file(dir / "fit.json", fit_json(req, r).dump(2) + "\n");
   for (const ExperimentResult& er : best_results) write_case_csvs(er, dir / "fitted");
 }
 

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fit/study.hpp"
+#include "io/shortfall.hpp"
 
 namespace footbench::fit {
 
@@ -78,6 +79,9 @@ struct FitResult {
   // --law arguments of `footbench validate` that reproduce the fitted model (empty when a part's
   // elements have different laws).
   std::vector<std::string> reproduce_laws;
+  // What the fit could not deliver: targets not compared at the fitted parameters, the fitted
+  // model's failed points (when run_fit was given `best_results`), an optimiser failure.
+  Shortfalls shortfalls;
 };
 
 struct FitRequest {

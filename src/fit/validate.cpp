@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/sha256.hpp"
 #include "model/load_model.hpp"
 #include "plot/fig2.hpp"
@@ -47,8 +48,8 @@ void write_run(const std::filesystem::path& dir, const std::vector<json>& experi
                const std::string& model) {
   json report = {{"model", model}, {"git_revision", git_revision()},
                  {"experiments", experiments}};
-  std::ofstream(dir / "report.json") << report.dump(2) << "\n";
-  std::ofstream(dir / "report.md") << report_markdown(report);
+  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.md", report_markdown(report));
 }
 
 }  // namespace
@@ -125,8 +126,14 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   // caption says them).
   const std::string legend_name = req.candidate_name.empty() ? "candidate" : req.candidate_name;
 
-  const std::filesystem::path nominal_dir = req.out_dir / "nominal";
-  const std::filesystem::path candidate_dir = req.out_dir / "candidate";
+  std::vector<std::filesystem::path> inputs = {model_file, ref_dir};
+  inputs.insert(inputs.end(), files.begin(), files.end());
+  for (const LawChoice& c : req.laws)
+    for (const auto& [k, v] : c.text_parameters) inputs.push_back(v);  // table files (and texts)
+  OutputDir staged(req.out_dir, inputs);
+  const std::filesystem::path& dir = staged.path();
+  const std::filesystem::path nominal_dir = dir / "nominal";
+  const std::filesystem::path candidate_dir = dir / "candidate";
   std::filesystem::create_directories(nominal_dir);
   std::filesystem::create_directories(candidate_dir);
 
@@ -166,6 +173,8 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
     const json jc = compare_experiment(candidate, ref_dir);
     nominal_reports.push_back(jn);
     candidate_reports.push_back(jc);
+    append(out.shortfalls, experiment_shortfalls(jn, "nominal"));
+    append(out.shortfalls, experiment_shortfalls(jc, "candidate"));
     json ex = {{"name", e.name}, {"title", e.title}, {"file", file.string()},
                {"sha256", sha256_file(file)}, {"measure", jn["measure"]}, {"cases", json::array()},
                {"shifts", json::array()}, {"stiffness_ratios", json::array()}};
@@ -207,6 +216,8 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   report["points"] = out.points;
   report["failed_nominal"] = out.failed_nominal;
   report["failed_candidate"] = out.failed_candidate;
+  report["complete"] = out.shortfalls.empty();
+  report["shortfalls"] = shortfalls_json(out.shortfalls);
   write_run(nominal_dir, nominal_reports, model_file.string());
   write_run(candidate_dir, candidate_reports, model_file.string());
 
@@ -214,8 +225,8 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   out.table = validate_markdown(report);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report["wall_time_s"] = out.wall_time_s;
-  std::ofstream(req.out_dir / "validate.json") << report.dump(2) << "\n";
-  std::ofstream(req.out_dir / "validate.md") << out.table;
+  write_output_file(dir / "validate.json", report.dump(2) + "\n");
+  write_output_file(dir / "validate.md", out.table + shortfalls_markdown(out.shortfalls));
 
   if (req.figure) {
     const plot::ReferenceLookup refs = plot::project_reference_lookup();
@@ -225,20 +236,22 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
       nd.name = "nominal";
       cd.name = legend_name;
       cd.description = laws_text;
-      const plot::OutputPaths paths{req.out_dir / "fig2_validate"};
+      const plot::OutputPaths paths{dir / "fig2_validate"};
       plot::draw_fig2(nd, &cd, paths);
-      out.figures = {paths.png().string(), paths.svg().string(), paths.pdf().string()};
+      const plot::OutputPaths final_paths{req.out_dir / "fig2_validate"};
+      out.figures = {final_paths.png().string(), final_paths.svg().string(), final_paths.pdf().string()};
     } else {
       for (const std::string& en : names) {
         if (en != "ker1987" && en != "yawar2021" && en != "welte2018") continue;
         const plot::Panel np = plot::load_panel(nominal_dir, en, refs);
         const plot::Panel cp = plot::load_panel(candidate_dir, en, refs);
-        const plot::OutputPaths paths{req.out_dir / ("fig2" + np.letter + "_validate")};
-        plot::draw_panel(np, &cp, "nominal", legend_name, paths, laws_text);
-        out.figures.push_back(paths.png().string());
+        const std::string stem = "fig2" + np.letter + "_validate";
+        plot::draw_panel(np, &cp, "nominal", legend_name, plot::OutputPaths{dir / stem}, laws_text);
+        out.figures.push_back(plot::OutputPaths{req.out_dir / stem}.png().string());
       }
     }
   }
+  staged.commit();
   out.report = std::move(report);
   return out;
 }

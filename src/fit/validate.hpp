@@ -17,6 +17,7 @@
 
 #include "fit/law_edits.hpp"
 #include "fit/study.hpp"
+#include "io/shortfall.hpp"
 
 namespace footbench::fit {
 
@@ -34,6 +35,7 @@ struct ValidateOutcome {
   std::string table;      // the printed table, also DIR/validate.md
   int points = 0, failed_nominal = 0, failed_candidate = 0;
   std::vector<std::string> figures;  // files written
+  Shortfalls shortfalls;  // failed points and comparisons not made, both runs (also in validate.json)
   double wall_time_s = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "io/sha256.hpp"
 
+#include "io/input_file.hpp"
+
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -59,11 +61,7 @@ std::string sha256_hex(std::string_view data) {
 }
 
 std::string sha256_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string() + " to hash it");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return sha256_hex(s.str());
+  return sha256_hex(read_input_file(file, file.string()));
 }
 
 }  // namespace footbench

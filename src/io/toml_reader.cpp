@@ -1,5 +1,7 @@
 #include "io/toml_reader.hpp"
 
+#include "io/input_file.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -115,12 +117,7 @@ toml::table parse_toml(std::string_view text, const std::string& file) {
 }
 
 toml::table parse_toml_file(const std::filesystem::path& path, const std::string& file) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, "file", "", "cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(file, "file", "", "cannot be read");
-  return parse_toml(text.str(), file);
+  return parse_toml(read_input_file(path, file), file);
 }
 
 std::string join_key(std::string_view prefix, std::string_view key) {

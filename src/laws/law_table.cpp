@@ -1,8 +1,11 @@
 #include "laws/law_table.hpp"
 
+#include "io/input_file.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 namespace footbench {
 
@@ -77,8 +80,7 @@ void validate_law_table(const LawTable& t, LawTableKind kind) {
 LawTable read_law_table(const std::string& path, LawTableKind kind) {
   const LawTableColumns cols = law_table_columns(kind);
   const std::string header = std::string(cols.x) + "," + cols.y;
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "file", "", "cannot open the law table for reading");
+  std::istringstream in(read_input_file(path, path));
   LawTable t;
   t.file = path;
   bool have_header = false;

@@ -111,15 +111,6 @@ T circle_coordinate(int k, const T& ang, double r) {
   using std::sin;
   return k == 0 ? T(r) * cos(ang) : T(r) * sin(ang);
 }
-// Brings an angle into [-1e-9, 2 pi - 1e-9): a tangency (theta -> 0) stays near 0 on both sides
-// instead of jumping to 2 pi.
-template <typename T>
-T wrap_angle(T a) {
-  const double two_pi = 2.0 * std::numbers::pi, tol = 1e-9;
-  while (a < T(-tol)) a += T(two_pi);
-  while (a >= T(two_pi - tol)) a -= T(two_pi);
-  return a;
-}
 // Unsigned angle between directions at angles u and v, in [0, pi].
 inline double unsigned_angle(double u, double v) {
   return std::abs(std::remainder(u - v, 2.0 * std::numbers::pi));
@@ -132,6 +123,21 @@ double value(const T& x) {
   } else {
     return value(x.a);
   }
+}
+// Brings an angle into [-1e-9, 2 pi - 1e-9): a tangency (theta -> 0) stays near 0 on both sides
+// instead of jumping to 2 pi. Whole turns are removed at once (a loop of 2 pi steps never ends
+// for a huge angle, where a + 2 pi == a); a non-finite angle is returned as it is (the point's
+// check reports it).
+template <typename T>
+T wrap_angle(T a) {
+  const double two_pi = 2.0 * std::numbers::pi, tol = 1e-9;
+  const double v = value(a);
+  if (!std::isfinite(v)) return a;
+  const double turns = std::floor((v + tol) / two_pi);
+  if (turns != 0) a -= T(turns * two_pi);
+  if (a < T(-tol)) a += T(two_pi);  // rounding of the line above
+  if (a >= T(two_pi - tol)) a -= T(two_pi);
+  return a;
 }
 }  // namespace wrap_detail
 

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/shortfall.hpp"
 #include "plot/figure.hpp"
 
 namespace footbench::plot {
@@ -57,6 +58,7 @@ struct Panel {
   std::vector<SimSeries> sims;
   std::vector<ExperimentLoop> experiments;
   double x_min_hint = 0, y_min_hint = 0;  // axes include these (0 for forces)
+  Shortfalls not_drawn;  // experiment curves that could not be read, with the reason
 };
 
 struct Fig2Data {
@@ -73,7 +75,8 @@ using ReferenceLookup = std::function<ExperimentLoop(const std::string& id)>;
 ReferenceLookup project_reference_lookup();
 
 // Reads DIR/ker1987, DIR/yawar2021, DIR/welte2018. InputError if DIR or one of them is missing,
-// or a results file is malformed.
+// or a results file is malformed; a reference curve that cannot be read is left out and listed in
+// the panel's `not_drawn`.
 Fig2Data load_fig2_data(const std::filesystem::path& results_dir, const ReferenceLookup& refs);
 Fig2Data load_fig2_data(const std::filesystem::path& results_dir);
 // One panel: experiment "ker1987", "yawar2021" or "welte2018".

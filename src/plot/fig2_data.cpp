@@ -196,7 +196,14 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
                        return toe_of[a.key] < toe_of[b.key];
                      });
   for (const auto& [id, condition] : ref_condition) {
-    ExperimentLoop loop = refs(id);
+    // A curve that cannot be read is left out and said (the verb exits with status 3).
+    ExperimentLoop loop;
+    try {
+      loop = refs(id);
+    } catch (const InputError& e) {
+      p.not_drawn.push_back({"Fig 2" + p.letter + " experiment " + id, e.what()});
+      continue;
+    }
     loop.condition = condition;
     if (ker)
       for (auto& c : p.conditions)

@@ -323,61 +323,67 @@ void emit_caption(Script& s, const std::vector<std::string>& lines, double botto
 
 }  // namespace
 
-void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputPaths& out) {
+void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputPaths& final_out) {
   const FigureSize size = kFig2Size;
-  {
-    Script s(out, size, "footbench plot fig2 -> " + out.base.string() + ".{png,svg,pdf}");
-    const Panel* ck = candidate ? &candidate->ker : nullptr;
-    const Panel* cy = candidate ? &candidate->yawar : nullptr;
-    const Panel* cw = candidate ? &candidate->welte : nullptr;
-    const std::string cname = candidate ? candidate->name : "";
-    s << "set multiplot";
-    // Caption and condition table are labels: set them before the first plot command.
-    const auto lines = caption({&nominal.ker, &nominal.yawar, &nominal.welte}, {ck, cy, cw},
-                               cname, candidate ? candidate->description : "", caption_width(size));
-    emit_caption(s, lines, 0.018);
-    emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955});
-    emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true);
-    const double bottom = 0.13 + 0.028 * static_cast<double>(lines.size() - 1);
-    emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.47}, true);
-    emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.99, bottom, 0.47}, true);
-    s << "unset multiplot";
-    s.finish();
-  }
-  render(out);
+  write_figure(final_out, [&](const OutputPaths& out) {
+    {
+      Script s(out, size, "footbench plot fig2 -> " + final_out.base.string() + ".{png,svg,pdf}");
+      const Panel* ck = candidate ? &candidate->ker : nullptr;
+      const Panel* cy = candidate ? &candidate->yawar : nullptr;
+      const Panel* cw = candidate ? &candidate->welte : nullptr;
+      const std::string cname = candidate ? candidate->name : "";
+      s << "set multiplot";
+      // Caption and condition table are labels: set them before the first plot command.
+      const auto lines =
+          caption({&nominal.ker, &nominal.yawar, &nominal.welte}, {ck, cy, cw}, cname,
+                  candidate ? candidate->description : "", caption_width(size));
+      emit_caption(s, lines, 0.018);
+      emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955});
+      emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true);
+      const double bottom = 0.13 + 0.028 * static_cast<double>(lines.size() - 1);
+      emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.47}, true);
+      emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.99, bottom, 0.47}, true);
+      s << "unset multiplot";
+      s.finish();
+    }
+    render(out);
+  });
 }
 
 void draw_panel(const Panel& nominal, const Panel* candidate, const std::string& nominal_name,
-                const std::string& candidate_name, const OutputPaths& out,
+                const std::string& candidate_name, const OutputPaths& final_out,
                 const std::string& candidate_description) {
   const bool ker = nominal.experiment == "ker1987";
   const FigureSize size = ker ? kKerPanelSize : kPanelSize;
-  {
-    Script s(out, size,
-             "footbench plot " + nominal.experiment + " -> " + out.base.string() + ".{png,svg,pdf}");
-    s << "set multiplot";
-    const auto lines = caption({&nominal}, {candidate}, candidate_name, candidate_description,
-                               caption_width(size));
-    const double line_h = 0.028 * kFig2Size.height_in / size.height_in;
-    // Caption lines are line_h apart here (same print spacing as in Fig 2).
-    s << "# Caption";
-    for (std::size_t i = 0; i < lines.size(); ++i)
-      s << "set label " + gp_quote(lines[i]) + " at screen 0.02," +
-               gp_number(0.03 + line_h * static_cast<double>(lines.size() - 1 - i)) +
-               " left font ',7'";
-    const double bottom = 0.03 + line_h * static_cast<double>(lines.size()) + 0.15;
-    if (ker) {
-      emit_table(s, nominal, {0.63, 0.995, bottom, 0.93});
-      emit_panel(s, nominal, candidate, nominal_name, candidate_name,
-                 {0.11, 0.57, bottom, 0.91}, false);
-    } else {
-      emit_panel(s, nominal, candidate, nominal_name, candidate_name,
-                 {0.19, 0.975, bottom, 0.91}, false);
+  write_figure(final_out, [&](const OutputPaths& out) {
+    {
+      Script s(out, size,
+               "footbench plot " + nominal.experiment + " -> " + final_out.base.string() +
+                   ".{png,svg,pdf}");
+      s << "set multiplot";
+      const auto lines = caption({&nominal}, {candidate}, candidate_name, candidate_description,
+                                 caption_width(size));
+      const double line_h = 0.028 * kFig2Size.height_in / size.height_in;
+      // Caption lines are line_h apart here (same print spacing as in Fig 2).
+      s << "# Caption";
+      for (std::size_t i = 0; i < lines.size(); ++i)
+        s << "set label " + gp_quote(lines[i]) + " at screen 0.02," +
+                 gp_number(0.03 + line_h * static_cast<double>(lines.size() - 1 - i)) +
+                 " left font ',7'";
+      const double bottom = 0.03 + line_h * static_cast<double>(lines.size()) + 0.15;
+      if (ker) {
+        emit_table(s, nominal, {0.63, 0.995, bottom, 0.93});
+        emit_panel(s, nominal, candidate, nominal_name, candidate_name, {0.11, 0.57, bottom, 0.91},
+                   false);
+      } else {
+        emit_panel(s, nominal, candidate, nominal_name, candidate_name, {0.19, 0.975, bottom, 0.91},
+                   false);
+      }
+      s << "unset multiplot";
+      s.finish();
     }
-    s << "unset multiplot";
-    s.finish();
-  }
-  render(out);
+    render(out);
+  });
 }
 
 }  // namespace footbench::plot

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 
 extern char** environ;
 
@@ -243,6 +244,12 @@ int run_gnuplot(const fs::path& script, const std::string& fmt, const fs::path& 
 }
 
 }  // namespace
+
+void write_figure(const OutputPaths& out, const std::function<void(const OutputPaths&)>& draw) {
+  StagedFiles staged({out.png(), out.svg(), out.pdf(), out.script()}, {});
+  draw(OutputPaths{staged.dir() / out.base.filename()});
+  staged.commit();
+}
 
 void render(const OutputPaths& out) {
   const fs::path log = out.base.parent_path() / (out.base.filename().string() + ".gnuplot.log");

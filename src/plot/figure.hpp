@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -88,5 +89,10 @@ class Script {
 // Runs gnuplot on out.script() for png, svg and pdf. A gnuplot error or warning, or a missing or
 // empty output file, throws std::runtime_error with gnuplot's message.
 void render(const OutputPaths& out);
+
+// A figure written whole: `draw` writes the script and renders it (Script, render) into a
+// staging folder next to `out`; the .png, .svg, .pdf and .gp then replace out's (io/output_dir.hpp
+// StagedFiles). A failure leaves out's previous files as they were.
+void write_figure(const OutputPaths& out, const std::function<void(const OutputPaths& staged)>& draw);
 
 }  // namespace footbench::plot

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace footbench::plot {
 namespace {
@@ -48,8 +49,7 @@ std::string join(const std::vector<std::string>& v) {
 
 ResultTable ResultTable::read(const std::filesystem::path& file) {
   const std::string f = file.string();
-  std::ifstream in(file);
-  if (!in) throw InputError(f, "file", "", "cannot be opened (no such results file?)");
+  std::istringstream in(read_input_file(file, f));
 
   ResultTable t;
   t.file_ = file;

@@ -9,7 +9,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input_error.hpp"
+#include "io/output_dir.hpp"
 #include "io/sha256.hpp"
+#include "io/toml_reader.hpp"
 #include "report/compare.hpp"
 
 namespace footbench {
@@ -166,6 +169,36 @@ json compare_experiment(const ExperimentResult& er, const std::filesystem::path&
   return ex;
 }
 
+Shortfalls experiment_shortfalls(const json& ex, const std::string& run) {
+  const std::string prefix = (run.empty() ? "" : run + " ") + ex["name"].get<std::string>() + "/";
+  Shortfalls s;
+  for (const json& c : ex["cases"]) {
+    const std::string item = prefix + c["name"].get<std::string>();
+    for (const json& f : c["failures"])
+      s.push_back({item + " at " + number_text(f["load_N"].get<double>()) + " N", f["status"]});
+    if (c.contains("agreement_error"))
+      s.push_back({item + " vs " + c["reference"].get<std::string>(), c["agreement_error"]});
+  }
+  for (const char* kind : {"shifts", "stiffness_ratios"}) {
+    const std::string what = std::string(kind) == "shifts" ? "shift" : "stiffness ratio";
+    for (const json& j : ex[kind])
+      for (const char* side : {"simulated", "experimental"}) {
+        const std::string key = std::string(side) + "_error";
+        if (j.contains(key))
+          s.push_back({prefix + j["second"].get<std::string>() + " vs " + j["first"].get<std::string>() +
+                           ", " + side + " " + what,
+                       j[key]});
+      }
+  }
+  return s;
+}
+
+json shortfalls_json(const Shortfalls& s) {
+  json a = json::array();
+  for (const Shortfall& f : s) a.push_back({{"item", f.item}, {"reason", f.reason}});
+  return a;
+}
+
 std::string report_markdown(const json& report) {
   std::ostringstream md;
   md << "# footbench comparison report\n\n"
@@ -219,12 +252,22 @@ std::string report_markdown(const json& report) {
   return md.str();
 }
 
+std::string shortfalls_markdown(const Shortfalls& s) {
+  if (s.empty()) return "";
+  std::string md = "## Incomplete\n\n";
+  for (const Shortfall& f : s) md += "- " + f.item + ": " + f.reason + "\n";
+  return md + "\n";
+}
+
 RunOutcome run_and_report(const RunRequest& req) {
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome out;
   const std::filesystem::path ref_dir =
       req.reference_dir.empty() ? default_reference_data_dir() : req.reference_dir;
-  std::filesystem::create_directories(req.out_dir);
+  std::vector<std::filesystem::path> inputs = {req.settings.model_file, ref_dir};
+  inputs.insert(inputs.end(), req.experiment_files.begin(), req.experiment_files.end());
+  OutputDir staged(req.out_dir, inputs);  // refuses a bad --out before any work
+  const std::filesystem::path& dir = staged.path();
   json manifest = {{"footbench_version", "0.1.0"}, {"git_revision", git_revision()},
                    {"model_file", req.settings.model_file.string()},
                    {"model_sha256", sha256_file(req.settings.model_file)},
@@ -243,7 +286,7 @@ RunOutcome run_and_report(const RunRequest& req) {
   for (const auto& file : req.experiment_files) {
     const Experiment e = load_experiment(file, req.experiment_overrides);
     ExperimentResult r = run_experiment(e, req.settings);
-    write_case_csvs(r, req.out_dir);
+    write_case_csvs(r, dir);
     json cases = json::array();
     for (const ExperimentCase& c : e.cases) {
       cases.push_back({{"name", c.name}, {"label", c.label}, {"reference", c.reference},
@@ -255,8 +298,13 @@ RunOutcome run_and_report(const RunRequest& req) {
                        {"toe_hold", to_string(c.toe_hold)}, {"horizontal", to_string(c.horizontal)},
                        {"tendon_bound", to_string(c.tendon_bound)}});
       if (c.reference != "none") {
-        const ReferenceCurve rc = find_loading_reference(ref_dir, c.reference);
-        manifest["reference_data"].push_back({{"id", rc.id}, {"sha256", sha256_file(rc.file)}});
+        // A curve that cannot be read is a comparison not made (compare_experiment says why).
+        try {
+          const ReferenceCurve rc = find_loading_reference(ref_dir, c.reference);
+          manifest["reference_data"].push_back({{"id", rc.id}, {"sha256", sha256_file(rc.file)}});
+        } catch (const InputError& err) {
+          manifest["reference_data"].push_back({{"id", c.reference}, {"error", err.what()}});
+        }
       }
     }
     manifest["experiments"].push_back({{"name", e.name}, {"file", file.string()},
@@ -267,6 +315,7 @@ RunOutcome run_and_report(const RunRequest& req) {
     }
     json ex = compare_experiment(r, ref_dir);
     for (const json& c : ex["cases"]) out.comparison_errors += c.contains("agreement_error");
+    append(out.shortfalls, experiment_shortfalls(ex));
     report["experiments"].push_back(ex);
     out.results.push_back(std::move(r));
   }
@@ -274,6 +323,8 @@ RunOutcome run_and_report(const RunRequest& req) {
   report["points"] = out.points;
   report["failed"] = out.failed;
   report["comparison_errors"] = out.comparison_errors;
+  report["complete"] = out.shortfalls.empty();
+  report["shortfalls"] = shortfalls_json(out.shortfalls);
   report["wall_time_s"] = out.wall_time_s;
   manifest["wall_time_s"] = out.wall_time_s;
   const std::time_t now = std::time(nullptr);
@@ -281,9 +332,10 @@ RunOutcome run_and_report(const RunRequest& req) {
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   manifest["finished_utc"] = stamp;
   out.summary_text = report_markdown(report);
-  std::ofstream(req.out_dir / "report.json") << report.dump(2) << "\n";
-  std::ofstream(req.out_dir / "report.md") << out.summary_text;
-  std::ofstream(req.out_dir / "manifest.json") << manifest.dump(2) << "\n";
+  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.md", out.summary_text + shortfalls_markdown(out.shortfalls));
+  write_output_file(dir / "manifest.json", manifest.dump(2) + "\n");
+  staged.commit();
   out.report = std::move(report);
   return out;
 }

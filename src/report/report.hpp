@@ -12,6 +12,7 @@
 
 #include "experiments/reference_data.hpp"
 #include "experiments/runner.hpp"
+#include "io/shortfall.hpp"
 
 namespace footbench {
 
@@ -28,6 +29,7 @@ struct RunOutcome {
   nlohmann::json report;   // also written as report.json
   std::string summary_text;  // the printed table (also in report.md)
   int points = 0, failed = 0, comparison_errors = 0;
+  Shortfalls shortfalls;     // failed points and comparisons not made (also in report.json)
   double wall_time_s = 0;
 };
 
@@ -39,6 +41,15 @@ ForceDeformationCurve simulated_curve(const ExperimentResult& er, const CaseResu
 
 // The comparison block of one experiment (cases, shifts, ratios) as JSON.
 nlohmann::json compare_experiment(const ExperimentResult& er, const std::filesystem::path& reference_dir);
+
+// What one experiment block of compare_experiment() could not deliver: every failed point
+// ("EXPERIMENT/CASE at LOAD N") and every comparison that could not be made, each with its
+// reason. `run` (e.g. "candidate") prefixes the items when not empty.
+Shortfalls experiment_shortfalls(const nlohmann::json& experiment_block, const std::string& run = "");
+
+nlohmann::json shortfalls_json(const Shortfalls& s);
+// "## Incomplete" and one "- ITEM: REASON" line each (empty when none): the end of report.md.
+std::string shortfalls_markdown(const Shortfalls& s);
 
 // Run, write every file and build the report.
 RunOutcome run_and_report(const RunRequest& request);

@@ -31,7 +31,7 @@ CliResult run_cli(const std::string& args, const std::filesystem::path& dir) {
 
 TEST(FitCli, UnknownLawIsExitStatus2) {
   test::TempDir tmp("cli_law");
-  const CliResult r = run_cli("validate --law spring=LigamentHooke --out " + tmp.path().string(), tmp.path());
+  const CliResult r = run_cli("validate --law spring=LigamentHooke --out " + (tmp.path() / "out").string(), tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("footbench: error: command line: --law = \"spring=LigamentHooke\": unknown "
                        "path-force law \"LigamentHooke\""),
@@ -41,7 +41,7 @@ TEST(FitCli, UnknownLawIsExitStatus2) {
 
 TEST(FitCli, UnknownPartIsExitStatus2) {
   test::TempDir tmp("cli_part");
-  const CliResult r = run_cli("fit --param tendon.k=1:0:2 --target ker1987_a_intact --out " + tmp.path().string(),
+  const CliResult r = run_cli("fit --param tendon.k=1:0:2 --target ker1987_a_intact --out " + (tmp.path() / "out").string(),
                               tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown part \"tendon\""), std::string::npos) << r.err;
@@ -50,17 +50,17 @@ TEST(FitCli, UnknownPartIsExitStatus2) {
 TEST(FitCli, UnknownParameterIsExitStatus2) {
   test::TempDir tmp("cli_param");
   const CliResult r = run_cli(
-      "fit --param plantar_fascia.stiffness=1:0:2 --target ker1987_a_intact --out " + tmp.path().string(),
+      "fit --param plantar_fascia.stiffness=1:0:2 --target ker1987_a_intact --out " + (tmp.path() / "out").string(),
       tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown parameter \"stiffness\" of PlantarFasciaNatali2010"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "fit.json"));
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() / "out"));
 }
 
 TEST(FitCli, StartOutsideTheBoundsIsExitStatus2) {
   test::TempDir tmp("cli_bounds");
   const CliResult r = run_cli(
-      "fit --param plantar_fascia.k=7e8:1e8:6e8 --target ker1987_a_intact --out " + tmp.path().string(),
+      "fit --param plantar_fascia.k=7e8:1e8:6e8 --target ker1987_a_intact --out " + (tmp.path() / "out").string(),
       tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("START = 7e+08 is outside the bounds [1e+08, 6e+08]"), std::string::npos) << r.err;
@@ -69,7 +69,7 @@ TEST(FitCli, StartOutsideTheBoundsIsExitStatus2) {
 TEST(FitCli, UnknownAlgorithmIsExitStatus2) {
   test::TempDir tmp("cli_alg");
   const CliResult r = run_cli("fit --param plantar_fascia.k=2e8:1e8:6e8 --target ker1987_a_intact "
-                              "--algorithm lbfgs --out " + tmp.path().string(),
+                              "--algorithm lbfgs --out " + (tmp.path() / "out").string(),
                               tmp.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--algorithm = \"lbfgs\": unknown algorithm (known: bobyqa, sbplx"),

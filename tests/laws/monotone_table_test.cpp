@@ -176,7 +176,7 @@ TEST_F(LawTableFile, BadTablesGiveInputErrorNamingFileRowColumnAndValue) {
   p = write("moment.csv", "angle_rad,moment_Nm\n-0.5,40\n0,0\n0.5,-110\n0.6,-100\n");
   EXPECT_EQ(read_law_table(p, LawTableKind::kMomentAngle).y.size(), 4u);
   expect_input_error([&] { read_law_table((dir_ / "absent.csv").string(), kind); },
-                     (dir_ / "absent.csv").string() + ": file: cannot open the law table for reading");
+                     (dir_ / "absent.csv").string() + ": file: no such file");
 }
 
 // Spec §6.3 PredSim-law column (N m) at q_mtj = -30..30 deg, as a lumped midtarsal moment table:

@@ -239,7 +239,7 @@ TEST(ModelFile, MissingFileNamesTheFile) {
     load_model("/nonexistent/dir/model.toml");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/dir/model.toml: file: cannot be opened for reading");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/dir/model.toml: file: no such file");
   }
 }
 

@@ -234,7 +234,7 @@ TEST(Fig2Errors, MissingExperimentFolderIsNamed) {
   }
 }
 
-TEST(Fig2Errors, UnknownReferenceCurveIsNamed) {
+TEST(Fig2Errors, UnknownReferenceCurveIsLeftOutAndNamed) {
   TempDir tmp("fig2_ref");
   write_fixture_results(tmp.path());
   // Yawar case that names a curve reference_data/ does not have.
@@ -242,7 +242,11 @@ TEST(Fig2Errors, UnknownReferenceCurveIsNamed) {
   text = std::regex_replace(text, std::regex("# reference: yawar2021_toe15"),
                             "# reference: yawar2021_toe45");
   std::ofstream(tmp.path() / "yawar2021" / "toe15.csv") << text;
-  EXPECT_THROW(load_panel(tmp.path(), "yawar2021", project_reference_lookup()), InputError);
+  const Panel p = load_panel(tmp.path(), "yawar2021", project_reference_lookup());
+  ASSERT_EQ(p.not_drawn.size(), 1u);
+  EXPECT_EQ(p.not_drawn[0].item, "Fig 2B experiment yawar2021_toe45");
+  EXPECT_NE(p.not_drawn[0].reason.find("yawar2021_toe45"), std::string::npos) << p.not_drawn[0].reason;
+  EXPECT_EQ(p.experiments.size(), 1u);  // toes 0 is still drawn
 }
 
 TEST(NiceAxis, RoundsToTicStepsOfThePaperPanels) {

@@ -1,0 +1,79 @@
+#include "cli/exit_status.hpp"
+
+#include <exception>
+#include <new>
+#include <ostream>
+
+#include "io/input_error.hpp"
+#include "io/toml_reader.hpp"
+
+namespace footbench::cli {
+namespace {
+
+int code(ExitStatus s) { return static_cast<int>(s); }
+
+// The first argument that is not an option names the verb (and, for a verb with verbs of its own
+// such as `plot`, the next one names its verb): refuse an unknown one by name. CLI11 alone would
+// say "A subcommand is required" or "arguments were not expected".
+void check_verb(const CLI::App& app, const std::string& path, int first, int argc,
+                const char* const* argv) {
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.empty() || a[0] == '-') continue;
+    std::string verbs;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      if (sub->check_name(a)) {
+        if (!sub->get_subcommands([](const CLI::App*) { return true; }).empty())
+          check_verb(*sub, path + " " + a, i + 1, argc, argv);
+        return;
+      }
+      verbs += (verbs.empty() ? "" : ", ") + sub->get_name();
+    }
+    throw InputError("command line", "verb", quote(path + " " + a),
+                     "unknown verb (verbs of " + path + ": " + verbs + ")");
+  }
+}
+
+}  // namespace
+
+std::string shortfalls_text(const Shortfalls& s) {
+  if (s.empty()) return "";
+  std::string t = "incomplete: " + std::to_string(s.size()) + (s.size() == 1 ? " result" : " results") +
+                  " missing (exit status 3):\n";
+  for (const Shortfall& f : s) t += "  - " + f.item + ": " + f.reason + "\n";
+  return t;
+}
+
+int run_command_line(CLI::App& app, int argc, const char* const* argv, const VerbOutcome& outcome,
+                     std::ostream& out, std::ostream& err) {
+  try {
+    check_verb(app, "footbench", 1, argc, argv);
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    err << "footbench: error: command line: " << e.what() << "\n"
+        << "Run with --help for more information.\n";
+    return code(ExitStatus::kBadInput);
+  } catch (const InputError& e) {
+    err << "footbench: error: " << e.what() << "\n";
+    return code(ExitStatus::kBadInput);
+  } catch (const std::bad_alloc&) {
+    err << "footbench: internal error: out of memory\n";
+    return code(ExitStatus::kInternalError);
+  } catch (const std::exception& e) {
+    err << "footbench: internal error: " << e.what() << "\n";
+    return code(ExitStatus::kInternalError);
+  } catch (...) {
+    err << "footbench: internal error: unknown exception\n";
+    return code(ExitStatus::kInternalError);
+  }
+  out << shortfalls_text(outcome.shortfalls());
+  out.flush();
+  if (outcome.status() == ExitStatus::kIncomplete)
+    err << "footbench: incomplete: " << outcome.shortfalls().size()
+        << " requested results missing (listed at the end of the output)\n";
+  return code(outcome.status());
+}
+
+}  // namespace footbench::cli
