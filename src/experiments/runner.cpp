@@ -1,5 +1,6 @@
 #include "experiments/runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -199,6 +201,32 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
 
 namespace {
 
+// A solved point whose outputs cannot all be computed is not a result: it becomes failed, with
+// the reason (one CSV field).
+void fail_point(PointResult& p, std::string why) {
+  std::replace(why.begin(), why.end(), ',', ';');
+  p.converged = false;
+  p.status = std::move(why);
+}
+
+void fail_converged_points(CaseResult& cr, const std::string& why) {
+  for (PointResult& p : cr.points)
+    if (p.converged) fail_point(p, why);
+}
+
+// The last step of every experiment: no NaN or inf in a converged row.
+void fail_non_finite_rows(ExperimentResult& er) {
+  for (CaseResult& cr : er.cases)
+    for (std::size_t i = 0; i < cr.rows.size(); ++i) {
+      if (!cr.points[i].converged) continue;
+      for (const auto& [name, v] : cr.rows[i].columns)
+        if (!std::isfinite(v)) {
+          fail_point(cr.points[i], "non-finite output: " + name + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf"));
+          break;
+        }
+    }
+}
+
 // Ker: elongation relative to the case's own L0 = min(zero-pose length, smallest converged
 // length of the case) (spec §1.7); also relative to the zero-pose length (the draft's choice).
 void add_elongation(CaseResult& cr) {
@@ -220,6 +248,7 @@ void add_elongation(CaseResult& cr) {
 
 // Yawar: displacement from the highest converged ankle of the reference case (spec §3).
 void add_displacement(ExperimentResult& er) {
+  std::vector<CaseResult*> undefined;
   for (CaseResult& cr : er.cases) {
     const CaseResult* ref = er.find_case(cr.experiment_case->displacement_reference_case);
     double y_max = -HUGE_VAL, f0 = 0;
@@ -246,7 +275,12 @@ void add_displacement(ExperimentResult& er) {
       if (plotted) last_plotted = d;
       r.add("paper_plotted", plotted ? 1.0 : 0.0);
     }
+    if (!std::isfinite(y_max)) undefined.push_back(&cr);
   }
+  for (CaseResult* cr : undefined)
+    fail_converged_points(*cr, "displacement_mm undefined: the displacement reference case " +
+                                   cr->experiment_case->displacement_reference_case +
+                                   " has no converged point");
 }
 
 // Welte: navicular drop from the first converged load, normalised by the largest drop over the
@@ -254,6 +288,7 @@ void add_displacement(ExperimentResult& er) {
 // published (radians-bug) navicular height.
 void add_compression(ExperimentResult& er) {
   const double max_bw = er.experiment.compression_max_load_bw;
+  std::vector<std::string> undefined(er.cases.size());  // why compression_norm_1 is not defined
   for (const char* variant : {"", "_published"}) {
     const std::string hcol = std::string("navicular_height") + variant + "_mm";
     std::map<std::string, double> group_max;
@@ -271,7 +306,18 @@ void add_compression(ExperimentResult& er) {
     }
     for (std::size_t c = 0; c < er.cases.size(); ++c) {
       CaseResult& cr = er.cases[c];
-      const double gm = group_max[cr.experiment_case->normalisation_group];
+      const std::string& group = cr.experiment_case->normalisation_group;
+      const double gm = group_max[group];
+      if (*variant == '\0') {
+        std::ostringstream why;
+        if (std::isnan(h0[c]))
+          why << "compression_norm_1 undefined: no converged load up to " << max_bw
+              << " BW in this case to measure the navicular drop from";
+        else if (!(gm > 0))
+          why << "compression_norm_1 undefined: the navicular of normalisation group " << group
+              << " does not drop up to " << max_bw << " BW (largest drop " << gm << " mm)";
+        undefined[c] = why.str();
+      }
       for (OutputRow& r : cr.rows) {
         const double drop = h0[c] - r.get(hcol);
         if (*variant == '\0') r.add("compression_mm", drop);
@@ -279,6 +325,8 @@ void add_compression(ExperimentResult& er) {
       }
     }
   }
+  for (std::size_t c = 0; c < er.cases.size(); ++c)
+    if (!undefined[c].empty()) fail_converged_points(er.cases[c], undefined[c]);
 }
 
 std::string structures_text(const ExperimentCase& c) {
@@ -345,6 +393,7 @@ ExperimentResult run_experiment(const Experiment& e, const RunSettings& settings
     if (err) std::rethrow_exception(err);
   if (e.measure == Measure::kDisplacement) add_displacement(er);
   if (e.measure == Measure::kCompression) add_compression(er);
+  fail_non_finite_rows(er);
   return er;
 }
 
@@ -387,6 +436,10 @@ void write_case_csvs(const ExperimentResult& r, const std::filesystem::path& dir
     char buf[64];
     for (std::size_t i = 0; i < cr.rows.size(); ++i) {
       const auto& cols = cr.rows[i].columns;
+      if (cr.points[i].converged)
+        for (const auto& [name, v] : cols)
+          if (!std::isfinite(v))  // run_experiment fails such points: a defect if one is left
+            throw std::logic_error(file.string() + ": converged row with " + name + " = " + std::to_string(v));
       std::snprintf(buf, sizeof buf, "%.10g", cols[0].second);
       out << buf << "," << (cr.points[i].converged ? 1 : 0) << "," << cr.points[i].status;
       for (std::size_t k = 1; k < cols.size(); ++k) {
