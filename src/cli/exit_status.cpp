@@ -34,6 +34,45 @@ void check_verb(const CLI::App& app, const std::string& path, int first, int arg
   }
 }
 
+// Well-formed UTF-8 (no overlong forms, surrogates or code points above U+10FFFF).
+bool is_utf8(const std::string& s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    std::size_t len;
+    unsigned cp;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      len = 2, cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3, cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4, cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + len > n) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (p[i + k] & 0x3F);
+    }
+    const unsigned min = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += len;
+  }
+  return true;
+}
+
+// Every argument is text: file names, keys and values end up in JSON reports and messages.
+void check_arguments(int argc, const char* const* argv) {
+  for (int i = 1; i < argc; ++i)
+    if (!is_utf8(argv[i]))
+      throw InputError("command line", "argument " + std::to_string(i), "", "is not valid UTF-8");
+}
+
 }  // namespace
 
 std::string shortfalls_text(const Shortfalls& s) {
@@ -47,6 +86,7 @@ std::string shortfalls_text(const Shortfalls& s) {
 int run_command_line(CLI::App& app, int argc, const char* const* argv, const VerbOutcome& outcome,
                      std::ostream& out, std::ostream& err) {
   try {
+    check_arguments(argc, argv);
     check_verb(app, "footbench", 1, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

@@ -21,6 +21,11 @@ double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
+// Why the last residual evaluation of this thread failed (a path that cannot be computed at a
+// pose, a table asked outside its range): the cost functions return false, Ceres rejects the
+// step, and the point's status says why if it fails.
+thread_local std::string t_evaluation_error;
+
 // Ceres functor: the static residuals, padded to kMaxUnknowns with r_i = x_i for unused slots.
 struct StaticResidualFunctor {
   const Model* model;
@@ -31,7 +36,12 @@ struct StaticResidualFunctor {
   template <typename T>
   bool operator()(const T* x, T* r) const {
     thread_local StaticWorkspace<T> ws;
-    static_residuals(*model, *c, *layout, load, x, r, ws);
+    try {
+      static_residuals(*model, *c, *layout, load, x, r, ws);
+    } catch (const std::exception& e) {
+      t_evaluation_error = e.what();
+      return false;
+    }
     for (int i = layout->size; i < kMaxUnknowns; ++i) r[i] = x[i];
     return true;
   }
@@ -47,12 +57,17 @@ class StaticCostFunction : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(L.size);
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    if (jacobians && jacobians[0]) {
-      thread_local StaticWorkspace<PoseJet> ws;
-      static_residuals_and_jacobian(m_, c_, L_, load_, parameters[0], residuals, jacobians[0], ws);
-    } else {
-      thread_local StaticWorkspace<double> ws;
-      static_residuals(m_, c_, L_, load_, parameters[0], residuals, ws);
+    try {
+      if (jacobians && jacobians[0]) {
+        thread_local StaticWorkspace<PoseJet> ws;
+        static_residuals_and_jacobian(m_, c_, L_, load_, parameters[0], residuals, jacobians[0], ws);
+      } else {
+        thread_local StaticWorkspace<double> ws;
+        static_residuals(m_, c_, L_, load_, parameters[0], residuals, ws);
+      }
+    } catch (const std::exception& e) {
+      t_evaluation_error = e.what();
+      return false;
     }
     return true;
   }
@@ -147,7 +162,15 @@ PointResult StaticSolver::check(double load, std::vector<double> x, const std::s
   PointResult p;
   p.load = load;
   p.iterations = iterations;
-  const std::vector<double> r = residuals(load, x);
+  std::vector<double> r;
+  try {
+    r = residuals(load, x);
+  } catch (const std::exception& e) {
+    p.status = std::string("the residuals cannot be evaluated at the last iterate: ") + e.what();
+    std::replace(p.status.begin(), p.status.end(), ',', ';');
+    p.x = std::move(x);
+    return p;
+  }
   int worst_row = -1;
   double worst_ratio = 0;
   bool finite = true;
@@ -228,6 +251,7 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0, int 
   ResidualNormStop stop(options_.stop_residual_norm);
   if (options_.stop_residual_norm > 0) opt.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
+  t_evaluation_error.clear();
   ceres::Solve(opt, &problem, &summary);
 
   const bool usable = summary.termination_type == ceres::CONVERGENCE ||
@@ -235,6 +259,7 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0, int 
                       summary.termination_type == ceres::USER_SUCCESS;
   std::string status = ceres::TerminationTypeToString(summary.termination_type);
   if (summary.termination_type != ceres::CONVERGENCE) status += ": " + summary.message;
+  if (!t_evaluation_error.empty()) status += " (a residual evaluation failed: " + t_evaluation_error + ")";
   PointResult p = check(load, std::vector<double>(x, x + L.size), status, usable,
                         static_cast<int>(summary.iterations.size()));
   p.solve_time_ms =

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/input_error.hpp"
 #include "model/load_model.hpp"
 
 namespace footbench {
@@ -347,9 +348,21 @@ CaseResult run_case(const Experiment& e, const ExperimentCase& c, const RunSetti
       settings.model_file.empty() ? default_model_path() : settings.model_file;
   cr.model = std::make_shared<const Model>(load_model(model_file, overrides));
   cr.static_case = make_static_case(*cr.model, e, c);
-  StaticSolver solver(*cr.model, cr.static_case, settings.solve);
-  cr.points = solver.sweep(c.loads);
-  for (const PointResult& p : cr.points) cr.rows.push_back(evaluate_point(*cr.model, solver, p));
+  // A model that loads but cannot be evaluated (a path without two active points at the initial
+  // pose, more unknowns than the solver takes, ...) is bad input named by model, experiment and
+  // case; failures at single points are the points' (StaticSolver).
+  try {
+    StaticSolver solver(*cr.model, cr.static_case, settings.solve);
+    cr.points = solver.sweep(c.loads);
+    for (const PointResult& p : cr.points) cr.rows.push_back(evaluate_point(*cr.model, solver, p));
+  } catch (const std::logic_error& err) {
+    throw InputError(model_file.string(), "experiment " + e.name + ", case " + c.name, "",
+                     std::string("the model cannot be evaluated: ") + err.what());
+  } catch (const std::runtime_error& err) {
+    if (dynamic_cast<const InputError*>(&err)) throw;
+    throw InputError(model_file.string(), "experiment " + e.name + ", case " + c.name, "",
+                     std::string("the model cannot be evaluated: ") + err.what());
+  }
   if (e.measure == Measure::kElongation) add_elongation(cr);
   cr.structures = structures_text(c);
   cr.wall_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -562,7 +562,7 @@ void write_fit(const std::filesystem::path& dir, const FitRequest& req, const Fi
                const std::vector<ExperimentResult>& best_results) {
   std::filesystem::create_directories(dir);
   write_output_file(dir / "fit.md", fit_markdown(req, r) + shortfalls_markdown(r.shortfalls));
-  write_output_file(dir / "fit.json", fit_json(req, r).dump(2) + "\n");
+  write_output_file(dir / "fit.json", json_file_text(fit_json(req, r)));
   for (const ExperimentResult& er : best_results) write_case_csvs(er, dir / "fitted");
 }
 

@@ -48,7 +48,7 @@ void write_run(const std::filesystem::path& dir, const std::vector<json>& experi
                const std::string& model) {
   json report = {{"model", model}, {"git_revision", git_revision()},
                  {"experiments", experiments}};
-  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.json", json_file_text(report));
   write_output_file(dir / "report.md", report_markdown(report));
 }
 
@@ -225,7 +225,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   out.table = validate_markdown(report);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report["wall_time_s"] = out.wall_time_s;
-  write_output_file(dir / "validate.json", report.dump(2) + "\n");
+  write_output_file(dir / "validate.json", json_file_text(report));
   write_output_file(dir / "validate.md", out.table + shortfalls_markdown(out.shortfalls));
 
   if (req.figure) {

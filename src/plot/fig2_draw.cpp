@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "plot/fig2.hpp"
+#include "plot/text_metrics.hpp"
 
 namespace footbench::plot {
 namespace {
@@ -18,6 +19,7 @@ constexpr double kLoopWidth = 1.4;     // experiment line width (pt at lw 1)
 constexpr double kPointSize = 0.55;    // simulation symbols
 constexpr double kPointWidth = 0.9;    // outline width of open symbols
 constexpr double kCandidateSize = 0.45;
+constexpr double kCaptionFont = 7;     // pt
 
 std::string colour_of(const Panel& p, const std::string& condition) {
   const auto& pal = palette();
@@ -119,11 +121,14 @@ bool has_structure(const SimSeries& s, const TableRow& r) {
 
 // The Ker condition table: one column per simulated case (colour and symbol as plotted, the Ker
 // curve it is compared with), one row per structure, "×" where the structure is present.
-void emit_table(Script& s, const Panel& p, const Rect& r) {
+void emit_table(Script& s, const Panel& p, const Rect& r, const FigureSize& size) {
   const auto rows = table_rows(p);
   const std::size_t ncol = p.sims.size();
   if (ncol == 0) return;
-  const double label_w = (r.right - r.left) * 0.53;
+  // The label column is as wide as its longest label (7 pt) and a gap; the cases share the rest.
+  double label_pt = std::max(text_width_pt("symbol", 7), text_width_pt("compared with", 7));
+  for (const auto& row : rows) label_pt = std::max(label_pt, text_width_pt(row.label, 7));
+  const double label_w = (label_pt + 6.0) / size.width_pt();
   const double col_w = (r.right - r.left - label_w) / static_cast<double>(ncol);
   const std::size_t nrow = rows.size() + 2;  // sample row, Ker-curve row, structures
   const double row_h = std::min((r.top - r.bottom) / static_cast<double>(nrow + 1), 0.045);
@@ -165,16 +170,136 @@ void emit_table(Script& s, const Panel& p, const Rect& r) {
   }
 }
 
+// The key, drawn as labels (not gnuplot's key) so that its box is known and can be placed where no
+// plotted point or experiment line lies.
+struct KeyEntry {
+  std::string text;
+  int point = -1;  // gnuplot point type; -1: none
+  double point_size = 0, point_width = 0;
+  double line_width = 0;  // > 0: a line sample
+  std::string colour = "black";
+};
+
+constexpr double kKeyFont = 7;      // pt
+constexpr double kKeyRow = 8.75;    // pt per entry (1.25 lines)
+constexpr double kKeySample = 13;   // pt, sample line
+constexpr double kKeyGap = 3;       // pt between sample and text
+constexpr double kKeyInset = 3;     // pt from the axes
+constexpr double kMarkRadius = 2.5; // pt around a plotted symbol
+
+// A rectangle in points from the figure's bottom left.
+struct Box {
+  double x0, y0, x1, y1;
+  bool contains(double x, double y, double pad) const {
+    return x >= x0 - pad && x <= x1 + pad && y >= y0 - pad && y <= y1 + pad;
+  }
+  // Segment (a, b) meets the box (Liang-Barsky clipping).
+  bool meets(double ax, double ay, double bx, double by) const {
+    double t0 = 0, t1 = 1;
+    const double dx = bx - ax, dy = by - ay;
+    const double p[4] = {-dx, dx, -dy, dy}, q[4] = {ax - x0, x1 - ax, ay - y0, y1 - ay};
+    for (int i = 0; i < 4; ++i) {
+      if (p[i] == 0) {
+        if (q[i] < 0) return false;
+      } else {
+        const double t = q[i] / p[i];
+        if (p[i] < 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+      }
+    }
+    return true;
+  }
+};
+
+// Data -> figure points for one panel.
+struct PanelMap {
+  Rect r;
+  AxisRange xr, yr;
+  double w, h;  // figure size, pt
+  double x(double v) const { return w * (r.left + (v - xr.lo) / (xr.hi - xr.lo) * (r.right - r.left)); }
+  double y(double v) const { return h * (r.bottom + (v - yr.lo) / (yr.hi - yr.lo) * (r.top - r.bottom)); }
+};
+
+bool key_is_free(const Box& box, const PanelMap& m, const Panel& p, const Panel* cand) {
+  for (const auto& e : p.experiments)
+    for (std::size_t i = 0; i + 1 < e.x.size(); ++i)
+      if (box.meets(m.x(e.x[i]), m.y(e.y[i]), m.x(e.x[i + 1]), m.y(e.y[i + 1]))) return false;
+  for (const Panel* q : {&p, cand}) {
+    if (!q) continue;
+    for (const auto& sim : q->sims)
+      for (std::size_t i = 0; i < sim.x.size(); ++i)
+        if (box.contains(m.x(sim.x[i]), m.y(sim.y[i]), kMarkRadius)) return false;
+  }
+  return true;
+}
+
+// The key's box: the first free corner (top left, top right, bottom right) of the axes; when
+// none is free, the y range grows (the key gets an empty band on top). `yr` may be raised.
+Box place_key(const std::vector<KeyEntry>& key, const Panel& p, const Panel* cand, const Rect& r,
+              const AxisRange& xr, AxisRange& yr, const FigureSize& size) {
+  double text_w = 0;
+  for (const auto& k : key) text_w = std::max(text_w, text_width_pt(k.text, kKeyFont));
+  const double kw = kKeySample + kKeyGap + text_w, kh = kKeyRow * static_cast<double>(key.size());
+  const AxisRange y0 = yr;
+  for (double grow : {1.0, 1.15, 1.3, 1.45, 1.6, 1.8, 2.0, 2.3, 2.6, 3.0}) {
+    const AxisRange y = grow == 1.0 ? y0 : nice_axis(y0.lo, y0.lo + grow * (y0.hi - y0.lo));
+    const PanelMap m{r, xr, y, size.width_pt(), size.height_pt()};
+    const double ax0 = m.w * r.left + kKeyInset, ax1 = m.w * r.right - kKeyInset;
+    const double ay0 = m.h * r.bottom + kKeyInset, ay1 = m.h * r.top - kKeyInset;
+    for (const Box& b : {Box{ax0, ay1 - kh, ax0 + kw, ay1}, Box{ax1 - kw, ay1 - kh, ax1, ay1},
+                         Box{ax1 - kw, ay0, ax1, ay0 + kh}})
+      if (key_is_free(b, m, p, cand)) {
+        yr = y;
+        return b;
+      }
+  }
+  const double ax0 = size.width_pt() * r.left + kKeyInset, ay1 = size.height_pt() * r.top - kKeyInset;
+  return {ax0, ay1 - kh, ax0 + kw, ay1};  // nothing free: top left, over the data
+}
+
+void emit_key(Script& s, const std::vector<KeyEntry>& key, const Box& box, const FigureSize& size) {
+  auto sx = [&](double x) { return gp_number(x / size.width_pt()); };
+  auto sy = [&](double y) { return gp_number(y / size.height_pt()); };
+  s << "# Key (labels; placed where no plotted point or line lies)";
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const KeyEntry& k = key[i];
+    const double yc = box.y1 - (static_cast<double>(i) + 0.5) * kKeyRow;
+    const double a = box.x0, b = box.x0 + kKeySample;
+    if (k.line_width > 0)
+      s << "set arrow from screen " + sx(a) + "," + sy(yc) + " to screen " + sx(b) + "," + sy(yc) +
+               " nohead lw " + gp_number(k.line_width) + " lc rgb " + gp_quote(k.colour) + " front";
+    if (k.point >= 0)
+      s << "set label '' at screen " + sx(0.5 * (a + b)) + "," + sy(yc) + " point pt " +
+               std::to_string(k.point) + " ps " + gp_number(k.point_size) + " lw " +
+               gp_number(k.point_width) + " lc rgb " + gp_quote(k.colour) + " front";
+    s << "set label " + gp_quote(k.text) + " at screen " + sx(b + kKeyGap) + "," + sy(yc) +
+             " left font '," + gp_number(kKeyFont) + "' front";
+  }
+}
+
 // Axes, title, key and the plot command with its data blocks.
 void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string& nominal_name,
-                const std::string& candidate_name, const Rect& r, bool with_letter) {
+                const std::string& candidate_name, const Rect& r, bool with_letter,
+                const FigureSize& size) {
   auto [xr, yr] = panel_ranges(p, cand);
-  // A key of more than five rows (Welte with a candidate: two activations x nominal/candidate,
-  // two toe angles, the experiment) would cover the curves: give it an empty band on top.
-  const std::size_t key_rows = p.variants.size() + (cand ? cand->variants.size() : 0) +
-                               (p.experiment != "ker1987" ? p.conditions.size() : 0) +
-                               (p.experiments.empty() ? 0 : 1);
-  if (key_rows > 5) yr = nice_axis(yr.lo, yr.lo + 1.45 * (yr.hi - yr.lo));
+  // Key: what the symbols mean, then the colours (not for Ker, whose table names them) and the
+  // experiment line.
+  std::vector<KeyEntry> key;
+  for (const auto& v : p.variants)
+    key.push_back({with_variant(nominal_name, v), point_of(p, v), kPointSize, kPointWidth});
+  if (cand)
+    for (const auto& v : cand->variants)
+      key.push_back({with_variant(candidate_name, v), filled_point_type(point_of(p, v)), kCandidateSize,
+                     kPointWidth});
+  if (p.experiment != "ker1987")
+    for (const auto& c : p.conditions)
+      key.push_back({c.label, open_point_type(0), kPointSize, kPointWidth, kLoopWidth, colour_of(p, c.key)});
+  if (!p.experiments.empty())
+    key.push_back({p.experiment == "ker1987" ? "experiment (scaled as in the paper)" : "experiment", -1, 0, 0,
+                   kLoopWidth});
+  const Box key_box = place_key(key, p, cand, r, xr, yr, size);
+
   s << "";
   s << "# ---- panel " + p.letter + ": " + p.title + " (" + p.experiment + ")";
   s << "set lmargin at screen " + gp_number(r.left) + "; set rmargin at screen " +
@@ -186,34 +311,16 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
            gp_number(yr.step);
   s << "set xlabel " + gp_quote(p.x_label) + " offset 0,0.3";
   s << "set ylabel " + gp_quote(p.y_label) + " offset 0.8,0";
+  // The title starts at the axes' left edge (a gnuplot title is centred on the panel and would
+  // run off a right-hand panel).
   const std::string heading = with_letter ? p.letter + "   " + p.title : p.title;
-  s << "set title " + gp_quote(heading) + " left offset 0,-0.4 font ',9'";
-  s << "set key top left Left reverse samplen 1.6 spacing 1.05 font ',7' width -1";
-
-  // Key: what the symbols mean (the longest entries, on top, where the curves have not risen
-  // yet), then the colours (not for Ker, whose table names them) and the experiment line.
-  std::vector<std::string> items, comments;
-  std::vector<const std::vector<double>*> xs, ys;
-  for (const auto& v : p.variants)
-    items.push_back("keyentry with points pt " + std::to_string(point_of(p, v)) + " ps " +
-                    gp_number(kPointSize) + " lw " + gp_number(kPointWidth) +
-                    " lc rgb 'black' title " + gp_quote(with_variant(nominal_name, v)));
-  if (cand)
-    for (const auto& v : cand->variants)
-      items.push_back("keyentry with points pt " + std::to_string(filled_point_type(point_of(p, v))) +
-                      " ps " + gp_number(kCandidateSize) + " lc rgb 'black' title " +
-                      gp_quote(with_variant(candidate_name, v)));
-  if (p.experiment != "ker1987")
-    for (const auto& c : p.conditions)
-      items.push_back("keyentry with linespoints lw " + gp_number(kLoopWidth) + " pt " +
-                      std::to_string(open_point_type(0)) + " ps " + gp_number(kPointSize) +
-                      " lc rgb " + gp_quote(colour_of(p, c.key)) + " title " + gp_quote(c.label));
-  if (!p.experiments.empty())
-    items.push_back("keyentry with lines lw " + gp_number(kLoopWidth) + " lc rgb 'black' title " +
-                    gp_quote(p.experiment == "ker1987" ? "experiment (scaled as in the paper)"
-                                                       : "experiment"));
+  s << "set label " + gp_quote(heading) + " at screen " + gp_number(r.left) + "," +
+           gp_number(r.top + 7.0 / size.height_pt()) + " left font ',9'";
+  emit_key(s, key, key_box, size);
 
   // Series: experiments first (under), then simulations, then the candidate.
+  std::vector<std::string> items, comments;
+  std::vector<const std::vector<double>*> xs, ys;
   for (const auto& e : p.experiments) {
     comments.push_back("experiment " + e.id + " (" + e.label + "), " + std::to_string(e.x.size()) +
                        " points, condition " + e.condition);
@@ -247,7 +354,7 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
   std::string cmd = "plot ";
   for (std::size_t i = 0; i < items.size(); ++i)
     cmd += (i ? ", \\\n     " : "") + items[i];
-  if (xs.empty()) cmd += ", NaN notitle";  // axes and key only
+  if (items.empty()) cmd += "NaN notitle";  // axes and key only
   s << cmd;
   for (std::size_t i = 0; i < xs.size(); ++i) s.send(*xs[i], *ys[i]);
   s << "unset label; unset arrow; unset title";
@@ -257,7 +364,7 @@ void emit_panel(Script& s, const Panel& p, const Panel* cand, const std::string&
 std::vector<std::string> caption(const std::vector<const Panel*>& panels,
                                  const std::vector<const Panel*>& candidates,
                                  const std::string& candidate_name,
-                                 const std::string& candidate_description, std::size_t width) {
+                                 const std::string& candidate_description, double width_pt) {
   auto count = [](const std::vector<const Panel*>& ps, std::string& detail) {
     std::size_t failed = 0, total = 0;
     for (const Panel* p : ps) {
@@ -308,8 +415,13 @@ std::vector<std::string> caption(const std::vector<const Panel*>& panels,
               std::to_string(beyond) + " converged points.";
   std::vector<std::string> lines;
   for (const std::string* para : {&legend, &counts, &cand_counts})
-    for (const auto& l : wrap_text(*para, width)) lines.push_back(l);
+    for (const auto& l : wrap_text_pt(*para, width_pt, kCaptionFont)) lines.push_back(l);
   return lines;
+}
+
+// Width [pt] a caption line may take: the figure less the left indent (a fraction) and 4 pt.
+double caption_width_pt(const FigureSize& size, double indent) {
+  return size.width_pt() * (1.0 - indent) - 4.0;
 }
 
 void emit_caption(Script& s, const std::vector<std::string>& lines, double bottom) {
@@ -336,13 +448,13 @@ void draw_fig2(const Fig2Data& nominal, const Fig2Data* candidate, const OutputP
       // Caption and condition table are labels: set them before the first plot command.
       const auto lines =
           caption({&nominal.ker, &nominal.yawar, &nominal.welte}, {ck, cy, cw}, cname,
-                  candidate ? candidate->description : "", caption_width(size));
+                  candidate ? candidate->description : "", caption_width_pt(size, 0.012));
       emit_caption(s, lines, 0.018);
-      emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955});
-      emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true);
+      emit_table(s, nominal.ker, {0.60, 0.995, 0.60, 0.955}, size);
+      emit_panel(s, nominal.ker, ck, nominal.name, cname, {0.085, 0.53, 0.61, 0.945}, true, size);
       const double bottom = 0.13 + 0.028 * static_cast<double>(lines.size() - 1);
-      emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.47}, true);
-      emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.99, bottom, 0.47}, true);
+      emit_panel(s, nominal.yawar, cy, nominal.name, cname, {0.085, 0.47, bottom, 0.47}, true, size);
+      emit_panel(s, nominal.welte, cw, nominal.name, cname, {0.605, 0.985, bottom, 0.47}, true, size);
       s << "unset multiplot";
       s.finish();
     }
@@ -362,7 +474,7 @@ void draw_panel(const Panel& nominal, const Panel* candidate, const std::string&
                    ".{png,svg,pdf}");
       s << "set multiplot";
       const auto lines = caption({&nominal}, {candidate}, candidate_name, candidate_description,
-                                 caption_width(size));
+                                 caption_width_pt(size, 0.02));
       const double line_h = 0.028 * kFig2Size.height_in / size.height_in;
       // Caption lines are line_h apart here (same print spacing as in Fig 2).
       s << "# Caption";
@@ -372,12 +484,12 @@ void draw_panel(const Panel& nominal, const Panel* candidate, const std::string&
                  " left font ',7'";
       const double bottom = 0.03 + line_h * static_cast<double>(lines.size()) + 0.15;
       if (ker) {
-        emit_table(s, nominal, {0.63, 0.995, bottom, 0.93});
+        emit_table(s, nominal, {0.63, 0.995, bottom, 0.93}, size);
         emit_panel(s, nominal, candidate, nominal_name, candidate_name, {0.11, 0.57, bottom, 0.91},
-                   false);
+                   false, size);
       } else {
-        emit_panel(s, nominal, candidate, nominal_name, candidate_name, {0.19, 0.975, bottom, 0.91},
-                   false);
+        emit_panel(s, nominal, candidate, nominal_name, candidate_name, {0.19, 0.965, bottom, 0.91},
+                   false, size);
       }
       s << "unset multiplot";
       s.finish();

@@ -22,6 +22,8 @@ struct FigureSize {
   double width_in, height_in;
   int png_width() const { return static_cast<int>(width_in * kPngDpi + 0.5); }
   int png_height() const { return static_cast<int>(height_in * kPngDpi + 0.5); }
+  double width_pt() const { return width_in * 72.0; }
+  double height_pt() const { return height_in * 72.0; }
 };
 
 // NAME.png, NAME.svg, NAME.pdf and NAME.gp from one base path.

@@ -193,6 +193,10 @@ Shortfalls experiment_shortfalls(const json& ex, const std::string& run) {
   return s;
 }
 
+std::string json_file_text(const json& j) {
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
 json shortfalls_json(const Shortfalls& s) {
   json a = json::array();
   for (const Shortfall& f : s) a.push_back({{"item", f.item}, {"reason", f.reason}});
@@ -332,9 +336,9 @@ RunOutcome run_and_report(const RunRequest& req) {
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   manifest["finished_utc"] = stamp;
   out.summary_text = report_markdown(report);
-  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.json", json_file_text(report));
   write_output_file(dir / "report.md", out.summary_text + shortfalls_markdown(out.shortfalls));
-  write_output_file(dir / "manifest.json", manifest.dump(2) + "\n");
+  write_output_file(dir / "manifest.json", json_file_text(manifest));
   staged.commit();
   out.report = std::move(report);
   return out;

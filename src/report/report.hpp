@@ -54,6 +54,10 @@ std::string shortfalls_markdown(const Shortfalls& s);
 // Run, write every file and build the report.
 RunOutcome run_and_report(const RunRequest& request);
 
+// The text of a JSON report file (2-space indent, newline at the end). Bytes that are not UTF-8
+// (in a message quoting a malformed input file) are replaced by U+FFFD, never an exception.
+std::string json_file_text(const nlohmann::json& j);
+
 // Markdown table(s) of a report (the same text is printed by `footbench run`).
 std::string report_markdown(const nlohmann::json& report);
 
