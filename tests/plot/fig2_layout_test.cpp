@@ -53,9 +53,11 @@ void expect_table_without_overlaps(const SvgLayout& l, const std::string& fig) {
     for (std::size_t j = i + 1; j < texts.size(); ++j)
       EXPECT_FALSE(texts[i].overlaps(texts[j])) << fig << ": " << names[i] << " overlaps " << names[j];
     for (const SvgBox& m : marks) EXPECT_FALSE(texts[i].overlaps(m)) << fig << ": " << names[i] << " overlaps a symbol";
-    for (const SvgSegment& s : l.mark_lines)
-      if (region.contains_point(s.ax, s.ay))
+    for (const SvgSegment& s : l.mark_lines) {
+      if (region.contains_point(s.ax, s.ay)) {
         EXPECT_FALSE(texts[i].meets(s.ax, s.ay, s.bx, s.by)) << fig << ": " << names[i] << " crosses a line";
+      }
+    }
   }
   for (std::size_t i = 0; i < marks.size(); ++i)
     for (std::size_t j = i + 1; j < marks.size(); ++j)
@@ -74,12 +76,16 @@ void expect_keys_clear_of_the_data(const SvgLayout& l, const std::string& fig) {
       if (a.contains_point(m.x, m.y)) key.emplace_back(m.box(), "key symbol");
     entries += key.size();
     for (const auto& [box, name] : key) {
-      for (const SvgMark& p : l.plotted_points)
-        if (a.contains_point(p.x, p.y))
+      for (const SvgMark& p : l.plotted_points) {
+        if (a.contains_point(p.x, p.y)) {
           EXPECT_FALSE(box.overlaps(p.box())) << fig << ": " << name << " covers the point (" << p.x << ", " << p.y << ")";
-      for (const SvgSegment& s : l.plotted_lines)
-        if (a.contains_point(s.ax, s.ay) || a.contains_point(s.bx, s.by))
+        }
+      }
+      for (const SvgSegment& s : l.plotted_lines) {
+        if (a.contains_point(s.ax, s.ay) || a.contains_point(s.bx, s.by)) {
           EXPECT_FALSE(box.meets(s.ax, s.ay, s.bx, s.by)) << fig << ": " << name << " crosses a plotted line";
+        }
+      }
     }
   }
   EXPECT_GE(entries, 3u) << fig << ": no key found";
