@@ -254,8 +254,12 @@ Box place_key(const std::vector<KeyEntry>& key, const Panel& p, const Panel* can
         return b;
       }
   }
+  // Nothing free: the key's height above the data, on top of the largest range tried.
+  const double plot_h = size.height_pt() * (r.top - r.bottom);
+  const double band = std::min(0.8, (kh + 2 * kKeyInset + kMarkRadius) / plot_h);
+  yr = nice_axis(y0.lo, y0.lo + (y0.hi - y0.lo) / (1.0 - band));
   const double ax0 = size.width_pt() * r.left + kKeyInset, ay1 = size.height_pt() * r.top - kKeyInset;
-  return {ax0, ay1 - kh, ax0 + kw, ay1};  // nothing free: top left, over the data
+  return {ax0, ay1 - kh, ax0 + kw, ay1};
 }
 
 void emit_key(Script& s, const std::vector<KeyEntry>& key, const Box& box, const FigureSize& size) {

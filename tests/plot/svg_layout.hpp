@@ -128,8 +128,10 @@ inline void walk(const pugi::xml_node& n, bool in_plot, SvgLayout& out) {
       const pugi::xml_node text = c.child("text");
       if (!tr.empty() && text) {
         const std::vector<double> t = numbers(tr);  // translate(x,y) [rotate(a)]
+        if (tr.rfind("translate(", 0) != 0 || t.size() < 2) continue;
         SvgText st;
         st.text = text.text().get();
+        if (st.text.empty()) continue;  // a label that only draws its point (a key or table symbol)
         st.x = t.at(0), st.y = t.at(1);
         st.font = c.attribute("font-size").as_double(8);
         const double rot = t.size() > 2 ? t[2] : 0;
@@ -152,6 +154,7 @@ inline void walk(const pugi::xml_node& n, bool in_plot, SvgLayout& out) {
       const std::string tr = c.attribute("transform").value();
       if (tr.empty()) continue;  // the symbol definitions
       const std::vector<double> t = numbers(tr);  // translate(x,y) scale(s)
+      if (t.size() < 2) continue;
       const SvgMark m{t.at(0), t.at(1), t.size() > 2 ? 1.33 * t[2] : 1.0};
       (in_plot ? out.plotted_points : out.marks).push_back(m);
     } else if (name == "path") {
