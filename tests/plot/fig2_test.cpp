@@ -155,12 +155,12 @@ TEST_F(Fig2Results, ScriptHoldsOneSeriesPerConditionAndTheAxisLabels) {
   }
   // One data block per series ("e" ends each), as gnuplot-iostream sends them.
   EXPECT_EQ(count_of(gp, "\ne\n"), 7u + 5u + 2u + 2u + 4u + 2u);
-  // Keys name line and symbols; Welte tells the activations apart.
-  EXPECT_NE(gp.find("title 'experiment (scaled as in the paper)'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'simulation, compliant fascia'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'simulation, a = 0.01'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'simulation, a = 0'"), std::string::npos);
-  EXPECT_NE(gp.find("title 'toes 15°'"), std::string::npos);
+  // Keys (labels, placed clear of the data) name line and symbols; Welte tells the activations apart.
+  EXPECT_NE(gp.find("set label 'experiment (scaled as in the paper)' at screen"), std::string::npos);
+  EXPECT_NE(gp.find("set label 'simulation, compliant fascia' at screen"), std::string::npos);
+  EXPECT_NE(gp.find("set label 'simulation, a = 0.01' at screen"), std::string::npos);
+  EXPECT_NE(gp.find("set label 'simulation, a = 0' at screen"), std::string::npos);
+  EXPECT_NE(gp.find("set label 'toes 15°' at screen"), std::string::npos);
   // The caption counts the failed points.
   EXPECT_NE(gp.find("Not drawn (solve failed): 3 of"), std::string::npos);
   EXPECT_NE(gp.find("ker1987/e_long_plantar_removed.csv 2"), std::string::npos);
@@ -183,7 +183,7 @@ TEST_F(Fig2Results, CandidateIsOverlaidWithFilledSymbols) {
   const std::string gp = read_file(out.script());
   const std::string cmd = panel_plot_command(gp, "A");
   EXPECT_EQ(count_of(cmd, "'-'"), 2 * nominal.ker.sims.size() + nominal.ker.experiments.size());
-  EXPECT_NE(gp.find("title 'candidate PF law'"), std::string::npos);
+  EXPECT_NE(gp.find("set label 'candidate PF law' at screen"), std::string::npos);
   EXPECT_NE(gp.find("with points pt 7"), std::string::npos);  // filled circle
   // The caption names the candidate with its description (kept on one line by the wrapping).
   EXPECT_NE(gp.find("candidate PF law (plantar_fascia=PlantarFasciaGefen2002), filled symbols: not"),
