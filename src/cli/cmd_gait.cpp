@@ -77,7 +77,8 @@ void draw_analysis(const Model& m, const CoordinateTrajectory& t, const GaitAnal
 
 }  // namespace
 
-void add_gait_command(CLI::App& app) {
+void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
+  (void)outcome;  // gait analyze either completes or fails with a named error
   CLI::App* gait = app.add_subcommand("gait", "the whole-body gait module");
   gait->require_subcommand(1);
   struct Options {

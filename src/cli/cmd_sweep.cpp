@@ -48,7 +48,16 @@ std::vector<std::size_t> unfinished_tasks(const fs::path& dir) {
   return out;
 }
 
-// Prints the outcome of a local run and sets the exit status.
+// The verb's outcome (cli/exit_status.hpp): tasks not done are its shortfalls (exit status 3).
+VerbOutcome*& sweep_outcome_slot() {
+  static VerbOutcome* outcome = nullptr;
+  return outcome;
+}
+void add_problems(const sweep::Collected& c) {
+  for (const std::string& l : sweep::problem_lines(c)) sweep_outcome_slot()->add("task", l);
+}
+
+// Prints the outcome of a local run; the tasks not done are the verb's shortfalls.
 void report_local_run(const fs::path& dir, const sweep::LocalRunSummary& s) {
   std::size_t done = 0, incomplete = 0, failed = 0;
   for (const auto& [i, st] : s.finished) {
@@ -60,9 +69,8 @@ void report_local_run(const fs::path& dir, const sweep::LocalRunSummary& s) {
             << ", failed " << failed << "), skipped " << s.skipped << " complete ones\n";
   const sweep::Collected c = sweep::gather(dir);
   if (!c.all_done()) {
-    std::cout << "not done (" << c.incomplete + c.failed + c.missing << " of " << c.plan.tasks.size() << " tasks):\n";
-    for (const std::string& l : sweep::problem_lines(c)) std::cout << "  " << l << "\n";
-    set_exit_status(kExitIncomplete);
+    std::cout << "not done: " << c.incomplete + c.failed + c.missing << " of " << c.plan.tasks.size() << " tasks\n";
+    add_problems(c);
   }
   std::cout << "next: footbench sweep collect " << dir.string() << "\n";
 }
@@ -88,7 +96,8 @@ void print_submission(const sweep::SlurmSubmission& s, bool dry_run, std::size_t
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app) {
+void add_sweep_command(CLI::App& app, VerbOutcome& outcome) {
+  sweep_outcome_slot() = &outcome;
   CLI::App* sweep = app.add_subcommand("sweep", "studies of many tasks: plan, run locally or on SLURM, collect");
   sweep->require_subcommand(1);
 
@@ -155,7 +164,9 @@ void add_sweep_command(CLI::App& app) {
       std::cout << "task " << sweep::task_id(i) << " " << sweep::to_string(s.state) << (a ? "" : " (complete before: skipped)");
       if (!s.reason.empty()) std::cout << ": " << s.reason;
       std::cout << "\n";
-      if (s.state != sweep::TaskState::kDone) set_exit_status(kExitIncomplete);
+      if (s.state != sweep::TaskState::kDone)
+        sweep_outcome_slot()->add("task " + sweep::task_id(i), std::string(sweep::to_string(s.state)) +
+                                                                   (s.reason.empty() ? "" : ": " + s.reason));
     });
   }
   {
@@ -193,10 +204,8 @@ void add_sweep_command(CLI::App& app) {
       for (const std::string& f : c.files) std::cout << " " << f;
       std::cout << "\n";
       if (!c.all_done()) {
-        std::cout << "not done:\n";
-        for (const std::string& l : sweep::problem_lines(c)) std::cout << "  " << l << "\n";
-        std::cout << "rerun them: footbench sweep resume " << opt->dir << "\n";
-        set_exit_status(kExitIncomplete);
+        std::cout << "rerun the tasks not done: footbench sweep resume " << opt->dir << "\n";
+        add_problems(c);
       }
     });
   }
@@ -233,7 +242,7 @@ void add_sweep_command(CLI::App& app) {
       if (todo.empty()) {
         std::cout << "every task is complete: nothing to resume\n";
         const sweep::Collected c = sweep::gather(opt->dir);
-        if (!c.all_done()) set_exit_status(kExitIncomplete);
+        if (!c.all_done()) add_problems(c);
         return;
       }
       std::cout << "resuming " << todo.size() << " tasks: " << sweep::array_spec(todo) << "\n";

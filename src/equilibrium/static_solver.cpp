@@ -21,6 +21,11 @@ double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
+// Why the last residual evaluation of this thread failed (a path that cannot be computed at a
+// pose, a table asked outside its range): the cost functions return false, Ceres rejects the
+// step, and the point's status says why if it fails.
+thread_local std::string t_evaluation_error;
+
 // Ceres functor: the static residuals, padded to kMaxUnknowns with r_i = x_i for unused slots.
 struct StaticResidualFunctor {
   const Model* model;
@@ -31,7 +36,12 @@ struct StaticResidualFunctor {
   template <typename T>
   bool operator()(const T* x, T* r) const {
     thread_local StaticWorkspace<T> ws;
-    static_residuals(*model, *c, *layout, load, x, r, ws);
+    try {
+      static_residuals(*model, *c, *layout, load, x, r, ws);
+    } catch (const std::exception& e) {
+      t_evaluation_error = e.what();
+      return false;
+    }
     for (int i = layout->size; i < kMaxUnknowns; ++i) r[i] = x[i];
     return true;
   }
@@ -47,12 +57,17 @@ class StaticCostFunction : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(L.size);
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    if (jacobians && jacobians[0]) {
-      thread_local StaticWorkspace<PoseJet> ws;
-      static_residuals_and_jacobian(m_, c_, L_, load_, parameters[0], residuals, jacobians[0], ws);
-    } else {
-      thread_local StaticWorkspace<double> ws;
-      static_residuals(m_, c_, L_, load_, parameters[0], residuals, ws);
+    try {
+      if (jacobians && jacobians[0]) {
+        thread_local StaticWorkspace<PoseJet> ws;
+        static_residuals_and_jacobian(m_, c_, L_, load_, parameters[0], residuals, jacobians[0], ws);
+      } else {
+        thread_local StaticWorkspace<double> ws;
+        static_residuals(m_, c_, L_, load_, parameters[0], residuals, ws);
+      }
+    } catch (const std::exception& e) {
+      t_evaluation_error = e.what();
+      return false;
     }
     return true;
   }
@@ -147,7 +162,15 @@ PointResult StaticSolver::check(double load, std::vector<double> x, const std::s
   PointResult p;
   p.load = load;
   p.iterations = iterations;
-  const std::vector<double> r = residuals(load, x);
+  std::vector<double> r;
+  try {
+    r = residuals(load, x);
+  } catch (const std::exception& e) {
+    p.status = std::string("the residuals cannot be evaluated at the last iterate: ") + e.what();
+    std::replace(p.status.begin(), p.status.end(), ',', ';');
+    p.x = std::move(x);
+    return p;
+  }
   int worst_row = -1;
   double worst_ratio = 0;
   bool finite = true;
@@ -187,7 +210,8 @@ PointResult StaticSolver::check(double load, std::vector<double> x, const std::s
   return p;
 }
 
-PointResult StaticSolver::solve(double load, const std::vector<double>& x0) const {
+PointResult StaticSolver::solve(double load, const std::vector<double>& x0, int max_iterations,
+                                double max_seconds) const {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_ms();
   const StaticLayout& L = layout_;
@@ -214,7 +238,9 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   opt.minimizer_type = ceres::TRUST_REGION;
   opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   opt.linear_solver_type = ceres::DENSE_QR;
-  opt.max_num_iterations = options_.max_iterations;
+  opt.max_num_iterations = max_iterations > 0 ? max_iterations : options_.max_iterations;
+  opt.max_num_line_search_step_size_iterations = options_.max_line_search_steps;
+  if (max_seconds > 0) opt.max_solver_time_in_seconds = max_seconds;
   opt.initial_trust_region_radius = options_.initial_trust_region_radius;
   opt.function_tolerance = 1e-16;
   opt.gradient_tolerance = 1e-20;
@@ -225,6 +251,7 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   ResidualNormStop stop(options_.stop_residual_norm);
   if (options_.stop_residual_norm > 0) opt.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
+  t_evaluation_error.clear();
   ceres::Solve(opt, &problem, &summary);
 
   const bool usable = summary.termination_type == ceres::CONVERGENCE ||
@@ -232,6 +259,7 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
                       summary.termination_type == ceres::USER_SUCCESS;
   std::string status = ceres::TerminationTypeToString(summary.termination_type);
   if (summary.termination_type != ceres::CONVERGENCE) status += ": " + summary.message;
+  if (!t_evaluation_error.empty()) status += " (a residual evaluation failed: " + t_evaluation_error + ")";
   PointResult p = check(load, std::vector<double>(x, x + L.size), status, usable,
                         static_cast<int>(summary.iterations.size()));
   p.solve_time_ms =
@@ -240,46 +268,84 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0) cons
   return p;
 }
 
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A failed point that was not solved, at the last converged state.
+PointResult not_attempted(double load, const std::vector<double>& x, const std::string& why) {
+  PointResult p;
+  p.load = load;
+  p.status = "not attempted: " + why;
+  p.x = x;
+  return p;
+}
+
+}  // namespace
+
 std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) const {
+  const auto sweep_start = std::chrono::steady_clock::now();
   std::vector<PointResult> out;
   std::vector<double> x = initial_guess();
   bool have_previous = false, have_two = false;
   double previous_load = 0, second_load = 0;
   std::vector<double> second_x;  // the converged point before `x`
+  int failures_in_a_row = 0;
   for (double load : loads) {
+    if (failures_in_a_row >= options_.max_consecutive_failures) {
+      out.push_back(not_attempted(load, x, "the " + std::to_string(failures_in_a_row) +
+                                               " loads before it failed"));
+      continue;
+    }
+    if (seconds_since(sweep_start) >= options_.sweep_time_budget_s) {
+      std::ostringstream why;
+      why << "the sweep's time budget of " << options_.sweep_time_budget_s << " s was used up";
+      out.push_back(not_attempted(load, x, why.str()));
+      continue;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = thread_cpu_ms();
-    PointResult p;
+    const double seconds_left = std::min(options_.point_time_budget_s,
+                                         options_.sweep_time_budget_s - seconds_since(sweep_start));
     int iterations = 0, substeps = 0;
+    // One bounded solve: what is left of the point's iterations and time.
+    auto attempt = [&](double target, const std::vector<double>& start) {
+      const int it = std::min(options_.max_iterations, options_.max_point_iterations - iterations);
+      PointResult r = solve(target, start, std::max(it, 1), std::max(seconds_left - seconds_since(t0), 1e-3));
+      iterations += r.iterations;
+      return r;
+    };
+    auto budget_left = [&] {
+      return iterations < options_.max_point_iterations && seconds_since(t0) < seconds_left &&
+             substeps < options_.max_substeps;
+    };
+    PointResult p = not_attempted(load, x, "no solve");
     if (options_.extrapolate && have_two && previous_load != second_load) {
       // Secant predictor: x + (x - x_before) (load - l) / (l - l_before), inside the bounds.
       const double s = (load - previous_load) / (previous_load - second_load);
       std::vector<double> guess(x.size());
       for (std::size_t i = 0; i < x.size(); ++i)
         guess[i] = std::clamp(x[i] + s * (x[i] - second_x[i]), lower_[i], upper_[i]);
-      p = solve(load, guess);
-      iterations += p.iterations;
+      p = attempt(load, guess);
     }
-    if (!p.converged) {
-      p = solve(load, x);
-      iterations += p.iterations;
-    }
+    if (!p.converged && budget_left()) p = attempt(load, x);
     // Sub-step: bisect from the last converged load towards this one.
     if (!p.converged && have_previous) {
       std::vector<double> xs = x;
       double reached = previous_load;
       double step = (load - previous_load) / 2.0;
       int depth = 0;
-      while (!p.converged && depth <= options_.max_substep_depth) {
+      while (!p.converged && depth <= options_.max_substep_depth && budget_left()) {
         const double target = reached + step;
-        PointResult mid = solve(target, xs);
-        iterations += mid.iterations;
+        PointResult mid = attempt(target, xs);
         ++substeps;
         if (mid.converged) {
           xs = mid.x;
           reached = target;
-          p = solve(load, xs);
-          iterations += p.iterations;
+          if (!budget_left()) break;
+          p = attempt(load, xs);
           step = std::min(step, load - reached);
         } else {
           step /= 2.0;
@@ -288,12 +354,23 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
         if (std::abs(load - reached) < 1e-12) break;
       }
     }
+    if (!p.converged) {
+      std::ostringstream why;
+      if (iterations >= options_.max_point_iterations)
+        why << "gave up after " << iterations << " LM iterations (the point's budget): ";
+      else if (seconds_since(t0) >= seconds_left)
+        why << "gave up after " << seconds_left << " s (the point's time budget): ";
+      else if (substeps >= options_.max_substeps)
+        why << "gave up after " << substeps << " sub-steps: ";
+      p.status = why.str() + p.status;
+    }
     p.iterations = iterations;
     p.substeps = substeps;
     p.solve_time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     p.solve_cpu_ms = thread_cpu_ms() - c0;
     if (p.converged) {
+      failures_in_a_row = 0;
       if (have_previous) {
         second_x = x;
         second_load = previous_load;
@@ -302,6 +379,8 @@ std::vector<PointResult> StaticSolver::sweep(const std::vector<double>& loads) c
       x = p.x;
       have_previous = true;
       previous_load = load;
+    } else {
+      ++failures_in_a_row;
     }
     out.push_back(std::move(p));
   }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,6 +22,8 @@ struct FigureSize {
   double width_in, height_in;
   int png_width() const { return static_cast<int>(width_in * kPngDpi + 0.5); }
   int png_height() const { return static_cast<int>(height_in * kPngDpi + 0.5); }
+  double width_pt() const { return width_in * 72.0; }
+  double height_pt() const { return height_in * 72.0; }
 };
 
 // NAME.png, NAME.svg, NAME.pdf and NAME.gp from one base path.
@@ -88,5 +91,10 @@ class Script {
 // Runs gnuplot on out.script() for png, svg and pdf. A gnuplot error or warning, or a missing or
 // empty output file, throws std::runtime_error with gnuplot's message.
 void render(const OutputPaths& out);
+
+// A figure written whole: `draw` writes the script and renders it (Script, render) into a
+// staging folder next to `out`; the .png, .svg, .pdf and .gp then replace out's (io/output_dir.hpp
+// StagedFiles). A failure leaves out's previous files as they were.
+void write_figure(const OutputPaths& out, const std::function<void(const OutputPaths& staged)>& draw);
 
 }  // namespace footbench::plot

@@ -13,6 +13,7 @@
 
 #include "experiments/reference_data.hpp"
 #include "experiments/runner.hpp"
+#include "io/shortfall.hpp"
 
 namespace footbench {
 
@@ -31,6 +32,7 @@ struct RunOutcome {
   nlohmann::json report;   // also written as report.json
   std::string summary_text;  // the printed table (also in report.md)
   int points = 0, failed = 0, comparison_errors = 0;
+  Shortfalls shortfalls;     // failed points and comparisons not made (also in report.json)
   double wall_time_s = 0;
 };
 
@@ -43,8 +45,21 @@ ForceDeformationCurve simulated_curve(const ExperimentResult& er, const CaseResu
 // The comparison block of one experiment (cases, shifts, ratios) as JSON.
 nlohmann::json compare_experiment(const ExperimentResult& er, const std::filesystem::path& reference_dir);
 
+// What one experiment block of compare_experiment() could not deliver: every failed point
+// ("EXPERIMENT/CASE at LOAD N") and every comparison that could not be made, each with its
+// reason. `run` (e.g. "candidate") prefixes the items when not empty.
+Shortfalls experiment_shortfalls(const nlohmann::json& experiment_block, const std::string& run = "");
+
+nlohmann::json shortfalls_json(const Shortfalls& s);
+// "## Incomplete" and one "- ITEM: REASON" line each (empty when none): the end of report.md.
+std::string shortfalls_markdown(const Shortfalls& s);
+
 // Run, write every file and build the report.
 RunOutcome run_and_report(const RunRequest& request);
+
+// The text of a JSON report file (2-space indent, newline at the end). Bytes that are not UTF-8
+// (in a message quoting a malformed input file) are replaced by U+FFFD, never an exception.
+std::string json_file_text(const nlohmann::json& j);
 
 // Markdown table(s) of a report (the same text is printed by `footbench run`).
 std::string report_markdown(const nlohmann::json& report);
