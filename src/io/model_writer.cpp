@@ -41,21 +41,25 @@ const std::map<std::string, std::vector<ParamUnit>, std::less<>>& law_parameter_
         {"theta1", "rad"},
         {"theta2", "rad"}}},
       {"LinearRotationalSpring", {{"stiffness", "N m/rad"}, {"rest_angle", "rad"}}},
+      {"LinearRotationalDamper", {{"damping", "N m s/rad"}}},
   };
   return table;
 }
 
 constexpr std::size_t kWrapColumn = 100;  // strings longer than this are wrapped
 
-// Context of one document: which coordinates are translations (for the "rad or m" units).
+// Context of one document: which coordinates are translations (for the "rad or m" units): the
+// last three of a rig6 joint, the last two of a planar joint, and those of a custom joint that
+// drive no rotation.
 struct WriteContext {
   std::set<std::string> translational;
   std::vector<std::string> coordinate_order;
 };
 
-std::string entry_label(const ModelSectionSpec& s, const toml::table& t, std::size_t index) {
+std::string entry_label(const ModelSectionSpec& s, const toml::table& t, std::size_t index,
+                        bool as_array) {
   std::string label = s.name;
-  if (!s.is_array) return label;
+  if (!as_array) return label;
   if (auto n = t["name"].value<std::string>()) return label + "[" + *n + "]";
   return label + "[" + std::to_string(index) + "]";
 }
@@ -146,6 +150,116 @@ std::string key_unit(const ModelSectionSpec& s, const ModelKeySpec& k, const tom
   return k.unit;
 }
 
+// Inline text of a function table with its keys in a fixed order (a generic fallback orders
+// alphabetically).
+std::string function_text(const toml::node& v, const std::string& where) {
+  const toml::table* f = v.as_table();
+  if (!f) throw std::logic_error("model writer: " + where + ": a function must be a table");
+  static const char* const kOrder[] = {"type", "value", "slope", "intercept", "x", "y", "scale"};
+  std::string out = "{ ";
+  bool first = true;
+  for (const char* k : kOrder) {
+    if (const toml::node* x = f->get(k)) {
+      out += std::string(first ? "" : ", ") + k + " = " + scalar_text(*x, where + "." + k);
+      first = false;
+    }
+  }
+  for (auto&& [k, x] : *f) {
+    (void)x;
+    if (std::find(std::begin(kOrder), std::end(kOrder), k.str()) == std::end(kOrder))
+      throw std::logic_error("model writer: " + where + "." + std::string(k.str()) + ": unknown key");
+  }
+  return out + " }";
+}
+
+bool path_has_moving_point(const toml::array& path) {
+  for (const toml::node& p : path)
+    if (const toml::table* t = p.as_table(); t && t->get("moving")) return true;
+  return false;
+}
+
+// `key = [a, b, ...]` of numbers, wrapped at kWrapColumn, continuation lines aligned after '['.
+std::string wrapped_array(const std::string& key, const toml::array& a, const std::string& where) {
+  const std::string indent(key.size() + 4, ' ');
+  std::string out, line = key + " = [";
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string item = scalar_text(*a.get(i), where) + (i + 1 < a.size() ? "," : "]");
+    const std::string sep = line.back() == '[' ? "" : " ";
+    if (line.size() + sep.size() + item.size() > kWrapColumn && line.size() > indent.size()) {
+      out += line + "\n";
+      line = indent + item;
+    } else {
+      line += sep + item;
+    }
+  }
+  if (a.empty()) line += "]";
+  return out + line;
+}
+
+// A path with a moving point: [[SECTION.path]] tables, each point's keys on their own lines and
+// a moving point's functions as [SECTION.path.moving.x] tables.
+void write_path_tables(std::ostringstream& o, const std::string& section, const toml::array& path,
+                       const std::string& where) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const toml::table* p = path.get(i)->as_table();
+    const std::string w = where + ".path[" + std::to_string(i) + "]";
+    if (!p) throw std::logic_error("model writer: " + w + ": not a table");
+    o << "\n[[" << section << ".path]]\n";
+    o << "body = " << scalar_text(*p->get("body"), w + ".body") << "\n";
+    if (const toml::node* l = p->get("location"))
+      o << "location = " << scalar_text(*l, w + ".location") << "  # m, body frame\n";
+    if (const toml::table* c = (*p)["condition"].as_table())
+      o << "condition = { coordinate = " << scalar_text(*c->get("coordinate"), w)
+        << ", range = " << scalar_text(*c->get("range"), w) << " }  # rad or m\n";
+    if (const toml::table* m = (*p)["moving"].as_table()) {
+      o << "\n[" << section << ".path.moving]\n";
+      o << "coordinate = " << scalar_text(*m->get("coordinate"), w + ".moving.coordinate") << "\n";
+      for (const char* axis : {"x", "y", "z"}) {
+        const toml::table* f = (*m)[axis].as_table();
+        const std::string fw = w + ".moving." + axis;
+        if (!f) throw std::logic_error("model writer: " + fw + ": missing function");
+        o << "\n[" << section << ".path.moving." << axis << "]  # m, body frame, as a function of "
+          << "the coordinate\n";
+        for (const char* k : {"type", "value", "slope", "intercept", "x", "y", "scale"}) {
+          const toml::node* v = f->get(k);
+          if (!v) continue;
+          if (const toml::array* a = v->as_array())
+            o << wrapped_array(k, *a, fw + "." + k) << "\n";
+          else
+            o << k << " = " << scalar_text(*v, fw + "." + k) << "\n";
+        }
+      }
+    }
+    for (auto&& [k, x] : *p) {
+      (void)x;
+      if (k != "body" && k != "location" && k != "condition" && k != "moving")
+        throw std::logic_error("model writer: " + w + "." + std::string(k.str()) + ": unknown key");
+    }
+  }
+}
+
+// A custom joint's transform: one inline axis per line, keys in a fixed order.
+void write_transform(std::ostringstream& o, const toml::array& transform, const std::string& where) {
+  o << "transform = [  # axis: unit on load; rotations in sequence (body-fixed), translations "
+       "along the parent frame; rad or m\n";
+  for (std::size_t i = 0; i < transform.size(); ++i) {
+    const toml::table* a = transform.get(i)->as_table();
+    const std::string w = where + ".transform[" + std::to_string(i) + "]";
+    if (!a || !a->get("type") || !a->get("axis") || !a->get("function"))
+      throw std::logic_error("model writer: " + w + ": needs type, axis and function");
+    for (auto&& [k, x] : *a) {
+      (void)x;
+      if (k != "type" && k != "axis" && k != "coordinate" && k != "function")
+        throw std::logic_error("model writer: " + w + "." + std::string(k.str()) + ": unknown key");
+    }
+    o << "  { type = " << scalar_text(*a->get("type"), w);
+    if (const toml::node* c = a->get("coordinate")) o << ", coordinate = " << scalar_text(*c, w);
+    o << ", axis = " << scalar_text(*a->get("axis"), w)
+      << ", function = " << function_text(*a->get("function"), w + ".function") << " },\n";
+  }
+  o << "]\n";
+}
+
 void write_path(std::ostringstream& o, const toml::array& path, const std::string& where) {
   o << "path = [  # location: m, in the body frame; condition range: rad\n";
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -201,16 +315,17 @@ void write_subtable(std::ostringstream& o, const std::string& header, const toml
 }
 
 void write_entry(std::ostringstream& o, const ModelSectionSpec& s, const toml::table& t,
-                 std::size_t index, const WriteContext& ctx) {
-  const std::string where = entry_label(s, t, index);
+                 std::size_t index, const WriteContext& ctx, bool as_array) {
+  const std::string where = entry_label(s, t, index, as_array);
   for (auto&& [k, v] : t) {
     (void)v;
     if (!find_model_key(s, k.str()))
       throw std::logic_error("model writer: " + where + "." + std::string(k.str()) +
                              ": unknown key (allowed: " + allowed_keys_text(s) + ")");
   }
-  o << "\n" << (s.is_array ? "[[" : "[") << s.name << (s.is_array ? "]]" : "]") << "\n";
+  o << "\n" << (as_array ? "[[" : "[") << s.name << (as_array ? "]]" : "]") << "\n";
   std::vector<std::string> subtables;
+  const toml::array* path_tables = nullptr;  // a path with a moving point, written last
   for (const ModelKeySpec& k : s.keys) {
     const toml::node* v = t.get(k.key);
     if (!v) {
@@ -222,7 +337,12 @@ void write_entry(std::ostringstream& o, const ModelSectionSpec& s, const toml::t
     if (v->is_table()) {
       subtables.push_back(key);
     } else if (key == "path") {
-      write_path(o, *v->as_array(), where);
+      if (path_has_moving_point(*v->as_array()))
+        path_tables = v->as_array();
+      else
+        write_path(o, *v->as_array(), where);
+    } else if (key == "transform") {
+      write_transform(o, *v->as_array(), where);
     } else if (key == "wraps") {
       write_wraps(o, *v->as_array(), where);
     } else if (auto str = v->as_string()) {
@@ -246,6 +366,7 @@ void write_entry(std::ostringstream& o, const ModelSectionSpec& s, const toml::t
     }
     write_subtable(o, std::string(s.name) + "." + key, sub, order, where + "." + key);
   }
+  if (path_tables) write_path_tables(o, s.name, *path_tables, where);
 }
 
 }  // namespace
@@ -273,9 +394,12 @@ const std::vector<ModelSectionSpec>& model_sections() {
         {"parent", "", true},
         {"child", "", true},
         {"location_in_parent", "m, parent frame", true},
+        {"orientation_in_parent", "rad, X-Y-Z body-fixed, of the joint frame in the parent", false},
         {"location_in_child", "m, child frame", true},
+        {"orientation_in_child", "rad, X-Y-Z body-fixed, of the joint frame in the child", false},
         {"axis", "parent frame, normalised on load", false},
         {"coordinates", "", false},
+        {"transform", "", false},
         {"source", "", false}}},
       {"coordinates",
        true,
@@ -323,7 +447,8 @@ const std::vector<ModelSectionSpec>& model_sections() {
         {"parameters", "", false},
         {"path", "", true},
         {"wraps", "", false},
-        {"source", "", false}}},
+        {"source", "", false}},
+       /*table_or_array=*/true},
       {"ligaments",
        true,
        {{"name", "", true},
@@ -347,6 +472,10 @@ const std::vector<ModelSectionSpec>& model_sections() {
         {"passive_shift", "normalised fibre length", true},
         {"passive_scale", "1", true},
         {"strength", "1", true},
+        {"activation_time", "s", false},
+        {"deactivation_time", "s", false},
+        {"specific_tension", "Pa", false},
+        {"slow_twitch_ratio", "1", false},
         {"path", "", true},
         {"wraps", "", false},
         {"source", "", false}}},
@@ -359,6 +488,15 @@ const std::vector<ModelSectionSpec>& model_sections() {
         {"in_static_tests", "", true},
         {"in_gait", "", true},
         {"source", "", false}}},
+      {"actuators",
+       true,
+       {{"name", "", true},
+        {"coordinate", "", true},
+        {"optimal_force", "N m (N for a translation) per unit activation", true},
+        {"activation_time", "s", true},
+        {"min_control", "1", true},
+        {"max_control", "1", true},
+        {"source", "", false}}},
       {"static_test",
        false,
        {{"knee_angle", "rad", true},
@@ -367,6 +505,12 @@ const std::vector<ModelSectionSpec>& model_sections() {
         {"body_weight_gravity", "m/s^2", true},
         {"midtarsal_ligaments", "", true},
         {"bounds", "", true},
+        {"source", "", false}}},
+      {"gait",
+       false,
+       {{"no_muscle_moment_coordinates", "", true},
+        {"midtarsal_ligaments", "", true},
+        {"conditional_point_blend_width", "rad or m", true},
         {"source", "", false}}},
   };
   return sections;
@@ -443,16 +587,30 @@ std::string quote_toml_string(std::string_view s) {
 }
 
 std::string write_model_toml(const toml::table& doc, const std::vector<std::string>& header_lines) {
-  // Context: translational coordinates are the last three of every rig6 joint.
+  // Context: translational coordinates (see WriteContext).
   WriteContext ctx;
   if (const toml::array* joints = doc["joints"].as_array()) {
     for (const toml::node& j : *joints) {
       const toml::table* t = j.as_table();
-      if (!t || t->get("type") == nullptr || (*t)["type"].value_or(std::string()) != "rig6")
-        continue;
-      if (const toml::array* c = (*t)["coordinates"].as_array())
-        for (std::size_t i = 3; i < c->size(); ++i)
-          if (auto n = c->get(i)->value<std::string>()) ctx.translational.insert(*n);
+      if (!t) continue;
+      const std::string type = (*t)["type"].value_or(std::string());
+      const std::size_t first = type == "rig6" ? 3 : type == "planar" ? 1 : 0;
+      if (first > 0)
+        if (const toml::array* c = (*t)["coordinates"].as_array())
+          for (std::size_t i = first; i < c->size(); ++i)
+            if (auto n = c->get(i)->value<std::string>()) ctx.translational.insert(*n);
+      if (type == "custom" && (*t)["transform"].is_array()) {
+        std::set<std::string> rotational, translational;
+        for (const toml::node& a : *(*t)["transform"].as_array()) {
+          const toml::table* at = a.as_table();
+          if (!at) continue;
+          if (auto n = (*at)["coordinate"].value<std::string>())
+            ((*at)["type"].value_or(std::string()) == "rotation" ? rotational : translational)
+                .insert(*n);
+        }
+        for (const std::string& n : translational)
+          if (!rotational.count(n)) ctx.translational.insert(n);
+      }
     }
   }
   if (const toml::array* coords = doc["coordinates"].as_array())
@@ -483,18 +641,18 @@ std::string write_model_toml(const toml::table& doc, const std::vector<std::stri
   for (const ModelSectionSpec& s : model_sections()) {
     const toml::node* v = doc.get(s.name);
     if (!v) continue;
-    if (s.is_array) {
+    if (s.is_array || (s.table_or_array && v->is_array())) {
       const toml::array* a = v->as_array();
       if (!a) throw std::logic_error(std::string("model writer: ") + s.name + " is not an array");
       for (std::size_t i = 0; i < a->size(); ++i) {
         const toml::table* t = a->get(i)->as_table();
         if (!t) throw std::logic_error(std::string("model writer: ") + s.name + " entry not a table");
-        write_entry(o, s, *t, i, ctx);
+        write_entry(o, s, *t, i, ctx, /*as_array=*/true);
       }
     } else {
       const toml::table* t = v->as_table();
       if (!t) throw std::logic_error(std::string("model writer: ") + s.name + " is not a table");
-      write_entry(o, s, *t, 0, ctx);
+      write_entry(o, s, *t, 0, ctx, /*as_array=*/false);
     }
   }
   return o.str();

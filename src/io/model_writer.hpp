@@ -21,11 +21,14 @@ struct ModelKeySpec {
   bool required;
 };
 
-// A section of the model file: a plain table ([floor]) or an array of tables ([[bodies]]).
+// A section of the model file: a plain table ([floor]) or an array of tables ([[bodies]]);
+// `table_or_array` sections may be either ([plantar_fascia] for one, [[plantar_fascia]] for
+// several).
 struct ModelSectionSpec {
   const char* name;
   bool is_array;
   std::vector<ModelKeySpec> keys;
+  bool table_or_array = false;
 };
 
 // Top-level keys (format, name, source, gravity) and then the sections, in file order.
@@ -44,6 +47,9 @@ std::string format_float(double v);
 std::string quote_toml_string(std::string_view s);
 
 // The model file text: `header_lines` as "# ..." comment lines, then the document.
+// Paths are written one inline point per line, or, when a point moves (OpenSim MovingPathPoint:
+// functions with spline knots), as [[SECTION.path]] tables after the entry's keys. A custom
+// joint's transform is one inline axis per line.
 // Throws std::logic_error for a key that is not in the schema or a missing required key (the
 // importer builds documents only from the schema, so this is a programming error).
 std::string write_model_toml(const toml::table& doc, const std::vector<std::string>& header_lines);

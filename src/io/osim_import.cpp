@@ -178,6 +178,7 @@ struct Coord {
 struct JointFrame {
   std::string body;
   V3 translation{0, 0, 0};
+  V3 orientation{0, 0, 0};  // X-Y-Z body-fixed, rad (whole-body import only)
 };
 
 struct Joint {
@@ -190,12 +191,13 @@ struct Joint {
   Coord coord;
 };
 
-// Resolve a joint's socket frame: a PhysicalOffsetFrame of the joint (translation, orientation
-// must be 0 0 0) or a body path.
-JointFrame joint_frame(const Source& src, pugi::xml_node joint, const char* socket_name) {
+// Resolve a joint's socket frame: a PhysicalOffsetFrame of the joint (translation; orientation
+// must be 0 0 0 unless `orientation_ok`) or a body path.
+JointFrame joint_frame(const Source& src, pugi::xml_node joint, const char* socket_name,
+                       bool orientation_ok = false) {
   pugi::xml_node socket = require_child(src, joint, socket_name);
   const std::string ref = trim(socket.text().get());
-  if (!ref.empty() && ref[0] == '/') return {body_of_frame_path(src, socket), {0, 0, 0}};
+  if (!ref.empty() && ref[0] == '/') return {body_of_frame_path(src, socket), {0, 0, 0}, {0, 0, 0}};
   for (pugi::xml_node f : element_children(joint.child("frames"))) {
     if (ref != f.attribute("name").value()) continue;
     if (std::string(f.name()) != "PhysicalOffsetFrame")
@@ -204,6 +206,11 @@ JointFrame joint_frame(const Source& src, pugi::xml_node joint, const char* sock
     jf.body = body_of_frame_path(src, require_child(src, f, "socket_parent"));
     jf.translation = child_vec3(src, f, "translation");
     const V3 o = child_vec3(src, f, "orientation");
+    if (orientation_ok) {
+      jf.orientation = o;
+      for (double& x : jf.orientation) x = x == 0.0 ? 0.0 : x;  // "-0" -> 0
+      return jf;
+    }
     if (o[0] != 0 || o[1] != 0 || o[2] != 0)
       fail(src, xpath(f.child("orientation")),
            dq(trim(f.child("orientation").text().get())),
@@ -278,8 +285,10 @@ void parse_custom_joint_as_pin(const Source& src, Joint& j) {
     if (!fn) fail(src, xpath(ax) + "/function", "", "missing element");
     const AxisFunction kind = classify_function(src, fn);
     const std::vector<std::string> ac = split_ws(ax.child_value("coordinates"));
-    const std::string what = "<" + std::string(fn.name()) + "> of [" +
-                             trim(ax.child_value("coordinates")) + "]";
+    // (Built by appending: GCC 12 warns falsely, -Werror=restrict, on "literal" + string here.)
+    std::string what = "<";
+    what += fn.name();
+    what += "> of [" + trim(ax.child_value("coordinates")) + "]";
     const std::string rule = "unsupported TransformAxis " + std::string(an) + " in CustomJoint " +
                              j.name + ": only a pin is supported (rotation1 = LinearFunction "
                              "slope 1 of one coordinate, every other axis Constant 0 or a "
@@ -300,6 +309,83 @@ void parse_custom_joint_as_pin(const Source& src, Joint& j) {
              driven + ")");
   j.coord = parse_coordinate(src, coords[0]);
   j.is_pin = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Whole-body pieces: functions, transforms, coordinates with OpenSim defaults.
+
+// An OpenSim Function element as a model-format function table ({type, value | slope, intercept
+// | x, y, scale}); a MultiplierFunction's scale multiplies (nested ones too). `context` names the
+// user of the function in messages; a SimmSpline is refused unless `spline_ok`.
+toml::table osim_function(const Source& src, pugi::xml_node f, bool spline_ok,
+                          const std::string& context) {
+  const std::string type = f.name();
+  if (type == "MultiplierFunction") {
+    const double scale = child_number(src, f, "scale");
+    const auto inner = element_children(require_child(src, f, "function"));
+    if (inner.size() != 1)
+      fail(src, xpath(f) + "/function", "", "a MultiplierFunction holds exactly one function");
+    toml::table t = osim_function(src, inner[0], spline_ok, context);
+    t.insert_or_assign("scale", t["scale"].value_or(1.0) * scale);
+    return t;
+  }
+  if (type == "Constant") return toml::table{{"type", "constant"}, {"value", child_number(src, f, "value")}};
+  if (type == "LinearFunction") {
+    const auto c = numbers_of(src, require_child(src, f, "coefficients"), 2);
+    return toml::table{{"type", "linear"}, {"slope", c[0]}, {"intercept", c[1]}};
+  }
+  if (type == "SimmSpline" && spline_ok) {
+    const std::string xs = trim(require_child(src, f, "x").text().get());
+    const std::size_t n = split_ws(xs).size();
+    if (n < 2) fail(src, xpath(f.child("x")), dq(xs), "a SimmSpline needs at least 2 knots");
+    return toml::table{{"type", "simm_spline"},
+                       {"x", to_array(numbers_of(src, f.child("x"), n))},
+                       {"y", to_array(numbers_of(src, require_child(src, f, "y"), n))}};
+  }
+  fail(src, xpath(f), "",
+       unsupported_text(f, context + std::string(": supported functions are Constant, "
+                                                 "LinearFunction") +
+                               (spline_ok ? ", SimmSpline" : "") +
+                               " and a MultiplierFunction of those"));
+}
+
+bool is_constant_zero(const toml::table& f) {
+  return f["type"].value_or(std::string()) == "constant" &&
+         f["value"].value_or(1.0) * f["scale"].value_or(1.0) == 0.0;
+}
+
+// A Coordinate with OpenSim's defaults for absent properties (Coordinate::constructProperties:
+// default_value 0, range [-10, 10], clamped false, locked false); `defaults` lists those used.
+Coord parse_coordinate_with_defaults(const Source& src, pugi::xml_node c, std::string& defaults) {
+  Coord k;
+  k.node = c;
+  k.name = c.attribute("name").value();
+  auto note = [&](const std::string& d) { defaults += (defaults.empty() ? "" : ", ") + d; };
+  if (c.child("default_value")) {
+    k.default_value = child_number(src, c, "default_value");
+  } else {
+    note("default_value 0");
+  }
+  if (c.child("range")) {
+    const auto r = numbers_of(src, c.child("range"), 2);
+    k.range_min = r[0];
+    k.range_max = r[1];
+  } else {
+    k.range_min = -10;
+    k.range_max = 10;
+    note("range -10 10");
+  }
+  if (c.child("clamped")) {
+    k.clamped = child_bool(src, c, "clamped");
+  } else {
+    note("clamped false");
+  }
+  if (c.child("locked")) {
+    k.locked = child_bool(src, c, "locked");
+  } else {
+    note("locked false");
+  }
+  return k;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -351,7 +437,8 @@ void check_names(ImportReport& r, const std::string& what, const std::vector<std
 
 class Importer {
  public:
-  Importer(const std::string& path, const OsimImportOptions& opt) : opt_(opt) {
+  Importer(const std::string& path, const OsimImportOptions& opt, bool whole_body)
+      : opt_(opt), whole_body_(whole_body) {
     src_.file = path;
     src_.file_name = fs::path(path).filename().string();
     root_ = opt.root.empty() ? "tibia_" + opt.side : opt.root;
@@ -360,10 +447,18 @@ class Importer {
   ImportResult run();
 
  private:
+  ImportResult run_whole_body();
   void load();
   void read_joints();
   void select_subsystem();
   void import_bodies_and_joints();
+  void select_whole_body();
+  void import_whole_body_joints();
+  toml::table whole_body_joint(const Joint& j, const JointFrame& parent, const JointFrame& child);
+  toml::array custom_transform(const Joint& j, std::vector<std::string>& used, std::string& note);
+  void add_whole_body_coordinate(const Coord& c, const std::string& joint, const std::string& defaults);
+  void import_actuator(pugi::xml_node force);
+  toml::table moving_point(pugi::xml_node p, const std::string& body, pugi::xml_node force);
   void import_wrap_objects();
   void import_forces();
   bool import_path(pugi::xml_node force, toml::table& out);
@@ -373,12 +468,15 @@ class Importer {
   void scan_other_sets();
   bool touches_subsystem(pugi::xml_node n) const;
   bool is_foot_body(const std::string& b) const { return bodies_.count(b) && b != root_; }
-  bool in_subsystem(const std::string& b) const { return bodies_.count(b) || b == frame_; }
+  bool in_subsystem(const std::string& b) const {
+    return bodies_.count(b) || (!frame_.empty() && b == frame_);
+  }
   std::string note_source(pugi::xml_node n) const {
     return src_.file_name + " " + std::string(n.name()) + " " + n.attribute("name").value();
   }
 
   OsimImportOptions opt_;
+  bool whole_body_ = false;  // the whole model (docs/opensim-import.md "Whole-body models")
   Source src_;
   std::string root_;
   pugi::xml_document xml_;
@@ -398,8 +496,11 @@ class Importer {
   std::string floor_name_;
 
   toml::array bodies_out_, frames_out_, joints_out_, coords_out_, cylinders_out_, spheres_out_,
-      ligaments_out_, muscles_out_;
+      ligaments_out_, muscles_out_, fasciae_out_, actuators_out_;
   std::optional<toml::table> fascia_out_;
+  int moving_locations_ignored_ = 0;
+  std::set<std::string> unknown_contact_properties_;  // of SmoothSphereHalfSpaceForce  // <location> of MovingPathPoints (OpenSim overwrites it)
+  std::set<std::string> moving_coordinates_;  // coordinates moving path points depend on
   std::vector<std::string> muscle_names_, ligament_names_, sphere_names_;
   ImportReport report_;
 };
@@ -595,6 +696,246 @@ void Importer::import_bodies_and_joints() {
   }
 }
 
+// ---- whole-body mode -------------------------------------------------------------------------
+
+// Every body, in BodySet order; every joint; each body the child of exactly one joint, the tree
+// rooted at ground.
+void Importer::select_whole_body() {
+  std::map<std::string, const Joint*> parent_joint;
+  for (Joint& j : joints_) {
+    j.parent.body = joint_frame_body_lenient(j.node, "socket_parent_frame");
+    j.child.body = joint_frame_body_lenient(j.node, "socket_child_frame");
+    if (!body_nodes_.count(j.child.body))
+      fail(src_, xpath(j.node) + "/socket_child_frame", dq(j.child.body), "no body of that name");
+    if (j.parent.body != "ground" && !body_nodes_.count(j.parent.body))
+      fail(src_, xpath(j.node) + "/socket_parent_frame", dq(j.parent.body), "no body of that name");
+    if (parent_joint.count(j.child.body))
+      fail(src_, xpath(j.node), "",
+           "body " + j.child.body + " is the child of two joints (closed loop)");
+    parent_joint[j.child.body] = &j;
+  }
+  for (pugi::xml_node b : element_children(model_.child("BodySet").child("objects"))) {
+    const std::string name = b.attribute("name").value();
+    if (!parent_joint.count(name))
+      fail(src_, xpath(b), "", "body " + name + " is the child of no joint");
+    bodies_.insert(name);
+    body_order_.push_back(name);
+  }
+  for (const Joint& j : joints_) tree_joints_.push_back(&j);
+}
+
+void Importer::add_whole_body_coordinate(const Coord& c, const std::string& joint,
+                                         const std::string& defaults) {
+  if (c.node.child("prescribed") && trim(c.node.child_value("prescribed")) == "true")
+    report_.unsupported.push_back(unsupported_text(c.node, "prescribed coordinate (imported as free)"));
+  std::string source = src_.file_name + " Coordinate " + c.name + " of " + joint;
+  if (!defaults.empty()) source += "; absent in the .osim, OpenSim defaults (Coordinate.cpp): " + defaults;
+  coords_out_.push_back(toml::table{{"name", c.name},
+                                    {"default", c.default_value},
+                                    {"range", toml::array{c.range_min, c.range_max}},
+                                    {"clamped", c.clamped},
+                                    {"locked", c.locked},
+                                    {"source", source}});
+  coordinate_names_.insert(c.name);
+}
+
+// The transform of a CustomJoint: rotation1-3 then translation1-3 in file order, each with its
+// axis, coordinate (0 or 1) and function; axes that are constant 0 (a Constant 0 or a
+// MultiplierFunction of one) move nothing and are left out (listed in `note`). `used` collects
+// the coordinates the kept axes name.
+toml::array Importer::custom_transform(const Joint& j, std::vector<std::string>& used,
+                                       std::string& note) {
+  pugi::xml_node st = require_child(src_, j.node, "SpatialTransform");
+  toml::array out;
+  std::string omitted;
+  for (const char* an : {"rotation1", "rotation2", "rotation3", "translation1", "translation2",
+                         "translation3"}) {
+    pugi::xml_node ax = st.find_child_by_attribute("TransformAxis", "name", an);
+    if (!ax) fail(src_, xpath(st) + "/TransformAxis[@name='" + an + "']", "", "missing element");
+    pugi::xml_node fn = axis_function_node(ax);
+    if (!fn) fail(src_, xpath(ax) + "/function", "", "missing element");
+    const std::string context = "TransformAxis " + std::string(an) + " of CustomJoint " + j.name;
+    toml::table f = osim_function(src_, fn, /*spline_ok=*/false, context);
+    const std::vector<std::string> coords = split_ws(ax.child_value("coordinates"));
+    if (coords.size() > 1)
+      fail(src_, xpath(ax) + "/coordinates", dq(trim(ax.child_value("coordinates"))),
+           context + ": a function of more than one coordinate is not supported");
+    if (is_constant_zero(f)) {
+      omitted += (omitted.empty() ? "" : ", ") + std::string(an);
+      continue;
+    }
+    const bool rotation = std::string(an).rfind("rotation", 0) == 0;
+    toml::table a{{"type", rotation ? "rotation" : "translation"},
+                  {"axis", to_array(child_vec3(src_, ax, "axis"))}};
+    const bool constant = f["type"].value_or(std::string()) == "constant";
+    if (!constant) {
+      if (coords.empty())
+        fail(src_, xpath(ax) + "/coordinates", "",
+             context + ": a " + std::string(fn.name()) + " needs a coordinate");
+      a.insert("coordinate", coords[0]);
+      if (std::find(used.begin(), used.end(), coords[0]) == used.end()) used.push_back(coords[0]);
+    }
+    a.insert("function", std::move(f));
+    out.push_back(std::move(a));
+  }
+  if (!omitted.empty()) note = "constant-0 transform axes left out: " + omitted;
+  return out;
+}
+
+toml::table Importer::whole_body_joint(const Joint& j, const JointFrame& parent,
+                                       const JointFrame& child) {
+  toml::table t{{"name", j.name},
+                {"parent", parent.body},
+                {"child", child.body},
+                {"location_in_parent", to_array(parent.translation)},
+                {"location_in_child", to_array(child.translation)}};
+  auto nonzero = [](const V3& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; };
+  if (nonzero(parent.orientation)) t.insert("orientation_in_parent", to_array(parent.orientation));
+  if (nonzero(child.orientation)) t.insert("orientation_in_child", to_array(child.orientation));
+  return t;
+}
+
+void Importer::import_whole_body_joints() {
+  for (const std::string& b : body_order_) {
+    pugi::xml_node n = body_nodes_.at(b);
+    const auto inertia = numbers_of(src_, require_child(src_, n, "inertia"), 6);
+    bodies_out_.push_back(toml::table{{"name", b},
+                                      {"mass", child_number(src_, n, "mass")},
+                                      {"com", to_array(child_vec3(src_, n, "mass_center"))},
+                                      {"inertia", to_array(inertia)},
+                                      {"source", note_source(n)}});
+  }
+  for (const Joint* jp : tree_joints_) {
+    const Joint& j = *jp;
+    const JointFrame parent = joint_frame(src_, j.node, "socket_parent_frame", true);
+    const JointFrame child = joint_frame(src_, j.node, "socket_child_frame", true);
+    toml::table t = whole_body_joint(j, parent, child);
+    std::vector<Coord> coords;
+    std::vector<std::string> defaults;
+    for (pugi::xml_node c : element_children(j.node.child("coordinates"))) {
+      defaults.emplace_back();
+      coords.push_back(parse_coordinate_with_defaults(src_, c, defaults.back()));
+    }
+    std::string source = note_source(j.node);
+    auto coordinate_list = [&] {
+      toml::array a;
+      for (const Coord& c : coords) a.push_back(c.name);
+      return a;
+    };
+    auto require_count = [&](std::size_t n, const char* what) {
+      if (coords.size() != n)
+        fail(src_, xpath(j.node) + "/coordinates", std::to_string(coords.size()) + " coordinates",
+             std::string(what) + " " + j.name + " needs exactly " + std::to_string(n));
+    };
+    if (j.type == "CustomJoint") {
+      std::vector<std::string> used;
+      std::string note;
+      toml::array transform = custom_transform(j, used, note);
+      for (const Coord& c : coords)
+        if (std::find(used.begin(), used.end(), c.name) == used.end())
+          fail(src_, xpath(c.node), "", "Coordinate " + c.name + " of CustomJoint " + j.name +
+                                            " drives no TransformAxis");
+      for (const std::string& u : used) {
+        bool listed = false;
+        for (const Coord& c : coords) listed = listed || c.name == u;
+        if (!listed)
+          fail(src_, xpath(j.node) + "/SpatialTransform", dq(u),
+               "a TransformAxis of CustomJoint " + j.name + " names a coordinate the joint does not have");
+      }
+      if (transform.empty())
+        fail(src_, xpath(j.node), "", "CustomJoint " + j.name + ": every TransformAxis is constant 0");
+      t.insert("type", "custom");
+      t.insert("transform", std::move(transform));
+      if (!note.empty()) source += "; " + note;
+    } else if (j.type == "PinJoint") {
+      require_count(1, "PinJoint");
+      t.insert("type", "pin");
+      t.insert("axis", to_array(V3{0, 0, 1}));
+      t.insert("coordinates", coordinate_list());
+      source += " (rotation about z of the parent offset frame)";
+    } else if (j.type == "PlanarJoint") {
+      require_count(3, "PlanarJoint");
+      t.insert("type", "planar");
+      t.insert("coordinates", coordinate_list());
+      source += " (coordinates rz, tx, ty)";
+    } else if (j.type == "WeldJoint") {
+      require_count(0, "WeldJoint");
+      t.insert("type", "weld");
+    } else {
+      fail(src_, xpath(j.node), "",
+           unsupported_text(j.node, "supported joints: CustomJoint, PinJoint, PlanarJoint, WeldJoint"));
+    }
+    t.insert("source", source);
+    joints_out_.push_back(std::move(t));
+    for (std::size_t k = 0; k < coords.size(); ++k)
+      add_whole_body_coordinate(coords[k], j.name, defaults[k]);
+  }
+}
+
+// ActivationCoordinateActuator: coordinate, optimal_force, activation_time_constant, controls.
+void Importer::import_actuator(pugi::xml_node f) {
+  const std::string name = f.attribute("name").value();
+  const std::string coord = last_component(child_text(src_, f, "coordinate"));
+  if (!coordinate_names_.count(coord))
+    fail(src_, xpath(f.child("coordinate")), dq(coord), "no coordinate of that name");
+  actuators_out_.push_back(toml::table{
+      {"name", name},
+      {"coordinate", coord},
+      {"optimal_force", child_number(src_, f, "optimal_force")},
+      {"activation_time", child_number(src_, f, "activation_time_constant")},
+      {"min_control", child_number(src_, f, "min_control")},
+      {"max_control", child_number(src_, f, "max_control")},
+      {"source", note_source(f) + " (default_activation not imported)"}});
+}
+
+// A MovingPathPoint: x, y, z functions (absent: OpenSim's Constant 0) of one coordinate
+// (OpenSim requires the same coordinate for the three; a component without a coordinate
+// socket is evaluated at 0, so it must be a constant).
+toml::table Importer::moving_point(pugi::xml_node p, const std::string& body, pugi::xml_node force) {
+  const std::string label = element_label(p) + " of " + element_label(force);
+  toml::table moving;
+  std::string coord;
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::string fkey = std::string(axis) + "_location";
+    pugi::xml_node holder = p.child(fkey.c_str());
+    toml::table f{{"type", "constant"}, {"value", 0.0}};
+    if (holder) {
+      const auto fn = element_children(holder);
+      if (fn.size() != 1) fail(src_, xpath(holder), "", "expected exactly one function");
+      f = osim_function(src_, fn[0], /*spline_ok=*/true, fkey + " of " + label);
+    }
+    const std::string socket = "socket_" + std::string(axis) + "_coordinate";
+    const std::string c = last_component(trim(p.child_value(socket.c_str())));
+    if (c.empty()) {
+      if (f["type"].value_or(std::string()) != "constant")
+        fail(src_, xpath(p), "", label + ": " + fkey + " is not a constant but has no " + socket);
+    } else {
+      if (!coordinate_names_.count(c))
+        fail(src_, xpath(p.child(socket.c_str())), dq(c), "no coordinate of that name");
+      if (!coord.empty() && c != coord)
+        fail(src_, xpath(p), "", label + ": x, y and z depend on different coordinates (" + coord +
+                                     ", " + c + "); OpenSim requires one");
+      coord = c;
+    }
+    moving.insert(axis, std::move(f));
+  }
+  if (p.child("location")) ++moving_locations_ignored_;
+  toml::table pt{{"body", body}};
+  if (coord.empty()) {  // three constants: a fixed point
+    V3 loc{};
+    for (int i = 0; i < 3; ++i) {
+      const toml::table& f = *moving[std::string(1, "xyz"[i])].as_table();
+      loc[i] = f["value"].value_or(0.0) * f["scale"].value_or(1.0);
+    }
+    pt.insert("location", to_array(loc));
+    return pt;
+  }
+  moving_coordinates_.insert(coord);
+  moving.insert("coordinate", coord);
+  pt.insert("moving", std::move(moving));
+  return pt;
+}
+
 void Importer::import_wrap_objects() {
   std::vector<std::string> owners = body_order_;
   if (!frame_.empty()) owners.push_back(frame_);
@@ -636,7 +977,8 @@ bool Importer::import_path(pugi::xml_node force, toml::table& out) {
   const auto points = element_children(pts);
   for (pugi::xml_node p : points) {
     const std::string type = p.name();
-    if (type != "PathPoint" && type != "ConditionalPathPoint") {
+    const bool moving = type == "MovingPathPoint" && whole_body_;  // tibia-foot: unsupported
+    if (type != "PathPoint" && type != "ConditionalPathPoint" && !moving) {
       report_.unsupported.push_back(unsupported_text(
           p, "on the path of " + element_label(force) + " (not imported)"));
       ok = false;
@@ -648,6 +990,10 @@ bool Importer::import_path(pugi::xml_node force, toml::table& out) {
           p, "on body " + body + " outside the subsystem, on the path of " + element_label(force) +
                  " (not imported)"));
       ok = false;
+      continue;
+    }
+    if (moving) {
+      path.push_back(moving_point(p, body, force));
       continue;
     }
     toml::table pt{{"body", body}, {"location", to_array(child_vec3(src_, p, "location"))}};
@@ -721,9 +1067,13 @@ void Importer::import_muscle(pugi::xml_node f) {
                 {"passive_scale", 1.0},
                 {"strength", 1.0}};
   if (!import_path(f, m)) return;
-  m.insert("source", note_source(f) + "; " + vnote +
-                         "; not in the .osim, importer values: tendon_stiffness 35, passive_shift "
-                         "1, passive_scale 1, strength 1 (De Groote et al. 2016 without shifts)");
+  std::string source = note_source(f) + "; " + vnote +
+                       "; not in the .osim, importer values: tendon_stiffness 35, passive_shift "
+                       "1, passive_scale 1, strength 1 (De Groote et al. 2016 without shifts)";
+  if (whole_body_)
+    source += "; read as the De Groote et al. (2016) model, the other " + std::string(f.name()) +
+              " properties (curve parameters, time constants) are not used (spec gait.md §1.5)";
+  m.insert("source", source);
   muscles_out_.push_back(std::move(m));
   muscle_names_.push_back(name);
 }
@@ -745,7 +1095,9 @@ void Importer::import_ligament(pugi::xml_node f) {
                "default " +
                (fascia ? "plantarFasciaNatali2010" : "ligamentGefen2002") +
                ", PS DefaultSettings/getDefaultSettings.m)");
-  if (fascia) {
+  if (fascia && whole_body_) {
+    fasciae_out_.push_back(std::move(l));
+  } else if (fascia) {
     if (fascia_out_) {
       report_.unsupported.push_back(unsupported_text(f, "a second plantar fascia (not imported)"));
       return;
@@ -785,7 +1137,12 @@ void Importer::import_contact(pugi::xml_node f) {
   if (std::abs(o[0]) > kTol || std::abs(o[1]) > kTol || std::abs(o[2] + kPi / 2) > kTol)
     fail(src_, xpath(h.child("orientation")), dq(trim(h.child_value("orientation"))),
          "only the floor y < height (orientation 0 0 -pi/2, to 1e-6 rad) is supported");
-  const double height = child_vec3(src_, h, "location")[1];
+  // Whole body: an absent location is OpenSim's default (0, 0, 0) (gait1018.osim has none).
+  const double height =
+      whole_body_ && !h.child("location") ? 0.0 : child_vec3(src_, h, "location")[1];
+  if (whole_body_ && !h.child("location") && !floor_height_)
+    report_.notes.push_back("ContactHalfSpace " + std::string(h.attribute("name").value()) +
+                            ": no location, OpenSim default (0, 0, 0)");
   if (floor_height_ && *floor_height_ != height)
     fail(src_, xpath(h), "", "two different floors (half-spaces) on the subsystem");
   if (!floor_height_)
@@ -820,6 +1177,22 @@ void Importer::import_contact(pugi::xml_node f) {
   }
   std::string src = note_source(f) + " with " + std::string(s.name()) + " " + sphere + " and " +
                     std::string(h.name()) + " " + half;
+  // Elements that are no property of OpenSim 4's SmoothSphereHalfSpaceForce (OpenSim ignores
+  // them with a warning), e.g. gait1018's derivative_smoothing.
+  if (whole_body_) {
+    static const std::set<std::string> kKnown = {
+        "socket_sphere",    "socket_half_space",   "stiffness",          "dissipation",
+        "static_friction",  "dynamic_friction",    "viscous_friction",   "transition_velocity",
+        "constant_contact_force", "hertz_smoothing", "hunt_crossley_smoothing", "appliesForce",
+        "Appearance",       "force_visualization_radius", "force_visualization_scale_factor"};
+    std::string unknown;
+    for (pugi::xml_node c : element_children(f))
+      if (!kKnown.count(c.name())) unknown += (unknown.empty() ? "" : ", ") + std::string(c.name());
+    if (!unknown.empty()) {
+      src += "; not OpenSim 4 properties, ignored as OpenSim ignores them: " + unknown;
+      unknown_contact_properties_.insert(unknown);
+    }
+  }
   if (!absent.empty())
     src += "; absent in the .osim, OpenSim defaults (opensim-core "
            "SmoothSphereHalfSpaceForce.cpp constructProperties): " + absent;
@@ -862,8 +1235,23 @@ void Importer::import_forces() {
       contact_geometry_[g.attribute("name").value()] = g;
 
   pugi::xml_node objs = require_child(src_, require_child(src_, model_, "ForceSet"), "objects");
+  const std::set<std::string> muscle_types = {"Thelen2003Muscle", "Millard2012EquilibriumMuscle",
+                                              "DeGrooteFregly2016Muscle"};
   for (pugi::xml_node f : element_children(objs)) {
     const std::string type = f.name();
+    if (whole_body_) {
+      if (f.child("GeometryPath") && muscle_types.count(type))
+        import_muscle(f);
+      else if (f.child("GeometryPath") && type == "Ligament")
+        import_ligament(f);
+      else if (type == "SmoothSphereHalfSpaceForce")
+        import_contact(f);
+      else if (type == "ActivationCoordinateActuator")
+        import_actuator(f);
+      else
+        report_.unsupported.push_back(unsupported_text(f, "force (not imported)"));
+      continue;
+    }
     if (pugi::xml_node gp = f.child("GeometryPath")) {
       bool on_foot = false;
       for (pugi::xml_node p : element_children(gp.child("PathPointSet").child("objects")))
@@ -871,7 +1259,7 @@ void Importer::import_forces() {
           on_foot = on_foot || is_foot_body(last_component(trim(s.text().get())));
       if (!on_foot) {
         report_.ignored[type]++;
-      } else if (type == "Thelen2003Muscle" || type == "Millard2012EquilibriumMuscle") {
+      } else if (muscle_types.count(type)) {
         import_muscle(f);
       } else if (type == "Ligament") {
         import_ligament(f);
@@ -915,9 +1303,10 @@ void Importer::scan_other_sets() {
       }
     }
     if (count)
-      report_.not_imported.push_back(std::to_string(count) + " MarkerSet markers on the subsystem (no counterpart in "
-                                     "footbench-model-1; stations come from the settings): " +
-                                     names);
+      report_.not_imported.push_back(std::to_string(count) +
+                                     (whole_body_ ? " MarkerSet markers" : " MarkerSet markers on the subsystem") +
+                                     " (no counterpart in footbench-model-1; stations come from the "
+                                     "settings): " + names);
   }
   if (pugi::xml_node cs = model_.child("ConstraintSet"))
     for (pugi::xml_node c : element_children(cs.child("objects"))) {
@@ -937,6 +1326,7 @@ void Importer::scan_other_sets() {
 ImportResult Importer::run() {
   load();
   read_joints();
+  if (whole_body_) return run_whole_body();
   select_subsystem();
   import_bodies_and_joints();
   import_wrap_objects();
@@ -974,6 +1364,75 @@ ImportResult Importer::run() {
   if (fascia_out_) d.insert("plantar_fascia", *fascia_out_);
   if (!ligaments_out_.empty()) d.insert("ligaments", ligaments_out_);
   if (!muscles_out_.empty()) d.insert("muscles", muscles_out_);
+  r.report = report_;
+  return r;
+}
+
+ImportResult Importer::run_whole_body() {
+  select_whole_body();
+  import_whole_body_joints();
+  import_wrap_objects();
+  import_forces();
+  scan_other_sets();
+
+  std::map<std::string, int> visuals;  // attached geometry, by type
+  for (const std::string& b : body_order_)
+    for (pugi::xml_node g : element_children(body_nodes_.at(b).child("attached_geometry")))
+      visuals[g.name()]++;
+  if (!visuals.empty()) {
+    std::string list;
+    for (const auto& [type, n] : visuals) list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + type;
+    report_.notes.push_back("visual geometry (attached_geometry) is not imported: " + list);
+  }
+  if (moving_locations_ignored_ > 0)
+    report_.notes.push_back(std::to_string(moving_locations_ignored_) +
+                            " MovingPathPoint <location> elements ignored (OpenSim overwrites them: "
+                            "the point is its x, y, z functions)");
+  if (!moving_coordinates_.empty()) {
+    std::string list;
+    for (const std::string& c : moving_coordinates_) list += (list.empty() ? "" : ", ") + c;
+    report_.notes.push_back("MovingPathPoint functions are evaluated at the coordinate value; OpenSim "
+                            "4 clamps it to the coordinate range first (MovingPathPoint::getLocation), "
+                            "so the two differ outside the range of " + list);
+  }
+  for (const std::string& u : unknown_contact_properties_)
+    report_.notes.push_back("SmoothSphereHalfSpaceForce elements that are no OpenSim 4 property, "
+                            "ignored (as OpenSim ignores them): " + u);
+  std::ostringstream counts;
+  counts << "imported: " << bodies_out_.size() << " bodies, " << joints_out_.size() << " joints, "
+         << coords_out_.size() << " coordinates, " << muscles_out_.size() << " muscles, "
+         << fasciae_out_.size() << " plantar fasciae, " << ligaments_out_.size() << " ligaments, "
+         << spheres_out_.size() << " contact spheres, " << actuators_out_.size() << " actuators, "
+         << cylinders_out_.size() << " wrap cylinders";
+  report_.notes.insert(report_.notes.begin(), counts.str());
+
+  ImportResult r;
+  toml::table& d = r.document;
+  const std::string model_name = model_.attribute("name").value();
+  d.insert("format", "footbench-model-1");
+  d.insert("name", model_name + ": whole body");
+  d.insert("source", "OpenSim model " + model_name + " (" + src_.file_name +
+                         "): the whole model, imported by footbench import-osim "
+                         "(docs/opensim-import.md)");
+  if (model_.child("gravity")) {
+    d.insert("gravity", to_array(child_vec3(src_, model_, "gravity")));
+  } else {
+    d.insert("gravity", to_array(V3{0, -9.80665, 0}));
+    report_.notes.push_back("no <gravity>: OpenSim default (0, -9.80665, 0) m/s^2");
+  }
+  d.insert("bodies", bodies_out_);
+  d.insert("joints", joints_out_);
+  d.insert("coordinates", coords_out_);
+  if (!cylinders_out_.empty()) d.insert("wrap_cylinders", cylinders_out_);
+  if (floor_height_)
+    d.insert("floor", toml::table{{"height", *floor_height_},
+                                  {"source", src_.file_name + " ContactHalfSpace " + floor_name_ +
+                                                 " on ground (solid y < height)"}});
+  if (!spheres_out_.empty()) d.insert("contact_spheres", spheres_out_);
+  if (!fasciae_out_.empty()) d.insert("plantar_fascia", fasciae_out_);
+  if (!ligaments_out_.empty()) d.insert("ligaments", ligaments_out_);
+  if (!muscles_out_.empty()) d.insert("muscles", muscles_out_);
+  if (!actuators_out_.empty()) d.insert("actuators", actuators_out_);
   r.report = report_;
   return r;
 }
@@ -1063,7 +1522,16 @@ void apply_settings(toml::table& doc, const toml::table& settings, const std::st
     } else if (key == "name" || key == "gravity") {
       doc.insert_or_assign(key, v);
     } else if (const ModelSectionSpec* s = find_model_section(key)) {
-      if (s->is_array) {
+      // A table-or-array section ([plantar_fascia]) follows the form of the import.
+      const bool as_array =
+          s->is_array || (s->table_or_array && (doc.contains(key) ? doc[key].is_array() : v.is_array()));
+      if (s->table_or_array && doc.contains(key) && as_array != v.is_array())
+        throw InputError(file, key, "",
+                         as_array ? "the import has [[" + key + "]] entries: give [[" + key +
+                                        "]] entries matched by name"
+                                  : "the import has one [" + key + "] table: give a [" + key +
+                                        "] table");
+      if (as_array) {
         const toml::array* entries = v.as_array();
         if (!entries || !entries->is_array_of_tables())
           throw InputError(file, key, "", "must be an array of tables ([[" + key + "]])");
@@ -1100,20 +1568,123 @@ void apply_settings(toml::table& doc, const toml::table& settings, const std::st
         }
       }
     } else {
-      std::string allowed = "source, name, gravity";
+      std::string allowed = "source, name, gravity, import";
       for (const ModelSectionSpec& sec : model_sections()) allowed += ", " + std::string(sec.name);
       throw InputError(file, key, "", "unknown key (allowed: " + allowed + ")");
     }
   }
 }
 
+namespace {
+
+// The [import] table of a settings file: how to import (not part of the model).
+struct ImportSettings {
+  bool whole_body = false;
+  toml::array muscle_rules;
+};
+
+ImportSettings read_import_settings(const toml::table& settings, const std::string& file) {
+  ImportSettings out;
+  const toml::node* n = settings.get("import");
+  if (!n) return out;
+  const toml::table* t = n->as_table();
+  if (!t) throw InputError(file, "import", node_text(*n), "must be a table ([import])");
+  for (auto&& [k, v] : *t) {
+    const std::string key(k.str());
+    if (key == "subsystem") {
+      const auto s = v.value<std::string>();
+      if (!s || (*s != "tibia_foot" && *s != "whole_body"))
+        throw InputError(file, "import.subsystem", node_text(v),
+                         "must be \"tibia_foot\" (the default) or \"whole_body\"");
+      out.whole_body = *s == "whole_body";
+    } else if (key == "muscle_rules") {
+      const toml::array* a = v.as_array();
+      if (!a || !a->is_array_of_tables())
+        throw InputError(file, "import.muscle_rules", "", "must be an array of tables ([[import.muscle_rules]])");
+      out.muscle_rules = *a;
+    } else if (key != "source") {
+      throw InputError(file, "import." + key, node_text(v),
+                       "unknown key (allowed: subsystem, muscle_rules, source)");
+    }
+  }
+  return out;
+}
+
+// [[import.muscle_rules]]: each sets muscle keys of the model format on every imported muscle
+// whose name contains one of `name_contains` (PredSim matches muscle names by substring), or on
+// all muscles with `all = true`; rules apply in order, before the [[muscles]] entries. A rule that
+// matches no muscle is an error. The report lists what each rule set, with its source.
+void apply_muscle_rules(toml::table& doc, const toml::array& rules, const std::string& file,
+                        ImportReport& report) {
+  const ModelSectionSpec& spec = *find_model_section("muscles");
+  toml::array* muscles = doc["muscles"].as_array();
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const toml::table& rule = *rules.get(i)->as_table();
+    const std::string label = "import.muscle_rules[" + std::to_string(i) + "]";
+    std::vector<std::string> contains;
+    bool all = false;
+    std::string source, settings_text;
+    toml::table values;
+    for (auto&& [k, v] : rule) {
+      const std::string key(k.str());
+      if (key == "name_contains") {
+        const toml::array* a = v.as_array();
+        if (!a || a->empty())
+          throw InputError(file, label + ".name_contains", node_text(v), "must be a non-empty array of strings");
+        for (const toml::node& e : *a) {
+          const auto str = e.value<std::string>();
+          if (!str || str->empty())
+            throw InputError(file, label + ".name_contains", node_text(v), "must be an array of non-empty strings");
+          contains.push_back(*str);
+        }
+      } else if (key == "all") {
+        if (!v.is_boolean() || !v.as_boolean()->get())
+          throw InputError(file, label + ".all", node_text(v), "must be true (or leave it out and give name_contains)");
+        all = true;
+      } else if (key == "source") {
+        if (!v.is_string()) throw InputError(file, label + ".source", node_text(v), "must be a string");
+        source = v.as_string()->get();
+      } else if (key == "name" || key == "path" || key == "wraps" || !find_model_key(spec, key)) {
+        throw InputError(file, label + "." + key, node_text(v),
+                         "unknown key (allowed: name_contains or all, source, and the muscle keys "
+                         "of the model format except name, path, wraps)");
+      } else {
+        values.insert(key, v);
+        settings_text += (settings_text.empty() ? "" : ", ") + key + " = " + node_text(v);
+      }
+    }
+    if (all == !contains.empty())
+      throw InputError(file, label, "", "needs exactly one of name_contains and all = true");
+    if (values.empty()) throw InputError(file, label, "", "sets no muscle key");
+    std::string matched;
+    int count = 0;
+    if (muscles)
+      for (toml::node& m : *muscles) {
+        toml::table& t = *m.as_table();
+        const std::string name = t["name"].value_or(std::string());
+        bool hit = all;
+        for (const std::string& c : contains) hit = hit || name.find(c) != std::string::npos;
+        if (!hit) continue;
+        for (auto&& [k, v] : values) t.insert_or_assign(k, v);
+        t.insert_or_assign("source", t["source"].value_or(std::string()) + " | settings: " + label +
+                                         ": " + settings_text);
+        matched += (matched.empty() ? "" : ", ") + name;
+        ++count;
+      }
+    if (count == 0) throw InputError(file, label, "", "matches no imported muscle");
+    report.notes.push_back(label + " (" + (source.empty() ? "no source" : source) + "): " +
+                           settings_text + " on " + std::to_string(count) + " muscles" +
+                           (all ? "" : ": " + matched));
+  }
+}
+
+}  // namespace
+
 ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& options) {
   if (options.side != "r" && options.side != "l")
     throw InputError("", "--side", dq(options.side), "must be r or l");
-  Importer imp(osim_path, options);
-  ImportResult r = imp.run();
+  toml::table settings;
   if (!options.settings_path.empty()) {
-    toml::table settings;
     if (!fs::exists(options.settings_path))
       throw InputError(options.settings_path, "", "", "cannot read file: no such file");
     try {
@@ -1123,6 +1694,16 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
       where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
       throw InputError(options.settings_path, where.str(), "", std::string(e.description()));
     }
+  }
+  const ImportSettings how = read_import_settings(settings, options.settings_path);
+  if (how.whole_body && (options.side != "r" || !options.root.empty()))
+    throw InputError(options.settings_path, "import.subsystem", "\"whole_body\"",
+                     "--side and --root select a tibia-foot subsystem; leave them out");
+  Importer imp(osim_path, options, how.whole_body);
+  ImportResult r = imp.run();
+  if (!options.settings_path.empty()) {
+    apply_muscle_rules(r.document, how.muscle_rules, options.settings_path, r.report);
+    settings.erase("import");
     apply_settings(r.document, settings, options.settings_path);
   }
 
@@ -1154,7 +1735,9 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
   h.push_back("");
   h.push_back("Import report");
   for (const std::string& c : r.report.checks) h.push_back("  check " + c);
-  if (r.report.unsupported.empty()) h.push_back("  unsupported elements on the subsystem: none");
+  if (r.report.unsupported.empty())
+    h.push_back(how.whole_body ? "  unsupported elements: none"
+                               : "  unsupported elements on the subsystem: none");
   for (const std::string& u : r.report.unsupported) h.push_back("  " + u);
   for (const std::string& n : r.report.not_imported) h.push_back("  not imported: " + n);
   for (const std::string& n : r.report.notes) h.push_back("  note: " + n);
@@ -1164,8 +1747,11 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
     ignored += (ignored.empty() ? "" : ", ") + std::to_string(n) + " " + type;
     total += n;
   }
-  h.push_back("  outside the subsystem, ignored: " + std::to_string(total) + " elements (" + ignored +
-              ")");
+  if (!how.whole_body)
+    h.push_back("  outside the subsystem, ignored: " + std::to_string(total) + " elements (" +
+                ignored + ")");
+  else if (total > 0)
+    h.push_back("  ignored: " + std::to_string(total) + " elements (" + ignored + ")");
   return r;
 }
 

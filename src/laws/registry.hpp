@@ -19,6 +19,7 @@
 #include "laws/contact_smooth_hunt_crossley.hpp"
 // Coordinate moments.
 #include "laws/coordinate_limit_torque.hpp"
+#include "laws/linear_rotational_damper.hpp"
 #include "laws/tabulated_coordinate_moment.hpp"
 // Path forces: plantar fascia.
 #include "laws/plantar_fascia_cheng2008.hpp"
@@ -56,7 +57,8 @@ using ContactLaw = std::variant<SmoothHuntCrossleyContact>;
 // Moments on one coordinate: template <class T> T moment(const T& q) const, or, for a law that
 // depends on the coordinate's speed (a damper), moment(q, qdot).
 using CoordinateMomentLaw =
-    std::variant<CoordinateLimitTorque, LinearRotationalSpring, TabulatedCoordinateMoment>;
+    std::variant<CoordinateLimitTorque, LinearRotationalSpring, LinearRotationalDamper,
+                 TabulatedCoordinateMoment>;
 
 // A law chosen by name with every parameter value resolved (defaults filled in); kept next to
 // the constructed law in the model so that results and manifests can say what was used.

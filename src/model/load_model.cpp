@@ -41,17 +41,69 @@ DocLaw read_law(const TableReader& r) {
   return law;
 }
 
+// A function table: {type = "constant", value = c}, {type = "linear", slope = a, intercept = b}
+// or {type = "simm_spline", x = [...], y = [...]}, each with an optional `scale`.
+DocFunction read_function(const TableReader& parent, std::string_view k) {
+  const std::string key = parent.key(k);
+  const toml::table& t = parent.get_table(k);
+  DocFunction f;
+  f.key = key;
+  {
+    const TableReader probe(t, parent.file(), key,
+                            {"type", "value", "slope", "intercept", "x", "y", "scale", "source"});
+    f.type = probe.get_string("type");
+  }
+  std::vector<std::string> allowed{"type", "scale"};  // then the keys of the type, then source
+  if (f.type == "constant") {
+    allowed.emplace_back("value");
+  } else if (f.type == "linear") {
+    allowed.insert(allowed.end(), {"slope", "intercept"});
+  } else if (f.type == "simm_spline") {
+    allowed.insert(allowed.end(), {"x", "y"});
+  } else {
+    throw InputError(parent.file(), join_key(key, "type"), quote(f.type),
+                     "must be \"constant\", \"linear\" or \"simm_spline\"");
+  }
+  allowed.emplace_back("source");
+  const TableReader r(t, parent.file(), key, allowed);
+  if (f.type == "constant") f.value = r.get_float("value");
+  if (f.type == "linear") {
+    f.slope = r.get_float("slope");
+    f.intercept = r.get_float("intercept");
+  }
+  if (f.type == "simm_spline") {
+    f.x = r.get_floats("x", 0);
+    f.y = r.get_floats("y", 0);
+  }
+  if (r.has("scale")) f.scale = r.get_float("scale");
+  return f;
+}
+
 // `path` (>= 1 entry here; the >= 2 rule is validation's) and optional `wraps`.
 DocPath read_path(const TableReader& r) {
   DocPath p;
   p.key = r.key("path");
   for (const TableEntry& e : r.get_table_array("path")) {
-    TableReader pr(*e.table, r.file(), e.path, keys({"body", "location", "condition"}));
+    TableReader pr(*e.table, r.file(), e.path, keys({"body", "location", "condition", "moving"}));
     read_source(pr);
     DocPathPoint point;
     point.key = e.path;
     point.body = pr.get_string("body");
-    point.location = pr.get_vec3("location");
+    if (pr.has("moving")) {
+      // A moving point: its x, y, z are functions of one coordinate; no fixed location.
+      if (pr.has("location"))
+        pr.fail("location", "a moving point has no location (its x, y and z are functions)");
+      if (pr.has("condition"))
+        pr.fail("condition", "a path point is either conditional or moving, not both");
+      const TableReader mr = pr.get_table("moving", keys({"coordinate", "x", "y", "z"}));
+      read_source(mr);
+      point.is_moving = true;
+      point.moving_key = mr.path();
+      point.moving_coordinate = mr.get_string("coordinate");
+      point.moving = {read_function(mr, "x"), read_function(mr, "y"), read_function(mr, "z")};
+    } else {
+      point.location = pr.get_vec3("location");
+    }
     if (pr.has("condition")) {
       TableReader cr = pr.get_table("condition", keys({"coordinate", "range"}));
       read_source(cr);
@@ -106,7 +158,7 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
                         {"format", "name", "source", "gravity", "bodies", "frames", "joints",
                          "coordinates", "stations", "wrap_cylinders", "floor", "contact_spheres",
                          "plantar_fascia", "ligaments", "muscles", "coordinate_moments",
-                         "static_test"});
+                         "actuators", "static_test", "gait"});
   ModelDocument doc;
   doc.file = file;
   doc.name = top.get_string("name");
@@ -137,7 +189,8 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
   for (const TableEntry& e : top.get_table_array("joints")) {
     TableReader r(*e.table, file, e.path,
                   keys({"name", "type", "parent", "child", "location_in_parent",
-                        "location_in_child", "axis", "coordinates"}));
+                        "orientation_in_parent", "location_in_child", "orientation_in_child",
+                        "axis", "coordinates", "transform"}));
     read_source(r);
     DocJoint j;
     j.key = e.path;
@@ -147,8 +200,25 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     j.child = r.get_string("child");
     j.location_in_parent = r.get_vec3("location_in_parent");
     j.location_in_child = r.get_vec3("location_in_child");
+    if (r.has("orientation_in_parent")) j.orientation_in_parent = r.get_vec3("orientation_in_parent");
+    if (r.has("orientation_in_child")) j.orientation_in_child = r.get_vec3("orientation_in_child");
     if (r.has("axis")) j.axis = r.get_vec3("axis");
     if (r.has("coordinates")) j.coordinates = r.get_strings("coordinates");
+    if (r.has("transform")) {
+      std::vector<DocTransformAxis> transform;
+      for (const TableEntry& te : r.get_table_array("transform")) {
+        TableReader ar(*te.table, file, te.path, keys({"type", "axis", "coordinate", "function"}));
+        read_source(ar);
+        DocTransformAxis a;
+        a.key = te.path;
+        a.type = ar.get_string("type");
+        a.axis = ar.get_vec3("axis");
+        if (ar.has("coordinate")) a.coordinate = ar.get_string("coordinate");
+        a.function = read_function(ar, "function");
+        transform.push_back(a);
+      }
+      j.transform = std::move(transform);
+    }
     doc.joints.push_back(j);
   }
   for (const TableEntry& e : top.get_table_array("coordinates")) {
@@ -193,7 +263,7 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     c.quadrant = r.get_string("quadrant");
     doc.cylinders.push_back(c);
   }
-  {
+  if (top.has("floor")) {  // required when there are contact spheres (validation)
     const TableReader r = top.get_table("floor", keys({"height"}));
     read_source(r);
     doc.floor_height = r.get_float("height");
@@ -213,16 +283,28 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     s.law = read_law(r);
     doc.contact_spheres.push_back(s);
   }
-  if (top.has("plantar_fascia"))
-    doc.plantar_fascia = read_path_force(top.get_table("plantar_fascia", kPathForceKeys));
+  // [plantar_fascia] (one table: the static models) or [[plantar_fascia]] (one per foot).
+  if (top.has("plantar_fascia")) {
+    if (top.node("plantar_fascia").is_table()) {
+      doc.plantar_fasciae.push_back(read_path_force(top.get_table("plantar_fascia", kPathForceKeys)));
+    } else {
+      const std::vector<TableEntry> entries = top.get_table_array("plantar_fascia");
+      if (entries.empty())
+        top.fail("plantar_fascia", "must be a table or a non-empty array of tables (omit it for none)");
+      for (const TableEntry& e : entries)
+        doc.plantar_fasciae.push_back(
+            read_path_force(TableReader(*e.table, file, e.path, kPathForceKeys)));
+    }
+  }
   for (const TableEntry& e : top.get_table_array("ligaments", /*optional=*/true))
     doc.ligaments.push_back(read_path_force(TableReader(*e.table, file, e.path, kPathForceKeys)));
   for (const TableEntry& e : top.get_table_array("muscles", /*optional=*/true)) {
     TableReader r(*e.table, file, e.path,
                   keys({"name", "max_isometric_force", "optimal_fiber_length",
                         "tendon_slack_length", "pennation_at_optimal", "max_contraction_velocity",
-                        "tendon_stiffness", "passive_shift", "passive_scale", "strength", "path",
-                        "wraps"}));
+                        "tendon_stiffness", "passive_shift", "passive_scale", "strength",
+                        "activation_time", "deactivation_time", "specific_tension",
+                        "slow_twitch_ratio", "path", "wraps"}));
     read_source(r);
     DocMuscle m;
     m.key = e.path;
@@ -236,6 +318,13 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     m.hill.passive_shift = r.get_float("passive_shift");
     m.hill.passive_scale = r.get_float("passive_scale");
     m.hill.strength = r.get_float("strength");
+    auto optional_float = [&r](const char* k) {
+      return r.has(k) ? std::optional<double>(r.get_float(k)) : std::nullopt;
+    };
+    m.activation_time = optional_float("activation_time");
+    m.deactivation_time = optional_float("deactivation_time");
+    m.specific_tension = optional_float("specific_tension");
+    m.slow_twitch_ratio = optional_float("slow_twitch_ratio");
     m.path = read_path(r);
     doc.muscles.push_back(m);
   }
@@ -252,12 +341,27 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     m.in_gait = r.get_bool("in_gait");
     doc.coordinate_moments.push_back(m);
   }
-  {
+  for (const TableEntry& e : top.get_table_array("actuators", /*optional=*/true)) {
+    TableReader r(*e.table, file, e.path,
+                  keys({"name", "coordinate", "optimal_force", "activation_time", "min_control",
+                        "max_control"}));
+    read_source(r);
+    DocActuator a;
+    a.key = e.path;
+    a.name = r.get_string("name");
+    a.coordinate = r.get_string("coordinate");
+    a.optimal_force = r.get_float("optimal_force");
+    a.activation_time = r.get_float("activation_time");
+    a.min_control = r.get_float("min_control");
+    a.max_control = r.get_float("max_control");
+    doc.actuators.push_back(a);
+  }
+  if (top.has("static_test")) {
     const TableReader r = top.get_table(
         "static_test", keys({"knee_angle", "mtp_coupling", "body_mass", "body_weight_gravity",
                              "midtarsal_ligaments", "bounds"}));
     read_source(r);
-    DocStaticTest& s = doc.static_test;
+    DocStaticTest& s = doc.static_test.emplace();
     s.knee_angle = r.get_float("knee_angle");
     s.mtp_coupling = r.get_float("mtp_coupling");
     s.body_mass = r.get_float("body_mass");
@@ -272,6 +376,16 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
       b.max = v[1];
       s.bounds.push_back(b);
     }
+  }
+  if (top.has("gait")) {
+    const TableReader r = top.get_table(
+        "gait", keys({"no_muscle_moment_coordinates", "midtarsal_ligaments",
+                      "conditional_point_blend_width"}));
+    read_source(r);
+    DocGait& g = doc.gait.emplace();
+    g.no_muscle_moment_coordinates = r.get_strings("no_muscle_moment_coordinates");
+    g.midtarsal_ligaments = r.get_string("midtarsal_ligaments");
+    g.conditional_point_blend_width = r.get_float("conditional_point_blend_width");
   }
   return doc;
 }

@@ -263,8 +263,10 @@ struct Model {
   Floor floor;
   std::vector<CoordinateMoment> coordinate_moments;
   std::vector<CoordinateActuator> actuators;
-  StaticTestSettings static_test;
-  GaitSettings gait;
+  StaticTestSettings static_test;  // meaningful when has_static_test
+  bool has_static_test = false;    // [static_test] given (the static models; whole-body models have
+                                   // none and cannot run the static experiments)
+  GaitSettings gait;               // [gait] or, absent, these defaults
 
   // Derived once at load (validation): the coordinates that move each body (its own joint and
   // every ancestor joint), used by the point Jacobians.

@@ -1,5 +1,6 @@
 #include "model/summary.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <numbers>
@@ -71,10 +72,38 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// f(q) as text: "q" for the identity, "2*q + 0.1", "0.5", "spline(q, 17 knots)", "0.96*(...)".
+std::string function_text(const ScalarFunction& f, const std::string& q) {
+  std::string inner;
+  switch (f.kind) {
+    case ScalarFunction::Kind::kConstant: inner = num(f.value); break;
+    case ScalarFunction::Kind::kLinear:
+      inner = f.slope == 1.0 ? q : cat(num(f.slope), "*", q);
+      if (f.intercept != 0.0) inner = cat(inner, " + ", num(f.intercept));
+      break;
+    case ScalarFunction::Kind::kSimmSpline:
+      inner = cat("spline(", q, ", ", std::to_string(f.x.size()), " knots)");
+      break;
+  }
+  return f.scale == 1.0 ? inner : cat(num(f.scale), "*(", inner, ")");
+}
+
+std::string rotation_text(const Mat3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return cat(deg(aa.angle()), " deg about ", vec(aa.axis()));
+}
+
 std::string path_text(const Model& m, const Path& p) {
   std::string s = std::to_string(p.points.size()) + " points (";
   for (std::size_t i = 0; i < p.points.size(); ++i) {
     s += (i ? ", " : "") + m.bodies[p.points[i].body].name;
+    if (p.points[i].is_moving()) {
+      for (int c : p.points[i].moving_coordinate)
+        if (c >= 0) {
+          s += " moving with " + m.coordinates[c].name;
+          break;
+        }
+    }
     if (p.points[i].condition_coordinate >= 0)
       s += cat(" if ", m.coordinates[p.points[i].condition_coordinate].name, " in [",
                num(p.points[i].condition_min), ", ", num(p.points[i].condition_max), "]");
@@ -165,6 +194,23 @@ std::string model_summary(const Model& m) {
     }
     t.print(out);
   }
+  // Custom joints' transforms and rotated joint frames.
+  for (const Joint& j : m.joints) {
+    std::string line;
+    if (j.type == JointType::kCustom) {
+      for (const TransformAxis& a : j.transform) {
+        const std::string q = a.coordinate >= 0 ? m.coordinates[a.coordinate].name : "";
+        line += cat(line.empty() ? "" : "; ", a.is_rotation ? "rotate " : "translate ",
+                    function_text(a.function, q), a.is_rotation ? " rad about " : " m along ",
+                    vec(a.axis));
+      }
+    }
+    if (!j.R_parent_F.isIdentity(0.0))
+      line += cat(line.empty() ? "" : "; ", "frame in parent rotated ", rotation_text(j.R_parent_F));
+    if (!j.R_child_B.isIdentity(0.0))
+      line += cat(line.empty() ? "" : "; ", "frame in child rotated ", rotation_text(j.R_child_B));
+    if (!line.empty()) out << "  " << j.name << ": " << line << "\n";
+  }
 
   out << "\nCoordinates: " << m.coordinates.size() << "\n";
   {
@@ -215,8 +261,15 @@ std::string model_summary(const Model& m) {
     distinct_laws(out, laws);
   }
 
-  out << "\nPlantar fascia: " << (m.plantar_fascia() ? m.plantar_fascia()->name : "none") << "\n";
-  if (m.plantar_fascia()) path_forces(out, m, {m.plantar_fascia()});
+  if (m.plantar_fasciae.size() <= 1) {
+    out << "\nPlantar fascia: " << (m.plantar_fascia() ? m.plantar_fascia()->name : "none") << "\n";
+    if (m.plantar_fascia()) path_forces(out, m, {m.plantar_fascia()});
+  } else {
+    out << "\nPlantar fasciae: " << m.plantar_fasciae.size() << "\n";
+    std::vector<const PathForceElement*> f;
+    for (const PathForceElement& e : m.plantar_fasciae) f.push_back(&e);
+    path_forces(out, m, f);
+  }
 
   out << "\nLigaments: " << m.ligaments.size() << "\n";
   if (!m.ligaments.empty()) {
@@ -225,16 +278,22 @@ std::string model_summary(const Model& m) {
     path_forces(out, m, l);
   }
 
-  out << "\nMuscles: " << m.muscles.size() << " (De Groote 2016 Hill model)\n";
+  double muscle_mass = 0;
+  for (const Muscle& mu : m.muscles) muscle_mass += mu.mass();
+  out << "\nMuscles: " << m.muscles.size() << " (De Groote 2016 Hill model), total mass "
+      << num(muscle_mass) << " kg\n";
   if (!m.muscles.empty()) {
     Table t({"name", "Fmax [N]", "l_opt [m]", "l_ts [m]", "alpha0 [rad]", "v_max [m/s]", "kT",
-             "strength", "path"});
+             "shift", "strength", "tau_act/deact [s]", "sigma [Pa]", "slow twitch", "mass [kg]",
+             "path"});
     for (const Muscle& mu : m.muscles) {
       const HillParameters& h = mu.hill;
       t.add({mu.name, num(h.max_isometric_force), num(h.optimal_fiber_length),
              num(h.tendon_slack_length), num(h.pennation_at_optimal),
-             num(h.max_contraction_velocity), num(h.tendon_stiffness), num(h.strength),
-             path_text(m, mu.path)});
+             num(h.max_contraction_velocity), num(h.tendon_stiffness), num(h.passive_shift),
+             num(h.strength), cat(num(mu.activation.activation), "/", num(mu.activation.deactivation)),
+             num(mu.metabolics.specific_tension), num(mu.metabolics.slow_twitch_ratio),
+             num(mu.mass(), 4), path_text(m, mu.path)});
     }
     t.print(out);
   }
@@ -248,6 +307,28 @@ std::string model_summary(const Model& m) {
     t.print(out);
   }
 
+  out << "\nActuators: " << m.actuators.size() << "\n";
+  if (!m.actuators.empty()) {
+    Table t({"name", "coordinate", "optimal force [N m or N]", "activation time [s]", "controls"});
+    for (const CoordinateActuator& a : m.actuators)
+      t.add({a.name, m.coordinates[a.coordinate].name, num(a.optimal_force), num(a.activation_time),
+             cat("[", num(a.min_control), ", ", num(a.max_control), "]")});
+    t.print(out);
+  }
+
+  const GaitSettings& g = m.gait;
+  out << "\nGait:\n";
+  std::string no_moment;
+  for (int c : g.no_muscle_moment_coordinates)
+    no_moment += (no_moment.empty() ? "" : ", ") + m.coordinates[c].name;
+  out << "  muscle moments not applied on: " << (no_moment.empty() ? "none" : no_moment) << "\n";
+  out << "  midtarsal ligaments: " << g.midtarsal_ligaments << "\n";
+  out << "  conditional path point blend width: " << num(g.conditional_point_blend_width) << "\n";
+
+  if (!m.has_static_test) {
+    out << "\nStatic test: none (no [static_test]: the static experiments cannot run this model)\n";
+    return out.str();
+  }
   const StaticTestSettings& s = m.static_test;
   out << "\nStatic test:\n";
   out << "  knee angle " << num(s.knee_angle) << " rad (" << deg(s.knee_angle) << " deg)\n";

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "io/input_error.hpp"
+#include "io/model_writer.hpp"
 
 namespace footbench {
 namespace {
@@ -120,7 +121,15 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
           last && seg.selectors.empty() && i > 0 && segs[i - 1].name == "parameters";
       const bool parameters_table = seg.name == "parameters" && seg.selectors.empty() &&
                                     i + 2 == segs.size() && segs[i + 1].selectors.empty();
-      if (under_parameters) {
+      // An optional key of the format that the file leaves out (a muscle's activation_time, a
+      // joint's orientation_in_parent, ...) may be added; validation then checks it.
+      const bool model_document =
+          root.get("format") && root["format"].value_or(std::string()) == "footbench-model-1";
+      const ModelSectionSpec* section =
+          i == 1 && model_document ? find_model_section(segs[0].name) : nullptr;
+      const bool format_key =
+          last && seg.selectors.empty() && section && find_model_key(*section, seg.name);
+      if (under_parameters || format_key) {
         assign(*t, seg.name, value);
         return;
       }

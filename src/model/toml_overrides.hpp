@@ -9,7 +9,9 @@
 // VALUE is parsed as a TOML value (true, 1.5, [0, 1, 0], "text"); a bare word made of letters,
 // digits and _ + - . that is not a TOML value is taken as a string (PlantarFasciaGefen2002, -y).
 // KEY must exist in the document, except a key directly under a table named `parameters` (law
-// parameters, which the law checks when the document is read); that table is created if absent.
+// parameters, which the law checks when the document is read; that table is created if absent)
+// and, in a model document (format "footbench-model-1"), an optional key of the model format in
+// a section entry (`muscles[soleus_r].activation_time`, `joints[ankle_r].orientation_in_parent`).
 // Errors: InputError(file, KEY, VALUE, rule).
 #pragma once
 

@@ -1,15 +1,17 @@
 // The one place where the rules of docs/model-format.md are checked and the Model is built.
 // Order of the checks: bodies and frames, coordinates, joints (and the tree they form), stations,
-// wrap cylinders, contact spheres, path elements, muscles, coordinate moments, static test; the
-// first broken rule throws InputError(file, key, value, rule).
+// wrap cylinders, contact spheres, path elements, muscles, coordinate moments, actuators, static
+// test, gait; the first broken rule throws InputError(file, key, value, rule).
 #include "model/validate_model.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include "io/toml_reader.hpp"
 
@@ -38,11 +40,13 @@ class Validator {
     build_tree();
     check_stations();
     check_cylinders();
-    model_.floor.height = doc_.floor_height;
+    model_.floor.height = doc_.floor_height.value_or(0.0);
     check_contact_spheres();
     check_path_elements();
     check_coordinate_moments();
+    check_actuators();
     check_static_test();
+    check_gait();
     return std::move(model_);
   }
 
@@ -100,6 +104,37 @@ class Validator {
   void ordered_range(const std::string& key, double lo, double hi) const {
     const double v[2] = {lo, hi};
     if (!(lo <= hi)) fail(key, numbers_text(v, 2), "min must be <= max");
+  }
+
+  // A direction: non-zero and of a length whose square neither overflows nor underflows, so
+  // that it normalises to a unit vector (1e308 or 1e-200 components do not).
+  Vec3 unit_axis(const std::string& key, const Vec3& a) const {
+    if (a.isZero(0.0)) fail(key, vec3_text(a), "axis must be non-zero");
+    const double n = a.norm();
+    const Vec3 u = a / n;
+    if (!(n > 0) || !std::isfinite(n) || !u.allFinite() || std::abs(u.norm() - 1.0) > 1e-12)
+      fail(key, vec3_text(a), "axis does not normalise to a unit vector (its length overflows or "
+                              "underflows)");
+    return u;
+  }
+
+  // OpenSim frame orientation: X-Y-Z body-fixed Euler angles, R = Rx(e1) Ry(e2) Rz(e3).
+  static Mat3 body_fixed_xyz(const Vec3& e) {
+    return (Eigen::AngleAxisd(e.x(), Vec3::UnitX()) * Eigen::AngleAxisd(e.y(), Vec3::UnitY()) *
+            Eigen::AngleAxisd(e.z(), Vec3::UnitZ()))
+        .toRotationMatrix();
+  }
+
+  // A function as read -> ScalarFunction (a spline's knots checked here).
+  ScalarFunction make_function(const DocFunction& f) const {
+    const double scale = f.scale.value_or(1.0);
+    if (f.type == "constant") return ScalarFunction::constant(f.value, scale);
+    if (f.type == "linear") return ScalarFunction::linear(f.slope, f.intercept, scale);
+    try {
+      return ScalarFunction::simm_spline(f.x, f.y, scale);
+    } catch (const std::invalid_argument& e) {
+      fail(f.key, "", e.what());
+    }
   }
 
   // ---- bodies ------------------------------------------------------------------------------
@@ -160,6 +195,67 @@ class Validator {
     return s + "]";
   }
 
+  // Coordinate `name` (at `key`) becomes a coordinate of joint ji; a coordinate belongs to one
+  // joint only.
+  int claim_coordinate(const std::string& key, const std::string& name, int ji) {
+    const int c = coordinate(key, name);
+    if (joint_of_coordinate_[c] >= 0 && joint_of_coordinate_[c] != ji)
+      fail(key, quote(name), "is already a coordinate of " + doc_.joints[joint_of_coordinate_[c]].key);
+    joint_of_coordinate_[c] = ji;
+    model_.coordinates[c].joint = ji;
+    return c;
+  }
+
+  // A custom joint's transform: up to 3 rotations, then up to 3 translations, each a constant or a
+  // constant/linear function of one coordinate (a spline is refused by name). The compiled
+  // Joint::transform holds the translations first, then the rotations in their order
+  // (model.hpp); the joint's coordinates are those named, in the order they first appear; a
+  // coordinate is a translation when it drives no rotation.
+  void check_transform(const DocJoint& j, int ji, Joint& out) {
+    const std::string tkey = j.key + ".transform";
+    if (!j.transform) fail(tkey, "", "missing key (a custom joint needs a transform)");
+    if (j.transform->empty())
+      fail(tkey, "[]", "a custom joint needs at least one transform axis (a rigid joint is a weld)");
+    std::vector<TransformAxis> rotations, translations;
+    std::vector<bool> drives_rotation(model_.coordinates.size(), false);
+    for (const DocTransformAxis& a : *j.transform) {
+      TransformAxis t;
+      if (a.type == "rotation") {
+        if (!translations.empty())
+          fail(a.key + ".type", quote(a.type), "the rotations come first, then the translations");
+        if (rotations.size() == 3) fail(a.key + ".type", quote(a.type), "a joint has at most 3 rotations");
+      } else if (a.type == "translation") {
+        if (translations.size() == 3)
+          fail(a.key + ".type", quote(a.type), "a joint has at most 3 translations");
+        t.is_rotation = false;
+      } else {
+        fail(a.key + ".type", quote(a.type), "must be \"rotation\" or \"translation\"");
+      }
+      t.axis = unit_axis(a.key + ".axis", a.axis);
+      if (a.function.type == "simm_spline")
+        fail(a.function.key + ".type", quote(a.function.type),
+             "a simm_spline is not supported in a joint transform (supported: constant, linear)");
+      t.function = make_function(a.function);
+      if (a.function.type == "constant") {
+        if (a.coordinate)
+          fail(a.key + ".coordinate", quote(*a.coordinate),
+               "a constant axis has no coordinate (its value does not change)");
+      } else {
+        if (!a.coordinate)
+          fail(a.key + ".coordinate", "", "missing key (a " + a.function.type + " axis needs a coordinate)");
+        t.coordinate = claim_coordinate(a.key + ".coordinate", *a.coordinate, ji);
+        if (std::find(out.coordinates.begin(), out.coordinates.end(), t.coordinate) ==
+            out.coordinates.end())
+          out.coordinates.push_back(t.coordinate);
+        if (t.is_rotation) drives_rotation[t.coordinate] = true;
+      }
+      (t.is_rotation ? rotations : translations).push_back(t);
+    }
+    for (int c : out.coordinates) model_.coordinates[c].is_translation = !drives_rotation[c];
+    out.transform = translations;
+    out.transform.insert(out.transform.end(), rotations.begin(), rotations.end());
+  }
+
   // Joints are checked against the doc bodies; indices become model indices in build_tree().
   void check_joints() {
     std::map<std::string, std::string> names;
@@ -178,8 +274,14 @@ class Validator {
       } else if (j.type == "rig6") {
         out.type = JointType::kRig6;
         n_coordinates = 6;
+      } else if (j.type == "planar") {
+        out.type = JointType::kPlanar;
+        n_coordinates = 3;
+      } else if (j.type == "custom") {
+        out.type = JointType::kCustom;
       } else {
-        fail(j.key + ".type", quote(j.type), "must be \"pin\", \"weld\" or \"rig6\"");
+        fail(j.key + ".type", quote(j.type),
+             "must be \"pin\", \"weld\", \"rig6\", \"planar\" or \"custom\"");
       }
       // Parent and child, as doc body indices (-1 = ground) for now.
       if (j.parent != "ground" && doc_body_index(j.parent) < 0)
@@ -195,36 +297,46 @@ class Validator {
       parent_joint_of_doc_[child] = static_cast<int>(ji);
       out.location_in_parent = j.location_in_parent;
       out.location_in_child = j.location_in_child;
+      if (j.orientation_in_parent) out.R_parent_F = body_fixed_xyz(*j.orientation_in_parent);
+      if (j.orientation_in_child) out.R_child_B = body_fixed_xyz(*j.orientation_in_child);
       // Axis: pin only, non-zero, normalised.
       if (out.type == JointType::kPin) {
         if (!j.axis) fail(j.key + ".axis", "", "missing key (a pin joint needs an axis)");
-        const double n = j.axis->norm();
-        if (!(n > 0)) fail(j.key + ".axis", vec3_text(*j.axis), "axis must be non-zero");
-        out.axis = *j.axis / n;
+        out.axis = unit_axis(j.key + ".axis", *j.axis);
       } else if (j.axis) {
         fail(j.key + ".axis", vec3_text(*j.axis), "only a pin joint has an axis");
       }
+      if (out.type == JointType::kCustom) {
+        if (j.coordinates)
+          fail(j.key + ".coordinates", strings_text(*j.coordinates),
+               "a custom joint has no coordinates key (its coordinates are those its transform "
+               "names)");
+        check_transform(j, static_cast<int>(ji), out);
+        model_.joints.push_back(out);
+        continue;
+      }
+      if (j.transform)
+        fail(j.key + ".transform", "", "only a custom joint has a transform");
       // Coordinates: the count of the type, each existing and owned by this joint only.
       const std::vector<std::string> none;
       const std::vector<std::string>& names_q = j.coordinates ? *j.coordinates : none;
-      const char* counts = out.type == JointType::kPin    ? "a pin joint has exactly 1 coordinate"
+      const char* counts = out.type == JointType::kPin  ? "a pin joint has exactly 1 coordinate"
                            : out.type == JointType::kRig6 ? "a rig6 joint has exactly 6 coordinates "
                                                             "(tilt, list, rotation, tx, ty, tz)"
-                                                          : "a weld joint has no coordinates";
+                           : out.type == JointType::kPlanar
+                               ? "a planar joint has exactly 3 coordinates (rz, tx, ty)"
+                               : "a weld joint has no coordinates";
       if (!j.coordinates && n_coordinates > 0)
         fail(j.key + ".coordinates", "", std::string("missing key (") + counts + ")");
       if (names_q.size() != n_coordinates)
         fail(j.key + ".coordinates", strings_text(names_q), counts);
       for (std::size_t k = 0; k < names_q.size(); ++k) {
         const std::string key = index_key(j.key + ".coordinates", k);
-        const int c = coordinate(key, names_q[k]);
-        if (joint_of_coordinate_[c] >= 0)
-          fail(key, quote(names_q[k]),
-               "is already a coordinate of " + doc_.joints[joint_of_coordinate_[c]].key);
-        joint_of_coordinate_[c] = static_cast<int>(ji);
-        Coordinate& q = model_.coordinates[c];
-        q.joint = static_cast<int>(ji);
-        q.is_translation = out.type == JointType::kRig6 && k >= 3;
+        const int c = claim_coordinate(key, names_q[k], static_cast<int>(ji));
+        if (std::find(out.coordinates.begin(), out.coordinates.end(), c) != out.coordinates.end())
+          fail(key, quote(names_q[k]), "is named twice by this joint");
+        model_.coordinates[c].is_translation =
+            (out.type == JointType::kRig6 && k >= 3) || (out.type == JointType::kPlanar && k >= 1);
         out.coordinates.push_back(c);
       }
       out.transform = standard_joint_transform(out);
@@ -428,6 +540,8 @@ class Validator {
   };
 
   void check_contact_spheres() {
+    if (!doc_.contact_spheres.empty() && !doc_.floor_height)
+      fail("floor", "", "missing table (contact spheres need a [floor])");
     std::map<std::string, std::string> names;
     for (const DocContactSphere& s : doc_.contact_spheres) {
       check_name(s.key, s.name, names);
@@ -460,6 +574,20 @@ class Validator {
       PathPoint point;
       point.body = body_or_frame(d.key + ".body", d.body);
       point.location_B = d.location;
+      if (d.is_moving) {
+        // Each component a function of the coordinate; a constant one is a fixed component.
+        const int c = coordinate(d.moving_key + ".coordinate", d.moving_coordinate);
+        for (int i = 0; i < 3; ++i) {
+          const ScalarFunction f = make_function(d.moving[i]);
+          if (d.moving[i].type == "constant") {
+            point.location_B[i] = f(0.0);
+          } else {
+            point.location_B[i] = 0.0;
+            point.moving_coordinate[i] = c;
+            point.moving[i] = f;
+          }
+        }
+      }
       if (d.has_condition) {
         point.condition_coordinate = coordinate(d.key + ".condition.coordinate",
                                                 d.condition_coordinate);
@@ -511,7 +639,8 @@ class Validator {
 
   void check_path_elements() {
     std::map<std::string, std::string> names;  // one namespace: fascia, ligaments, muscles
-    if (doc_.plantar_fascia) model_.plantar_fasciae.push_back(check_path_force(*doc_.plantar_fascia, true, names));
+    for (const DocPathForce& f : doc_.plantar_fasciae)
+      model_.plantar_fasciae.push_back(check_path_force(f, true, names));
     for (const DocPathForce& f : doc_.ligaments)
       model_.ligaments.push_back(check_path_force(f, false, names));
     for (const DocMuscle& m : doc_.muscles) {
@@ -531,6 +660,17 @@ class Validator {
       Muscle out;
       out.name = m.name;
       out.hill = h;
+      if (m.activation_time) positive(m.key + ".activation_time", *m.activation_time);
+      if (m.deactivation_time) positive(m.key + ".deactivation_time", *m.deactivation_time);
+      if (m.specific_tension) positive(m.key + ".specific_tension", *m.specific_tension);
+      if (m.slow_twitch_ratio && !(*m.slow_twitch_ratio >= 0 && *m.slow_twitch_ratio <= 1))
+        fail(m.key + ".slow_twitch_ratio", number_text(*m.slow_twitch_ratio), "must be in [0, 1]");
+      out.activation.activation = m.activation_time.value_or(out.activation.activation);
+      out.activation.deactivation = m.deactivation_time.value_or(out.activation.deactivation);
+      out.metabolics.specific_tension =
+          m.specific_tension.value_or(out.metabolics.specific_tension);
+      out.metabolics.slow_twitch_ratio =
+          m.slow_twitch_ratio.value_or(out.metabolics.slow_twitch_ratio);
       out.path = check_path(m.path);
       model_.muscles.push_back(out);
     }
@@ -555,8 +695,52 @@ class Validator {
     }
   }
 
+  void check_actuators() {
+    std::map<std::string, std::string> names;
+    for (const DocActuator& a : doc_.actuators) {
+      check_name(a.key, a.name, names);
+      CoordinateActuator out;
+      out.name = a.name;
+      out.coordinate = coordinate(a.key + ".coordinate", a.coordinate);
+      positive(a.key + ".optimal_force", a.optimal_force);
+      positive(a.key + ".activation_time", a.activation_time);
+      const double controls[2] = {a.min_control, a.max_control};
+      if (!(a.min_control < a.max_control))
+        fail(a.key + ".min_control", numbers_text(controls, 2),
+             "min_control must be < max_control (here [min_control, max_control])");
+      out.optimal_force = a.optimal_force;
+      out.activation_time = a.activation_time;
+      out.min_control = a.min_control;
+      out.max_control = a.max_control;
+      model_.actuators.push_back(out);
+    }
+  }
+
+  void check_gait() {
+    if (!doc_.gait) return;
+    const DocGait& g = *doc_.gait;
+    GaitSettings& out = model_.gait;
+    const std::string list_key = g.key + ".no_muscle_moment_coordinates";
+    for (std::size_t i = 0; i < g.no_muscle_moment_coordinates.size(); ++i) {
+      const std::string key = index_key(list_key, i);
+      const int c = coordinate(key, g.no_muscle_moment_coordinates[i]);
+      if (std::find(out.no_muscle_moment_coordinates.begin(), out.no_muscle_moment_coordinates.end(),
+                    c) != out.no_muscle_moment_coordinates.end())
+        fail(key, quote(g.no_muscle_moment_coordinates[i]), "is listed twice");
+      out.no_muscle_moment_coordinates.push_back(c);
+    }
+    if (g.midtarsal_ligaments != "individual" && g.midtarsal_ligaments != "table")
+      fail(g.key + ".midtarsal_ligaments", quote(g.midtarsal_ligaments),
+           "must be \"individual\" or \"table\"");
+    out.midtarsal_ligaments = g.midtarsal_ligaments;
+    non_negative(g.key + ".conditional_point_blend_width", g.conditional_point_blend_width);
+    out.conditional_point_blend_width = g.conditional_point_blend_width;
+  }
+
   void check_static_test() {
-    const DocStaticTest& s = doc_.static_test;
+    model_.has_static_test = doc_.static_test.has_value();
+    if (!doc_.static_test) return;
+    const DocStaticTest& s = *doc_.static_test;
     StaticTestSettings& out = model_.static_test;
     out.knee_angle = s.knee_angle;
     out.mtp_coupling = s.mtp_coupling;

@@ -34,11 +34,30 @@ struct DocBody {
   std::string source;
 };
 
+// A function of one coordinate (model/scalar_function.hpp) as read: `type` "constant" (value),
+// "linear" (slope, intercept) or "simm_spline" (knots x, y), optional MultiplierFunction scale.
+struct DocFunction {
+  std::string key, type;
+  double value = 0, slope = 0, intercept = 0;
+  std::vector<double> x, y;
+  std::optional<double> scale;
+};
+
+// One axis of a custom joint's transform.
+struct DocTransformAxis {
+  std::string key, type;  // "rotation" or "translation"
+  Vec3 axis{0, 0, 0};
+  std::optional<std::string> coordinate;  // absent for a constant axis
+  DocFunction function;
+};
+
 struct DocJoint {
   std::string key, name, type, parent, child;
   Vec3 location_in_parent{0, 0, 0}, location_in_child{0, 0, 0};
+  std::optional<Vec3> orientation_in_parent, orientation_in_child;  // X-Y-Z body-fixed, rad
   std::optional<Vec3> axis;                              // pin only
   std::optional<std::vector<std::string>> coordinates;  // may be omitted for a weld
+  std::optional<std::vector<DocTransformAxis>> transform;  // custom only
 };
 
 struct DocCoordinate {
@@ -60,10 +79,13 @@ struct DocCylinder {
 
 struct DocPathPoint {
   std::string key, body;
-  Vec3 location{0, 0, 0};
+  Vec3 location{0, 0, 0};  // fixed points (a moving point has none)
   bool has_condition = false;
   std::string condition_coordinate;
   double condition_min = 0, condition_max = 0;
+  bool is_moving = false;  // OpenSim MovingPathPoint: x, y, z functions of one coordinate
+  std::string moving_key, moving_coordinate;
+  std::array<DocFunction, 3> moving;
 };
 
 struct DocWrap {
@@ -87,7 +109,14 @@ struct DocPathForce {
 struct DocMuscle {
   std::string key, name;
   HillParameters hill;
+  // Optional keys (absent: the Model defaults, docs/model-format.md).
+  std::optional<double> activation_time, deactivation_time, specific_tension, slow_twitch_ratio;
   DocPath path;
+};
+
+struct DocActuator {
+  std::string key, name, coordinate;
+  double optimal_force = 0, activation_time = 0, min_control = 0, max_control = 0;
 };
 
 struct DocContactSphere {
@@ -110,9 +139,17 @@ struct DocBound {
 };
 
 struct DocStaticTest {
+  std::string key = "static_test";
   double knee_angle = 0, mtp_coupling = 0, body_mass = 0, body_weight_gravity = 0;
   std::string midtarsal_ligaments;
   std::vector<DocBound> bounds;
+};
+
+struct DocGait {
+  std::string key = "gait";
+  std::vector<std::string> no_muscle_moment_coordinates;
+  std::string midtarsal_ligaments;
+  double conditional_point_blend_width = 0;
 };
 
 struct ModelDocument {
@@ -123,13 +160,15 @@ struct ModelDocument {
   std::vector<DocCoordinate> coordinates;
   std::vector<DocStation> stations;
   std::vector<DocCylinder> cylinders;
-  double floor_height = 0;
+  std::optional<double> floor_height;  // [floor], required with contact spheres
   std::vector<DocContactSphere> contact_spheres;
-  std::optional<DocPathForce> plantar_fascia;
+  std::vector<DocPathForce> plantar_fasciae;  // [plantar_fascia] (one) or [[plantar_fascia]]
   std::vector<DocPathForce> ligaments;
   std::vector<DocMuscle> muscles;
   std::vector<DocCoordinateMoment> coordinate_moments;
-  DocStaticTest static_test;
+  std::vector<DocActuator> actuators;
+  std::optional<DocStaticTest> static_test;  // the static models; whole-body models have none
+  std::optional<DocGait> gait;
 };
 
 // Read a parsed (and already overridden) document: unknown and missing keys, types, lengths.

@@ -78,6 +78,24 @@ TEST(LinearRotationalSpring, MomentIsMinusStiffnessTimesDeflection) {
   EXPECT_DOUBLE_EQ(coordinate_moment(d, -0.2), 0.2);
 }
 
+// PredSim damping tau = -d qdot, d = 0.1 N m s/rad by default; independent of q, 0 in statics.
+TEST(LinearRotationalDamper, MomentIsMinusDampingTimesSpeed) {
+  const CoordinateMomentLaw d =
+      make_coordinate_moment_law("LinearRotationalDamper", {{"damping", 2.0}}, "t", "k");
+  EXPECT_DOUBLE_EQ(coordinate_moment(d, 0.3, 1.5), -3.0);
+  EXPECT_DOUBLE_EQ(coordinate_moment(d, -0.7, 1.5), -3.0);
+  EXPECT_DOUBLE_EQ(coordinate_moment(d, 0.3, -0.25), 0.5);
+  EXPECT_EQ(coordinate_moment(d, 0.3), 0.0);  // statics: qdot = 0
+  const CoordinateMomentLaw p = make_coordinate_moment_law("LinearRotationalDamper", {}, "t", "k");
+  EXPECT_DOUBLE_EQ(coordinate_moment(p, 0.0, 1.0), -0.1);
+  try {
+    make_coordinate_moment_law("LinearRotationalDamper", {{"damping", -1.0}}, "m.toml", "k");
+    ADD_FAILURE() << "a negative damping was accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "m.toml: k.parameters.damping = -1: must be >= 0");
+  }
+}
+
 // d tau/dq by Jet vs central differences over [-40, 40] deg, step 1e-7 rad. Each term is an
 // exponential with rate |K| <= 70 1/rad (mtp K4): truncation (K h)^2/6 <= 1e-11 relative;
 // round-off 1e-16 |tau| / h is <= 1e-9 |tau| per rad, i.e. <= 1e-7 relative since every term

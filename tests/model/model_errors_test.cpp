@@ -55,14 +55,14 @@ TEST(ModelReading, UnknownTopLevelKey) {
   EXPECT_EQ(edit_error("gravity = [0, -9.80665, 0]\n", "gravity = [0, -9.80665, 0]\nunits = 1\n"),
             "test.toml: units: unknown key (allowed: format, name, source, gravity, bodies, frames, "
             "joints, coordinates, stations, wrap_cylinders, floor, contact_spheres, plantar_fascia, "
-            "ligaments, muscles, coordinate_moments, static_test)");
+            "ligaments, muscles, coordinate_moments, actuators, static_test, gait)");
 }
 
 TEST(ModelReading, UnknownKeyInInlinePathPoint) {
   EXPECT_EQ(edit_error("{body = \"foot\", location = [0.08, -0.02, 0.0]}",
                        "{body = \"foot\", location = [0.08, -0.02, 0.0], side = 1}"),
             "test.toml: ligaments[LP1].path[1].side: unknown key (allowed: body, location, "
-            "condition, source)");
+            "condition, moving, source)");
 }
 
 TEST(ModelReading, MissingKey) {
@@ -70,7 +70,8 @@ TEST(ModelReading, MissingKey) {
 }
 
 TEST(ModelReading, MissingRequiredTable) {
-  EXPECT_EQ(edit_error("[floor]\nheight = -0.488\n", ""), "test.toml: floor: missing key");
+  EXPECT_EQ(edit_error("[floor]\nheight = -0.488\n", ""),
+            "test.toml: floor: missing table (contact spheres need a [floor])");
 }
 
 TEST(ModelReading, StringWhereNumberExpected) {
@@ -203,7 +204,8 @@ TEST(ModelJoints, CycleIsNotReachableFromGround) {
 
 TEST(ModelJoints, UnknownJointType) {
   EXPECT_EQ(edit_error("type = \"rig6\"", "type = \"ball\""),
-            "test.toml: joints[ground_tibia].type = \"ball\": must be \"pin\", \"weld\" or \"rig6\"");
+            "test.toml: joints[ground_tibia].type = \"ball\": must be \"pin\", \"weld\", \"rig6\", "
+            "\"planar\" or \"custom\"");
 }
 
 TEST(ModelJoints, ZeroAxis) {
