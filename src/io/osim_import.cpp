@@ -1650,7 +1650,9 @@ void apply_muscle_rules(toml::table& doc, const toml::array& rules, const std::s
                          "of the model format except name, path, wraps)");
       } else {
         values.insert(key, v);
-        settings_text += (settings_text.empty() ? "" : ", ") + key + " = " + node_text(v);
+        const std::string shown = v.is_floating_point() ? format_float(v.as_floating_point()->get())
+                                                        : node_text(v);
+        settings_text += (settings_text.empty() ? "" : ", ") + key + " = " + shown;
       }
     }
     if (all == !contains.empty())
