@@ -1,0 +1,115 @@
+// Kinematics of the whole-body models (spec gait.md §1.2 tests (1) and (2)), through
+// calc_kinematics on the committed model files:
+//  (1) at q = 0 the right-foot body origins relative to the tibia origin are those of spec
+//      foot-model.md §2.1 (printed to 6 decimals: tolerance half a unit, 5e-7 m) after composing
+//      the whole chain from ground (the pelvis, hip and knee at 0 leave the tibia upright);
+//  (2) mirror: with the left leg and arm coordinates equal to the right ones and pelvis list,
+//      rotation, tz, lumbar bending and rotation at 0, each left body origin is the right one with
+//      z -> -z (the .osim writes mirrored numbers: agreement to round-off, 1e-12 m).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model/load_model.hpp"
+#include "multibody/kinematics.hpp"
+
+namespace footbench {
+namespace {
+
+const std::string kModels = std::string(FOOTBENCH_SOURCE_DIR) + "/models/";
+
+Vec3 origin(const Model& m, const Kinematics<double>& ws, const std::string& body) {
+  const int b = m.body_index(body);
+  EXPECT_GE(b, 0) << body;
+  return b < 0 ? Vec3::Zero() : ws.X_W[b].p_W_B;
+}
+
+// foot-model.md §2.1 (tibia origin at 0, tibia vertical, all foot angles 0).
+struct Printed {
+  const char* body;
+  Vec3 position;
+};
+const Printed kSpec21[] = {
+    {"talus_r", {0, -0.403630, 0}},
+    {"calcn_r", {-0.043951, -0.463593, 0.007903}},
+    {"midfoot_r", {0.033280, -0.434403, 0.000468}},
+    {"forefoot_r", {0.056286, -0.449987, 0.005713}},
+    {"toes_r", {0.118228, -0.466630, 0.009003}},
+};
+
+void expect_reference_pose(const std::string& file) {
+  const Model m = load_model(kModels + file);
+  const std::vector<double> q(m.coordinates.size(), 0.0);
+  Kinematics<double> ws;
+  calc_kinematics<double>(m, q, ws);
+  const int tibia = m.body_index("tibia_r");
+  ASSERT_GE(tibia, 0);
+  EXPECT_LT((ws.X_W[tibia].R_W_B - Mat3::Identity()).norm(), 1e-15) << "the tibia is upright";
+  const Vec3 p_tibia = ws.X_W[tibia].p_W_B;
+  for (const Printed& p : kSpec21) {
+    const Vec3 relative = origin(m, ws, p.body) - p_tibia;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(relative[k], p.position[k], 5e-7 * (1 + 1e-9)) << file << " " << p.body << "[" << k << "]";
+  }
+}
+
+TEST(GaitModelKinematics, FourSegmentRightFootAtTheReferencePoseIsSpecTable21) {
+  expect_reference_pose("dhondt2024_4seg_gait.toml");
+}
+TEST(GaitModelKinematics, ThreeSegmentRightFootAtTheReferencePoseIsSpecTable21) {
+  // The midtarsal is welded at its anatomical position: the same origins.
+  expect_reference_pose("dhondt2024_3seg_gait.toml");
+}
+
+// A random pose with left = right and the out-of-plane pelvis and lumbar coordinates at 0.
+std::vector<double> mirrored_pose(const Model& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> q(m.coordinates.size(), 0.0);
+  for (std::size_t c = 0; c < q.size(); ++c) {
+    const Coordinate& k = m.coordinates[c];
+    q[c] = k.range_min + (k.range_max - k.range_min) * u(rng);
+  }
+  for (const char* zero : {"pelvis_list", "pelvis_rotation", "pelvis_tz", "lumbar_bending", "lumbar_rotation"})
+    if (const int c = m.coordinate_index(zero); c >= 0) q[c] = 0.0;
+  for (std::size_t c = 0; c < q.size(); ++c) {
+    const std::string& name = m.coordinates[c].name;
+    if (name.size() > 2 && name.substr(name.size() - 2) == "_l") {
+      const int right = m.coordinate_index(name.substr(0, name.size() - 2) + "_r");
+      EXPECT_GE(right, 0) << name;
+      if (right >= 0) q[c] = q[right];
+    }
+  }
+  return q;
+}
+
+void expect_mirror(const std::string& file) {
+  const Model m = load_model(kModels + file);
+  std::mt19937 rng(20240612);
+  int pairs = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::vector<double> q = mirrored_pose(m, rng);
+    Kinematics<double> ws;
+    calc_kinematics<double>(m, q, ws);
+    pairs = 0;
+    for (std::size_t b = 1; b < m.bodies.size(); ++b) {
+      const std::string& name = m.bodies[b].name;
+      if (name.size() < 3 || name.substr(name.size() - 2) != "_r") continue;
+      const std::string left = name.substr(0, name.size() - 2) + "_l";
+      const Vec3 r = ws.X_W[b].p_W_B;
+      const Vec3 l = origin(m, ws, left);
+      EXPECT_LT((l - Vec3(r.x(), r.y(), -r.z())).norm(), 1e-12) << file << " " << left << " trial " << trial;
+      ++pairs;
+    }
+  }
+  EXPECT_GE(pairs, 5) << "too few left/right body pairs in " << file;
+}
+
+TEST(GaitModelKinematics, FourSegmentLeftIsTheMirrorOfRight) { expect_mirror("dhondt2024_4seg_gait.toml"); }
+TEST(GaitModelKinematics, ThreeSegmentLeftIsTheMirrorOfRight) { expect_mirror("dhondt2024_3seg_gait.toml"); }
+TEST(GaitModelKinematics, Gait1018LeftIsTheMirrorOfRight) { expect_mirror("gait1018.toml"); }
+
+}  // namespace
+}  // namespace footbench
