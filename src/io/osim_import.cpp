@@ -448,6 +448,7 @@ class Importer {
 
  private:
   ImportResult run_whole_body();
+  void insert_sections(toml::table& d) const;
   void load();
   void read_joints();
   void select_subsystem();
@@ -1351,6 +1352,13 @@ ImportResult Importer::run() {
                          " and its descendants, imported by footbench import-osim "
                          "(docs/opensim-import.md)");
   d.insert("gravity", to_array(child_vec3(src_, model_, "gravity")));
+  insert_sections(d);
+  r.report = report_;
+  return r;
+}
+
+// The imported sections of the document (the writer orders them as the format does).
+void Importer::insert_sections(toml::table& d) const {
   d.insert("bodies", bodies_out_);
   if (!frames_out_.empty()) d.insert("frames", frames_out_);
   d.insert("joints", joints_out_);
@@ -1361,11 +1369,11 @@ ImportResult Importer::run() {
                                   {"source", src_.file_name + " ContactHalfSpace " + floor_name_ +
                                                  " on ground (solid y < height)"}});
   if (!spheres_out_.empty()) d.insert("contact_spheres", spheres_out_);
-  if (fascia_out_) d.insert("plantar_fascia", *fascia_out_);
+  if (fascia_out_) d.insert("plantar_fascia", *fascia_out_);        // tibia-foot: one table
+  if (!fasciae_out_.empty()) d.insert("plantar_fascia", fasciae_out_);  // whole body: one per foot
   if (!ligaments_out_.empty()) d.insert("ligaments", ligaments_out_);
   if (!muscles_out_.empty()) d.insert("muscles", muscles_out_);
-  r.report = report_;
-  return r;
+  if (!actuators_out_.empty()) d.insert("actuators", actuators_out_);
 }
 
 ImportResult Importer::run_whole_body() {
@@ -1420,19 +1428,7 @@ ImportResult Importer::run_whole_body() {
     d.insert("gravity", to_array(V3{0, -9.80665, 0}));
     report_.notes.push_back("no <gravity>: OpenSim default (0, -9.80665, 0) m/s^2");
   }
-  d.insert("bodies", bodies_out_);
-  d.insert("joints", joints_out_);
-  d.insert("coordinates", coords_out_);
-  if (!cylinders_out_.empty()) d.insert("wrap_cylinders", cylinders_out_);
-  if (floor_height_)
-    d.insert("floor", toml::table{{"height", *floor_height_},
-                                  {"source", src_.file_name + " ContactHalfSpace " + floor_name_ +
-                                                 " on ground (solid y < height)"}});
-  if (!spheres_out_.empty()) d.insert("contact_spheres", spheres_out_);
-  if (!fasciae_out_.empty()) d.insert("plantar_fascia", fasciae_out_);
-  if (!ligaments_out_.empty()) d.insert("ligaments", ligaments_out_);
-  if (!muscles_out_.empty()) d.insert("muscles", muscles_out_);
-  if (!actuators_out_.empty()) d.insert("actuators", actuators_out_);
+  insert_sections(d);
   r.report = report_;
   return r;
 }
