@@ -1,10 +1,17 @@
-// Import of the tibia-foot subsystem of an OpenSim 4.x model (.osim, XML read with pugixml) into
-// the footbench model format (docs/model-format.md); see docs/opensim-import.md.
+// Import of an OpenSim 4.x model (.osim, XML read with pugixml) into the footbench model format
+// (docs/model-format.md); see docs/opensim-import.md. Two modes, chosen by the settings file's
+// `[import] subsystem`: "tibia_foot" (the default, below) and "whole_body": every body, every
+// CustomJoint with its full SpatialTransform (LinearFunction, Constant, MultiplierFunction of
+// those; any other function refused by name), PinJoint, PlanarJoint, WeldJoint, offset-frame
+// orientations, Coordinates with OpenSim's defaults, moving and conditional path points, wrap
+// cylinders, Thelen2003Muscle / DeGrooteFregly2016Muscle / Millard2012EquilibriumMuscle read as
+// De Groote 2016, Ligaments (one plantar fascia per foot), contact and
+// ActivationCoordinateActuators; `[[import.muscle_rules]]` set muscle keys by name substring.
 //
-// Subsystem: the root body (tibia_<side>) and its descendants; the root's parent joint is replaced
-// by the static-test rig `ground_tibia` (rig6); the root's parent body (femur_<side>) becomes a
-// massless frame attached to the root by the inverted parent joint (it carries the gastrocnemius
-// origins). Imported: bodies, CustomJoint (pin form only) and WeldJoint, coordinates, wrap
+// Tibia-foot subsystem: the root body (tibia_<side>) and its descendants; the root's parent joint
+// is replaced by the static-test rig `ground_tibia` (rig6); the root's parent body (femur_<side>)
+// becomes a massless frame attached to the root by the inverted parent joint (it carries the
+// gastrocnemius origins). Imported: bodies, CustomJoint (pin form only) and WeldJoint, coordinates, wrap
 // cylinders, Thelen2003Muscle / Millard2012EquilibriumMuscle and Ligament paths with a point on a
 // body below the root, SmoothSphereHalfSpaceForce with its sphere and the floor half-space.
 // Every other element on the subsystem is reported by name; elements outside it are counted.
@@ -23,8 +30,8 @@
 namespace footbench {
 
 struct OsimImportOptions {
-  std::string side = "r";      // "r" or "l": suffix of the subsystem's names
-  std::string root;            // root body; empty: "tibia_<side>"
+  std::string side = "r";      // "r" or "l": suffix of the subsystem's names (tibia-foot only)
+  std::string root;            // root body; empty: "tibia_<side>" (tibia-foot only)
   std::string settings_path;   // settings overlay (TOML); empty: none
   std::string out_path;        // where the result goes (for the header's command line only)
 };
@@ -51,8 +58,10 @@ struct ImportResult {
   std::vector<std::string> header;  // header comment lines (generated-by, hashes, report)
 };
 
-// Read `osim_path` and build the model document. Throws InputError for malformed or unsupported
-// input (file, element path, value, rule).
+// Read `osim_path` and the settings, and build the model document. Throws InputError for
+// malformed or unsupported input (file, element path, value, rule). The document is not validated
+// here (io knows nothing of the model): the import-osim command reads the text back with the
+// model reader before writing it.
 ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& options);
 
 // Overlay a settings document on a model document. Merge rule: entries of [[...]] sections match
