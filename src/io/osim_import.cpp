@@ -1304,10 +1304,12 @@ void Importer::scan_other_sets() {
       }
     }
     if (count)
-      report_.not_imported.push_back(std::to_string(count) +
-                                     (whole_body_ ? " MarkerSet markers" : " MarkerSet markers on the subsystem") +
-                                     " (no counterpart in footbench-model-1; stations come from the "
-                                     "settings): " + names);
+      report_.not_imported.push_back(
+          std::to_string(count) +
+          (whole_body_ ? " MarkerSet markers (no counterpart in footbench-model-1): "
+                       : " MarkerSet markers on the subsystem (no counterpart in footbench-model-1; "
+                         "stations come from the settings): ") +
+          names);
   }
   if (pugi::xml_node cs = model_.child("ConstraintSet"))
     for (pugi::xml_node c : element_children(cs.child("objects"))) {
