@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "import_test_util.hpp"
 #include "io/osim_import.hpp"
 #include "model/load_model.hpp"
 
@@ -47,12 +48,7 @@ const GaitModel kGait1018{"gait1018.osim", "gait1018_settings.toml", "gait1018.t
 std::string osim_path(const GaitModel& g) { return kShared + "/models/" + g.osim; }
 std::string model_path(const GaitModel& g) { return kSource + "/models/" + g.model; }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_text;
 
 // A CSV of ../shared/gait as rows of column -> text (one header row, no quoting in these files).
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& name) {
@@ -85,20 +81,8 @@ bool shared_present(const GaitModel& g) {
 
 void expect_importer_output(const GaitModel& g) {
   if (!shared_present(g)) GTEST_SKIP() << "shared data missing: " << osim_path(g);
-  OsimImportOptions opt;
-  opt.settings_path = kSource + "/models/" + g.settings;
-  opt.out_path = model_path(g);
-  const std::string text = import_osim_to_text(osim_path(g), opt);
-  const std::string committed = read_text(model_path(g));
-  if (text != committed) {
-    std::istringstream a(text), b(committed);
-    std::string la, lb;
-    int line = 1;
-    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    FAIL() << "models/" << g.model << " differs from the importer output at line " << line
-           << ":\n  importer:  " << la << "\n  committed: " << lb
-           << "\nregenerate with the command in the file header (docs/opensim-import.md)";
-  }
+  test::expect_file_is_importer_output(osim_path(g), kSource + "/models/" + g.settings,
+                                       model_path(g));
 }
 
 TEST(GaitModelFiles, FourSegmentIsExactlyTheImporterOutput) { expect_importer_output(k4seg); }

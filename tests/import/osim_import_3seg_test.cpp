@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "import_test_util.hpp"
 #include "io/osim_import.hpp"
 
 namespace footbench {
@@ -25,28 +26,9 @@ const std::string kSettings3 = kSource + "/models/dhondt2024_3seg_settings.toml"
 const std::string kSettings4 = kSource + "/models/dhondt2024_paper_settings.toml";
 const std::string kModel3 = kSource + "/models/dhondt2024_3seg.toml";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ThreeSegmentModelFile, IsExactlyTheImporterOutput) {
   if (!fs::exists(kOsim3)) GTEST_SKIP() << "shared data missing: " << kOsim3;
-  OsimImportOptions opt;
-  opt.settings_path = kSettings3;
-  opt.out_path = kModel3;
-  const std::string text = import_osim_to_text(kOsim3, opt);
-  const std::string committed = read_text(kModel3);
-  if (text != committed) {
-    std::istringstream a(text), b(committed);
-    std::string la, lb;
-    int line = 1;
-    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    FAIL() << "models/dhondt2024_3seg.toml differs from the importer output at line " << line
-           << ":\n  importer:  " << la << "\n  committed: " << lb;
-  }
+  test::expect_file_is_importer_output(kOsim3, kSettings3, kModel3);
 }
 
 // Every table of the 3-segment settings is the same-named table of the paper settings; the paper

@@ -18,6 +18,7 @@
 
 #include <toml++/toml.h>
 
+#include "import_test_util.hpp"
 #include "io/osim_import.hpp"
 
 namespace footbench {
@@ -29,13 +30,6 @@ const std::string kShared = FOOTBENCH_SHARED_DIR;
 const std::string kOsim4 = kShared + "/models/DHondt_et_al_2024_4seg.osim";
 const std::string kSettings = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_paper_settings.toml";
 const std::string kNominal = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_4seg.toml";
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Compare with a number as printed in the spec: exact when printed with >= 16 significant
 // digits (a copy), else within half a unit of the last printed decimal. `scale` converts the
@@ -66,14 +60,7 @@ void expect_vec(const toml::node_view<const toml::node>& v, const std::vector<st
     expect_printed(a->get(i)->value<double>().value(), printed[i], scale);
 }
 
-const toml::table& entry(const toml::table& doc, const std::string& section, const std::string& name) {
-  static const toml::table empty;
-  if (const toml::array* a = doc[section].as_array())
-    for (const toml::node& n : *a)
-      if ((*n.as_table())["name"].value<std::string>() == name) return *n.as_table();
-  ADD_FAILURE() << section << "[" << name << "] not in the import";
-  return empty;
-}
+using test::entry;
 
 class NominalImport : public ::testing::Test {
  protected:
@@ -98,20 +85,7 @@ ImportResult* NominalImport::result_ = nullptr;
 
 TEST(NominalModelFile, IsExactlyTheImporterOutput) {
   if (!fs::exists(kOsim4)) GTEST_SKIP() << "shared data missing: " << kOsim4;
-  OsimImportOptions opt;
-  opt.settings_path = kSettings;
-  opt.out_path = kNominal;
-  const std::string text = import_osim_to_text(kOsim4, opt);
-  const std::string committed = read_text(kNominal);
-  if (text != committed) {
-    std::istringstream a(text), b(committed);
-    std::string la, lb;
-    int line = 1;
-    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    FAIL() << "models/dhondt2024_4seg.toml differs from the importer output at line " << line
-           << ":\n  importer:  " << la << "\n  committed: " << lb
-           << "\nregenerate with the command in the file header (docs/opensim-import.md)";
-  }
+  test::expect_file_is_importer_output(kOsim4, kSettings, kNominal);
 }
 
 TEST_F(NominalImport, ChecksOfTheSubsystemPass) {

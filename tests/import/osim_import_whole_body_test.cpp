@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include "io/input_error.hpp"
+#include "import_test_util.hpp"
 #include "io/osim_import.hpp"
 #include "model/load_model.hpp"
 
@@ -178,14 +179,8 @@ bool contains(const std::vector<std::string>& lines, const std::string& s) {
   return false;
 }
 
-const toml::table& entry(const toml::table& doc, const std::string& section, const std::string& name) {
-  static const toml::table empty;
-  if (const toml::array* a = doc[section].as_array())
-    for (const toml::node& n : *a)
-      if ((*n.as_table())["name"].value<std::string>() == name) return *n.as_table();
-  ADD_FAILURE() << section << "[" << name << "] not in the import";
-  return empty;
-}
+using test::entry;
+using test::read_text;
 
 TEST(OsimWholeBody, JointsBecomeCustomPinPlanarAndWeldWithTheirFrames) {
   const ImportResult r = import_whole("joints", Tiny{}.text());
@@ -367,13 +362,6 @@ std::pair<int, std::string> run_cli(const std::string& args) {
   while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(OsimWholeBodyCommand, OutputThatIsAnInputIsRefusedAndTheInputKept) {
