@@ -5,7 +5,10 @@
 //      the whole chain from ground (the pelvis, hip and knee at 0 leave the tibia upright);
 //  (2) mirror: with the left leg and arm coordinates equal to the right ones and pelvis list,
 //      rotation, tz, lumbar bending and rotation at 0, each left body origin is the right one with
-//      z -> -z (the .osim writes mirrored numbers: agreement to round-off, 1e-12 m).
+//      z -> -z (the .osim writes mirrored numbers: agreement to round-off, 1e-12 m);
+//  and the two import modes agree: the right foot's muscle, plantar fascia and ligament paths
+//  have the lengths of the static nominal model (models/dhondt2024_4seg.toml: the tibia-foot
+//  subsystem with the inverted knee) at the same knee and foot angles, to round-off.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +18,7 @@
 
 #include "model/load_model.hpp"
 #include "multibody/kinematics.hpp"
+#include "multibody/paths.hpp"
 
 namespace footbench {
 namespace {
@@ -110,6 +114,46 @@ void expect_mirror(const std::string& file) {
 TEST(GaitModelKinematics, FourSegmentLeftIsTheMirrorOfRight) { expect_mirror("dhondt2024_4seg_gait.toml"); }
 TEST(GaitModelKinematics, ThreeSegmentLeftIsTheMirrorOfRight) { expect_mirror("dhondt2024_3seg_gait.toml"); }
 TEST(GaitModelKinematics, Gait1018LeftIsTheMirrorOfRight) { expect_mirror("gait1018.toml"); }
+
+// Lengths are invariant to the rigid motion of the whole chain, so the whole-body model at pelvis
+// and hip 0 and the static model with its rig at 0 must give the same path lengths for the same
+// knee, ankle, subtalar, mtj and mtp angles. Differences come only from the order of the
+// floating-point operations (1e-12 m).
+TEST(GaitModelKinematics, FootPathsHaveTheLengthsOfTheStaticModel) {
+  const Model whole = load_model(kModels + "dhondt2024_4seg_gait.toml");
+  const Model foot = load_model(kModels + "dhondt2024_4seg.toml");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const double angles[] = {-1.0 + 0.9 * u(rng), 0.4 * u(rng), 0.4 * u(rng), 0.3 * u(rng), 0.5 * u(rng)};
+    const char* names[] = {"knee_angle_r", "ankle_angle_r", "subtalar_angle_r", "mtj_angle_r", "mtp_angle_r"};
+    std::vector<double> qw(whole.coordinates.size(), 0.0), qf(foot.coordinates.size(), 0.0);
+    for (int k = 0; k < 5; ++k) {
+      qw[whole.require_coordinate(names[k])] = angles[k];
+      qf[foot.require_coordinate(names[k])] = angles[k];
+    }
+    Kinematics<double> kw, kf;
+    calc_kinematics<double>(whole, qw, kw);
+    calc_kinematics<double>(foot, qf, kf);
+    auto expect_same = [&](const std::string& name, const Path& pf, const Path& pw) {
+      PathGeometry<double> gf, gw;
+      const double lf = calc_path(foot, kf, pf, gf), lw = calc_path(whole, kw, pw, gw);
+      EXPECT_NEAR(lw, lf, 1e-12) << name << " trial " << trial;
+      ++compared;
+    };
+    for (const Muscle& m : foot.muscles) {
+      const int i = whole.muscle_index(m.name);
+      ASSERT_GE(i, 0) << m.name;
+      expect_same(m.name, m.path, whole.muscles[i].path);
+    }
+    for (const PathForceElement& l : foot.ligaments)
+      for (const PathForceElement& w : whole.ligaments)
+        if (w.name == l.name) expect_same(l.name, l.path, w.path);
+    expect_same("PlantarFascia_r", foot.plantar_fascia()->path, whole.plantar_fascia()->path);
+  }
+  EXPECT_EQ(compared, 6 * (13 + 12 + 1));
+}
 
 }  // namespace
 }  // namespace footbench
