@@ -135,7 +135,8 @@ OracleResult SimbodyOracle::evaluate(const std::vector<double>& q, const std::ve
         s.system.getRigidBodyForces(s.state, SimTK::Stage::Dynamics);
     for (int b = 0; b < nb; ++b) {
       applied[b] += contact[b];
-      r.contact_vertical_force += contact[b][1][1];
+      // On the feet only: Ground (index 0) carries the reaction, which would cancel the sum.
+      if (b > 0) r.contact_vertical_force += contact[b][1][1];
     }
   }
   SimTK::Vector udot(n);
