@@ -86,10 +86,11 @@ target_compile_definitions(footbench_tests PRIVATE
 add_dependencies(footbench_tests footbench)
 gtest_discover_tests(footbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
-# Benchmark program (speed is measured here, never in a test).
-file(GLOB FOOTBENCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
-if(FOOTBENCH_BENCH_SOURCES)
-  add_executable(footbench_bench ${FOOTBENCH_BENCH_SOURCES})
-  target_compile_options(footbench_bench PRIVATE ${FOOTBENCH_WARNINGS})
-  target_link_libraries(footbench_bench PRIVATE footbench_core)
-endif()
+# Benchmark programs (speed is measured here, never in a test): the static solver and the gait
+# module's evaluations.
+add_executable(footbench_bench bench/bench_static.cpp)
+target_compile_options(footbench_bench PRIVATE ${FOOTBENCH_WARNINGS})
+target_link_libraries(footbench_bench PRIVATE footbench_core)
+add_executable(footbench_bench_gait bench/bench_gait.cpp)
+target_compile_options(footbench_bench_gait PRIVATE ${FOOTBENCH_WARNINGS})
+target_link_libraries(footbench_bench_gait PRIVATE footbench_core)

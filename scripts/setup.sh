@@ -17,6 +17,7 @@ PACKAGES=(
   libpugixml-dev           # OpenSim .osim import (XML)
   libgtest-dev libgmock-dev libbenchmark-dev
   libsimbody-dev           # tests only: Simbody as an independent oracle of the body-tree dynamics
+  slurm-wlm munge          # footbench sweep slurm: the single-node cluster of tests/slurm/run_cluster_test.sh
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -51,6 +51,9 @@ struct ForceSelection {
   std::vector<std::pair<int, const MonotoneCubicTable*>> lumped_ligament_moments;
   double conditional_point_blend_width = 0;  // rad or m; 0: OpenSim's sharp switch
   std::vector<int> no_muscle_moment_coordinates;
+  // Also compute the length and speed of the ligaments and fasciae that do not act (reports show
+  // their strain); false skips them.
+  bool measure_inactive_paths = true;
 };
 
 // Everything the gait module applies: every sphere, ligament, fascia, muscle, the coordinate
@@ -198,6 +201,7 @@ void calc_applied_forces(const Model& model, const ForceSelection& sel, std::spa
   const double w = sel.conditional_point_blend_width;
   auto path_element = [&](const PathForceElement& e, bool on, ForceKind kind,
                           PathElementOutput<T>& out) {
+    if (!on && !sel.measure_inactive_paths) return;
     calc_path_state(model, ws.kin, e.path, w, ws.path, ws.blend);
     out.length = ws.path.length;
     out.speed = -forces_detail::dot(ws.path.unit_Q, qdot);
