@@ -35,6 +35,9 @@ find_package(GTest REQUIRED)
 # Simbody: only the tests use it, as an independent oracle of the body-tree dynamics.
 find_package(Simbody REQUIRED)
 find_package(benchmark QUIET)
+# IPOPT (Debian's coinor-libipopt-dev 3.11.9, with MUMPS) ships only a pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # Git revision, written into every results manifest: a generated .cpp refreshed at every build
 # (rewritten only when the revision changes, so a commit recompiles one file).
@@ -58,6 +61,8 @@ target_link_libraries(footbench_core PUBLIC
   Eigen3::Eigen Ceres::ceres NLopt::nlopt tomlplusplus::tomlplusplus CLI11::CLI11
   nlohmann_json::nlohmann_json pugixml::pugixml
   Boost::iostreams Boost::filesystem Boost::system)
+# Only src/ocp/ipopt_solver.cpp includes IPOPT's headers.
+target_link_libraries(footbench_core PRIVATE PkgConfig::IPOPT)
 
 add_executable(footbench src/cli/main.cpp)
 target_compile_options(footbench PRIVATE ${FOOTBENCH_WARNINGS})

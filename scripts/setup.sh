@@ -17,6 +17,8 @@ PACKAGES=(
   libpugixml-dev           # OpenSim .osim import (XML)
   libgtest-dev libgmock-dev libbenchmark-dev
   libsimbody-dev           # tests only: Simbody as an independent oracle of the body-tree dynamics
+  coinor-libipopt-dev pkg-config  # optimal control (IPOPT 3.11.9 with MUMPS; CMake finds it by pkg-config)
+  libopenblas-dev          # makes MUMPS faster (the libblas.so.3 alternative IPOPT uses at run time)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,0 +1,417 @@
+#include "ocp/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpIpoptData.hpp>
+#include <IpOrigIpoptNLP.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <IpTNLPAdapter.hpp>
+#include <IpoptConfig.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <ostream>
+#include <stdexcept>
+
+#include "ocp/progress.hpp"
+
+namespace footbench::ocp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// IPOPT's "infinite" bound (nlp_lower/upper_bound_inf default +-1e19).
+constexpr double kIpoptInfinity = 1e19;
+double clamp_bound(double b) { return std::clamp(b, -2 * kIpoptInfinity, 2 * kIpoptInfinity); }
+
+// Max over rows and variables of the distance outside their bounds.
+double bound_violation(std::span<const double> v, std::span<const double> lo,
+                       std::span<const double> hi) {
+  double worst = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    worst = std::max({worst, lo[i] - v[i], v[i] - hi[i]});
+  return worst;
+}
+
+// The TNLP over an Nlp: times every call, remembers the last accepted iterate, runs the hooks
+// and the progress output, and turns the stop conditions into a false from the callback.
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(Nlp& nlp, const IpoptOptions& options, SolveResult& result, Clock::time_point start)
+      : nlp_(nlp), options_(options), result_(result), start_(start) {
+    n_ = nlp.num_variables();
+    m_ = nlp.num_constraints();
+    x_lo_.resize(static_cast<std::size_t>(n_));
+    x_hi_.resize(static_cast<std::size_t>(n_));
+    g_lo_.resize(static_cast<std::size_t>(m_));
+    g_hi_.resize(static_cast<std::size_t>(m_));
+    nlp.variable_bounds(x_lo_, x_hi_);
+    nlp.constraint_bounds(g_lo_, g_hi_);
+    jacobian_ = nlp.jacobian_pattern();
+    if (jacobian_.rows.size() != jacobian_.cols.size())
+      throw std::invalid_argument("Nlp::jacobian_pattern: rows and cols differ in length");
+    if (options.hessian == HessianMode::kExact) {
+      if (!nlp.has_hessian())
+        throw std::invalid_argument(
+            "IPOPT hessian = exact: the problem provides no Hessian (Nlp::has_hessian() is false)");
+      hessian_ = nlp.hessian_pattern();
+      if (hessian_.rows.size() != hessian_.cols.size())
+        throw std::invalid_argument("Nlp::hessian_pattern: rows and cols differ in length");
+    }
+    last_x_.resize(static_cast<std::size_t>(n_));
+    nlp.starting_point(last_x_);
+  }
+
+  const std::vector<double>& last_x() const { return last_x_; }
+  bool have_iterate() const { return have_iterate_; }
+  bool finalized() const { return finalized_; }
+  int last_iteration() const { return last_iteration_; }
+  const std::string& stop_reason() const { return stop_reason_; }
+  std::exception_ptr error() const { return error_; }
+  std::span<const double> x_lower() const { return x_lo_; }
+  std::span<const double> x_upper() const { return x_hi_; }
+  std::span<const double> g_lower() const { return g_lo_; }
+  std::span<const double> g_upper() const { return g_hi_; }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = n_;
+    m = m_;
+    nnz_jac_g = static_cast<Ipopt::Index>(jacobian_.size());
+    nnz_h_lag = static_cast<Ipopt::Index>(hessian_.size());
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    std::transform(x_lo_.begin(), x_lo_.end(), x_l, clamp_bound);
+    std::transform(x_hi_.begin(), x_hi_.end(), x_u, clamp_bound);
+    std::transform(g_lo_.begin(), g_lo_.end(), g_l, clamp_bound);
+    std::transform(g_hi_.begin(), g_hi_.end(), g_u, clamp_bound);
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number*) override {
+    if (init_z || init_lambda) return false;  // no multiplier warm start
+    if (init_x) std::copy(last_x_.begin(), last_x_.end(), x);
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
+    return call(x, new_x, result_.evaluations.objective, [&](std::span<const double> xs) {
+      f = nlp_.objective(xs);
+    });
+  }
+
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad) override {
+    return call(x, new_x, result_.evaluations.gradient, [&](std::span<const double> xs) {
+      nlp_.objective_gradient(xs, {grad, static_cast<std::size_t>(n_)});
+    });
+  }
+
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+              Ipopt::Number* g) override {
+    return call(x, new_x, result_.evaluations.constraints, [&](std::span<const double> xs) {
+      nlp_.constraints(xs, {g, static_cast<std::size_t>(m_)});
+    });
+  }
+
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                  Ipopt::Index nele, Ipopt::Index* rows, Ipopt::Index* cols,
+                  Ipopt::Number* values) override {
+    if (values == nullptr) {
+      std::copy(jacobian_.rows.begin(), jacobian_.rows.end(), rows);
+      std::copy(jacobian_.cols.begin(), jacobian_.cols.end(), cols);
+      return true;
+    }
+    return call(x, new_x, result_.evaluations.jacobian, [&](std::span<const double> xs) {
+      nlp_.jacobian_values(xs, {values, static_cast<std::size_t>(nele)});
+    });
+  }
+
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index nele,
+              Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      std::copy(hessian_.rows.begin(), hessian_.rows.end(), rows);
+      std::copy(hessian_.cols.begin(), hessian_.cols.end(), cols);
+      return true;
+    }
+    return call(x, new_x, result_.evaluations.hessian, [&](std::span<const double> xs) {
+      nlp_.hessian_values(xs, obj_factor, {lambda, static_cast<std::size_t>(m_)},
+                          {values, static_cast<std::size_t>(nele)});
+    });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm, Ipopt::Number regularization,
+                             Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override {
+    const Clock::time_point t0 = Clock::now();
+    IterationInfo info;
+    info.iteration = iter;
+    info.objective = obj;
+    info.inf_pr = inf_pr;
+    info.inf_du = inf_du;
+    info.mu = mu;
+    info.d_norm = d_norm;
+    info.regularization = regularization;
+    info.alpha_pr = alpha_pr;
+    info.alpha_du = alpha_du;
+    info.line_search_trials = ls_trials;
+    info.restoration = mode == Ipopt::RestorationPhaseMode;
+    info.elapsed_s = seconds_since(start_);
+    info.evaluation_s = result_.evaluations.seconds();
+    last_iteration_ = iter;
+    if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
+      have_iterate_ = true;
+      info.x = last_x_;
+    }
+
+    bool go_on = true;
+    if (error_) {
+      go_on = false;
+    } else {
+      if (options_.progress) *options_.progress << format_progress_line(info) << '\n';
+      try {
+        if (!nlp_.on_iteration(info)) {
+          go_on = false;
+          stop_reason_ = "Stopped by the problem (Nlp::on_iteration).";
+        } else if (options_.on_iteration && !options_.on_iteration(info)) {
+          go_on = false;
+          stop_reason_ = "Stopped by the caller (IpoptOptions::on_iteration).";
+        }
+      } catch (...) {
+        error_ = std::current_exception();
+        go_on = false;
+      }
+      if (go_on && options_.stop && options_.stop->load()) {
+        go_on = false;
+        stop_reason_ = "Stopped by the user.";
+      }
+      if (go_on && info.elapsed_s > options_.max_wall_time_s) {
+        go_on = false;
+        char text[96];
+        std::snprintf(text, sizeof text, "Stopped: wall-clock budget of %g s reached.",
+                      options_.max_wall_time_s);
+        stop_reason_ = text;
+      }
+    }
+    result_.callback_time_s += seconds_since(t0);
+    return go_on;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x,
+                         const Ipopt::Number* z_l, const Ipopt::Number* z_u, Ipopt::Index,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda, Ipopt::Number obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (x == nullptr) return;
+    const auto n = static_cast<std::size_t>(n_), m = static_cast<std::size_t>(m_);
+    result_.x.assign(x, x + n);
+    if (z_l) result_.z_lower.assign(z_l, z_l + n);
+    if (z_u) result_.z_upper.assign(z_u, z_u + n);
+    if (lambda) result_.lambda.assign(lambda, lambda + m);
+    result_.objective = obj;
+    double violation = bound_violation(result_.x, x_lo_, x_hi_);
+    if (g) violation = std::max(violation, bound_violation({g, m}, g_lo_, g_hi_));
+    result_.constraint_violation = violation;
+    finalized_ = true;
+  }
+
+ private:
+  // One timed Nlp evaluation, after new_point when IPOPT moved to another x. EvaluationError
+  // tells IPOPT the point cannot be evaluated; any other exception is kept, ends the solve at the
+  // next iteration and is rethrown by solve_with_ipopt.
+  template <typename F>
+  bool call(const Ipopt::Number* x, bool new_x, EvaluationCount& count, F&& evaluate) {
+    if (error_) return false;
+    const std::span<const double> xs(x, static_cast<std::size_t>(n_));
+    try {
+      if (new_x) {
+        const Clock::time_point t0 = Clock::now();
+        nlp_.new_point(xs);
+        result_.evaluations.new_point.calls++;
+        result_.evaluations.new_point.seconds += seconds_since(t0);
+      }
+      const Clock::time_point t0 = Clock::now();
+      evaluate(xs);
+      count.calls++;
+      count.seconds += seconds_since(t0);
+      return true;
+    } catch (const EvaluationError&) {
+      return false;
+    } catch (...) {
+      error_ = std::current_exception();
+      return false;
+    }
+  }
+
+  // The current iterate in the problem's variables: IPOPT 3.11 keeps it in its own (scaled,
+  // fixed variables removed) space; its TNLPAdapter maps it back.
+  bool fetch_current_x(const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) {
+    if (ip_data == nullptr || ip_cq == nullptr || !Ipopt::IsValid(ip_data->curr())) return false;
+    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
+    if (orig == nullptr) return false;
+    auto* adapter = dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp()));
+    if (adapter == nullptr) return false;
+    Ipopt::SmartPtr<const Ipopt::Vector> x = ip_data->curr()->x();
+    x = orig->NLP_scaling()->unapply_vector_scaling_x(x);
+    adapter->ResortX(*x, last_x_.data());
+    return true;
+  }
+
+  Nlp& nlp_;
+  const IpoptOptions& options_;
+  SolveResult& result_;
+  Clock::time_point start_;
+  Ipopt::Index n_ = 0, m_ = 0;
+  std::vector<double> x_lo_, x_hi_, g_lo_, g_hi_;
+  SparsityPattern jacobian_, hessian_;
+  std::vector<double> last_x_;  // the starting point, then the last accepted iterate
+  bool have_iterate_ = false;
+  bool finalized_ = false;
+  int last_iteration_ = -1;
+  std::string stop_reason_;
+  std::exception_ptr error_;
+};
+
+void set_option(Ipopt::OptionsList& list, const std::string& name,
+                const std::variant<std::string, int, double>& value) {
+  bool ok = false;
+  std::string text;
+  if (const auto* s = std::get_if<std::string>(&value)) {
+    ok = list.SetStringValue(name, *s);
+    text = *s;
+  } else if (const auto* i = std::get_if<int>(&value)) {
+    ok = list.SetIntegerValue(name, *i);
+    text = std::to_string(*i);
+  } else {
+    const double d = std::get<double>(value);
+    ok = list.SetNumericValue(name, d);
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", d);
+    text = buffer;
+  }
+  if (!ok)
+    throw std::invalid_argument("IPOPT option " + name + " = " + text +
+                                ": rejected by IPOPT (unknown option, wrong type or out of range)");
+}
+
+}  // namespace
+
+std::string ipopt_status_text(int ipopt_status) {
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(ipopt_status)) {
+    case Ipopt::Solve_Succeeded: return "Optimal Solution Found.";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved To Acceptable Level.";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Converged to a point of local infeasibility. Problem may be infeasible.";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search Direction is becoming Too Small.";
+    case Ipopt::Diverging_Iterates: return "Iterates diverging; problem might be unbounded.";
+    case Ipopt::User_Requested_Stop: return "Stopping optimization at current point as requested by user.";
+    case Ipopt::Feasible_Point_Found: return "Feasible point for square problem found.";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum Number of Iterations Exceeded.";
+    case Ipopt::Restoration_Failed: return "Restoration Failed!";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error in step computation (regularization becomes too large?)!";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum CPU time exceeded.";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Problem has too few degrees of freedom.";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Problem has inconsistent variable bounds or constraint sides.";
+    case Ipopt::Invalid_Option: return "Invalid option encountered.";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid number in NLP function or derivative detected.";
+    case Ipopt::Unrecoverable_Exception: return "Some uncaught Ipopt exception encountered.";
+    case Ipopt::NonIpopt_Exception_Thrown: return "Unknown Exception caught in Ipopt.";
+    case Ipopt::Insufficient_Memory: return "Not enough memory.";
+    case Ipopt::Internal_Error: return "Internal error in Ipopt.";
+  }
+  return "Unknown IPOPT return status " + std::to_string(ipopt_status) + ".";
+}
+
+std::string ipopt_version() { return IPOPT_VERSION; }
+
+SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
+  const Clock::time_point start = Clock::now();
+  SolveResult result;
+  result.hessian = options.hessian;
+
+  // IPOPT's console journal exists only if its output is wanted (print_level > 0).
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(options.print_level > 0);
+  Ipopt::OptionsList& list = *app->Options();
+  list.SetStringValue("sb", "yes");  // no banner
+  set_option(list, "hessian_approximation",
+             std::string(options.hessian == HessianMode::kExact ? "exact" : "limited-memory"));
+  set_option(list, "mu_strategy", options.mu_strategy);
+  set_option(list, "linear_solver", options.linear_solver);
+  set_option(list, "tol", options.tol);
+  set_option(list, "constr_viol_tol", options.constr_viol_tol);
+  set_option(list, "max_iter", options.max_iter);
+  set_option(list, "max_cpu_time", options.max_cpu_time_s);
+  set_option(list, "print_level", std::clamp(options.print_level, 0, 12));
+  if (!options.output_file.empty()) {
+    set_option(list, "output_file", options.output_file);
+    set_option(list, "file_print_level", options.file_print_level);
+  }
+  for (const auto& [name, value] : options.extra) set_option(list, name, value);
+  if (app->Initialize("") != Ipopt::Solve_Succeeded)
+    throw std::invalid_argument("IPOPT: initialisation failed (options or output file " +
+                                options.output_file + ")");
+
+  Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, options, result, start);
+  if (options.progress) *options.progress << progress_header() << '\n';
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));
+  result.solve_time_s = seconds_since(start);
+  if (adapter->error()) std::rethrow_exception(adapter->error());
+
+  result.ipopt_status = static_cast<int>(status);
+  result.converged =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.status = status == Ipopt::User_Requested_Stop && !adapter->stop_reason().empty()
+                      ? adapter->stop_reason()
+                      : ipopt_status_text(status);
+  if (Ipopt::IsValid(app->Statistics()))
+    result.iterations = app->Statistics()->IterationCount();
+  else
+    result.iterations = std::max(0, adapter->last_iteration());
+
+  if (adapter->finalized()) {
+    result.x_source = "final";
+  } else {
+    // No final point from IPOPT: the last accepted iterate (or the start), evaluated here.
+    result.x = adapter->last_x();
+    result.x_source = adapter->have_iterate() ? "last iteration" : "starting point";
+    std::vector<double> g(static_cast<std::size_t>(nlp.num_constraints()));
+    try {
+      nlp.new_point(result.x);
+      result.objective = nlp.objective(result.x);
+      nlp.constraints(result.x, g);
+      result.constraint_violation =
+          std::max(bound_violation(result.x, adapter->x_lower(), adapter->x_upper()),
+                   bound_violation(g, adapter->g_lower(), adapter->g_upper()));
+    } catch (const EvaluationError& e) {
+      result.objective = result.constraint_violation = std::numeric_limits<double>::quiet_NaN();
+      result.status += std::string(" (the iterate cannot be evaluated: ") + e.what() + ")";
+    }
+  }
+
+  result.evaluation_time_s = result.evaluations.seconds();
+  result.ipopt_time_s =
+      std::max(0.0, result.solve_time_s - result.evaluation_time_s - result.callback_time_s);
+  return result;
+}
+
+}  // namespace footbench::ocp

@@ -1,0 +1,110 @@
+// IPOPT (Debian 12: 3.11.9 with MUMPS) over an Nlp (ocp/nlp.hpp).
+//
+// IPOPT's own console output is off by default (no banner either): footbench prints one progress
+// line per iteration to IpoptOptions::progress,
+//   iter   objective        inf_pr    inf_du    lg(mu)  alpha_pr  elapsed_s
+//      0   1.2345678e+01    1.0e+00   2.0e-01   -1.0    0.00e+00      0.01
+// (an 'r' after the iteration number marks the restoration phase), and IPOPT's full log can go
+// to a file (output_file). The solve ends with a SolveResult: a status text in IPOPT's words, a
+// converged flag, the final or last iterate (also after a failure or a stop), the unscaled
+// constraint violation at it, iteration and evaluation counts, and the time split between the
+// problem's evaluations (measured around every Nlp call) and IPOPT's own work (total minus
+// evaluations minus the hooks; mostly the MUMPS factorisation).
+//
+// Stopping early: IPOPT's max_iter and max_cpu_time (the process CPU time, which counts every
+// thread of a parallel evaluation), footbench's wall-clock budget and a user stop flag (both
+// checked once per iteration), and the hooks (the problem's on_iteration, IpoptOptions::
+// on_iteration) returning false.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <iosfwd>
+#include <limits>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "ocp/nlp.hpp"
+
+namespace footbench::ocp {
+
+enum class HessianMode {
+  kLimitedMemory,  // L-BFGS (IPOPT hessian_approximation limited-memory), as PredSim
+  kExact,          // the problem's hessian_values (Nlp::has_hessian() must be true)
+};
+
+struct IpoptOptions {
+  // The options of spec gait.md §4.9 (PredSim's), by default.
+  HessianMode hessian = HessianMode::kLimitedMemory;
+  std::string mu_strategy = "adaptive";
+  std::string linear_solver = "mumps";
+  double tol = 1e-4;              // IPOPT tol (scaled overall optimality error)
+  double constr_viol_tol = 1e-6;  // IPOPT constr_viol_tol (unscaled)
+  int max_iter = 10000;
+  double max_cpu_time_s = 1e6;    // IPOPT max_cpu_time [s CPU, all threads]
+  // Wall-clock budget [s], checked once per iteration (status "wall-clock budget reached").
+  double max_wall_time_s = std::numeric_limits<double>::infinity();
+  // Set to true from any thread (or a signal handler) to stop at the next iteration.
+  const std::atomic<bool>* stop = nullptr;
+
+  // Output. IPOPT's console output (print_level 0 = none, 5 = IPOPT's default) and its log file
+  // (empty: none); footbench's progress lines go to `progress` (null: none).
+  int print_level = 0;
+  std::string output_file;
+  int file_print_level = 5;
+  std::ostream* progress = nullptr;
+  // The caller's hook, after the problem's: return false to stop (status "stopped by the caller").
+  std::function<bool(const IterationInfo&)> on_iteration;
+
+  // Any other IPOPT option by name (applied last, so it overrides the fields above).
+  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> extra;
+};
+
+// Calls to one kind of Nlp evaluation and the wall time spent in them.
+struct EvaluationCount {
+  int calls = 0;
+  double seconds = 0;
+};
+
+struct EvaluationStatistics {
+  EvaluationCount new_point, objective, gradient, constraints, jacobian, hessian;
+  double seconds() const {
+    return new_point.seconds + objective.seconds + gradient.seconds + constraints.seconds +
+           jacobian.seconds + hessian.seconds;
+  }
+};
+
+struct SolveResult {
+  bool converged = false;   // IPOPT's convergence test passed (optimal or acceptable level)
+  int ipopt_status = 0;     // Ipopt::ApplicationReturnStatus
+  std::string status;       // IPOPT's words ("Optimal Solution Found.") or why footbench stopped
+  // The final iterate (IPOPT's finalize_solution), else the last accepted one, else the start.
+  std::vector<double> x;
+  std::string x_source;     // "final", "last iteration" or "starting point"
+  // Multipliers of the constraints and of the lower and upper variable bounds (final iterate only;
+  // empty otherwise).
+  std::vector<double> lambda, z_lower, z_upper;
+  double objective = 0;              // f(x)
+  double constraint_violation = 0;   // max over rows and bounds of the distance outside, unscaled
+  int iterations = 0;
+  HessianMode hessian = HessianMode::kLimitedMemory;
+  double solve_time_s = 0;       // wall time of the solve
+  double evaluation_time_s = 0;  // in the problem's evaluations
+  double callback_time_s = 0;    // in the hooks and the progress output
+  double ipopt_time_s = 0;       // the rest: IPOPT's own work (linear algebra, line search, ...)
+  EvaluationStatistics evaluations;
+};
+
+// IPOPT's text for a return status (its ApplicationReturnStatus codes).
+std::string ipopt_status_text(int ipopt_status);
+
+// The IPOPT version the program was built against ("3.11.9").
+std::string ipopt_version();
+
+// Solve from nlp.starting_point(). Throws std::invalid_argument for an option IPOPT rejects or
+// exact-Hessian mode on a problem without one; rethrows an exception of the problem's.
+SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options);
+
+}  // namespace footbench::ocp

@@ -1,0 +1,34 @@
+#include "ocp/progress.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "ocp/ipopt_solver.hpp"
+
+namespace footbench::ocp {
+
+std::string progress_header() {
+  return "iter   objective        inf_pr    inf_du    lg(mu)  alpha_pr  elapsed_s";
+}
+
+std::string format_progress_line(const IterationInfo& info) {
+  char line[128];
+  const double lg_mu = info.mu > 0 ? std::log10(info.mu) : -99.0;
+  std::snprintf(line, sizeof line, "%4d%c  %15.8e  %8.1e  %8.1e  %5.1f  %9.2e  %9.2f", info.iteration,
+                info.restoration ? 'r' : ' ', info.objective, info.inf_pr, info.inf_du, lg_mu,
+                info.alpha_pr, info.elapsed_s);
+  return line;
+}
+
+std::string format_summary(const SolveResult& r) {
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "IPOPT: %s %s, %d iterations, objective %.10g, constraint violation %.3g; "
+                "%.3f s = evaluations %.3f s + IPOPT %.3f s + hooks %.3f s",
+                r.status.c_str(), r.converged ? "converged" : "NOT converged", r.iterations,
+                r.objective, r.constraint_violation, r.solve_time_s, r.evaluation_time_s,
+                r.ipopt_time_s, r.callback_time_s);
+  return line;
+}
+
+}  // namespace footbench::ocp

@@ -1,0 +1,22 @@
+// Text of the solver's progress: one line per iteration and a summary of the solve
+// (ocp/ipopt_solver.hpp prints the lines to IpoptOptions::progress; callers can reuse them).
+#pragma once
+
+#include <string>
+
+#include "ocp/nlp.hpp"
+
+namespace footbench::ocp {
+
+struct SolveResult;
+
+// "iter   objective        inf_pr    inf_du    lg(mu)  alpha_pr  elapsed_s"
+std::string progress_header();
+// "  12   1.2345678e+01    1.2e-03   4.5e-02   -2.5    1.00e+00      3.21" ('r' after the
+// iteration number in the restoration phase).
+std::string format_progress_line(const IterationInfo& info);
+// "IPOPT: Optimal Solution Found. converged, 25 iterations, objective 12, constraint violation
+// 1e-09; 1.23 s = evaluations 0.40 s + IPOPT 0.80 s + hooks 0.03 s"
+std::string format_summary(const SolveResult& result);
+
+}  // namespace footbench::ocp
