@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cmd_gait_predict.hpp"
 #include "cli/commands.hpp"
 #include "gait/analysis.hpp"
 #include "gait/trajectory.hpp"
@@ -78,9 +79,10 @@ void draw_analysis(const Model& m, const CoordinateTrajectory& t, const GaitAnal
 }  // namespace
 
 void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
-  (void)outcome;  // gait analyze either completes or fails with a named error
+  // gait analyze either completes or fails with a named error; gait predict may not converge.
   CLI::App* gait = app.add_subcommand("gait", "the whole-body gait module");
   gait->require_subcommand(1);
+  add_gait_predict_command(*gait, outcome);
   struct Options {
     std::string trajectory;
     std::string model = default_gait_model().string();

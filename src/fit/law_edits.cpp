@@ -97,8 +97,11 @@ bool parts_overlap(Part a, Part b) {
 }
 
 // Override key prefix of element `name` of `part`.
-std::string element_key(Part part, const std::string& name) {
-  if (part == Part::kPlantarFascia) return "plantar_fascia";
+// A model with one plantar fascia has the [plantar_fascia] table; the gait models (one per foot)
+// have [[plantar_fascia]] entries, selected by name.
+std::string element_key(const Model& m, Part part, const std::string& name) {
+  if (part == Part::kPlantarFascia)
+    return m.plantar_fasciae.size() > 1 ? "plantar_fascia[" + name + "]" : "plantar_fascia";
   if (is_contact(part)) return "contact_spheres[" + name + "]";
   return "ligaments[" + name + "]";
 }
@@ -236,7 +239,7 @@ std::vector<std::string> part_elements(const Model& m, Part part, const std::str
                                        const std::string& whole) {
   std::vector<std::string> out;
   if (part == Part::kPlantarFascia) {
-    if (m.plantar_fascia()) out.push_back(m.plantar_fascia()->name);
+    for (const PathForceElement& f : m.plantar_fasciae) out.push_back(f.name);
   } else if (is_contact(part)) {
     for (const ContactSphere& s : m.contact_spheres) out.push_back(s.name);
   } else {
@@ -256,7 +259,8 @@ std::vector<std::string> part_laws(const Model& m, Part part, const std::vector<
     std::string law;
     int group_rank = -1;  // a choice for the element's own group is more specific than `ligaments`
     if (part == Part::kPlantarFascia) {
-      law = m.plantar_fascia()->law_spec.name;
+      for (const PathForceElement& f : m.plantar_fasciae)
+        if (f.name == n) law = f.law_spec.name;
     } else if (is_contact(part)) {
       for (const ContactSphere& s : m.contact_spheres)
         if (s.name == n) law = s.law_spec.name;
@@ -343,7 +347,7 @@ ModelEdits law_choice_edits(const Model& m, const std::vector<LawChoice>& laws) 
     std::vector<std::string>& out =
         c->part == Part::kPlantarFascia ? edits.nominal_fascia_cases : edits.every_case;
     for (const std::string& name : part_elements(m, c->part, "--law", c->text)) {
-      const std::string k = element_key(c->part, name);
+      const std::string k = element_key(m, c->part, name);
       out.push_back(k + ".law=" + quote(c->law));
       for (const auto& [pn, v] : c->parameters) out.push_back(k + ".parameters." + pn + "=" + value_text(v));
       for (const auto& [pn, v] : c->text_parameters) out.push_back(k + ".parameters." + pn + "=" + quote(v));
@@ -356,7 +360,7 @@ void add_parameter_edits(const Model& m, const FitParameter& p, double value, Mo
   std::vector<std::string>& out =
       p.part == Part::kPlantarFascia ? edits.nominal_fascia_cases : edits.every_case;
   for (const std::string& name : part_elements(m, p.part, "--param", p.text))
-    out.push_back(element_key(p.part, name) + ".parameters." + p.name + "=" + value_text(value));
+    out.push_back(element_key(m, p.part, name) + ".parameters." + p.name + "=" + value_text(value));
 }
 
 Experiment apply_edits(Experiment e, const std::string& nominal_fascia_law, const ModelEdits& edits,

@@ -21,6 +21,7 @@
 // Coordinate moments.
 #include "laws/coordinate_limit_torque.hpp"
 #include "laws/linear_rotational_damper.hpp"
+#include "laws/midtarsal_insole.hpp"
 #include "laws/tabulated_coordinate_moment.hpp"
 // Path forces: plantar fascia.
 #include "laws/plantar_fascia_cheng2008.hpp"
@@ -60,7 +61,7 @@ using ContactLaw = std::variant<SmoothHuntCrossleyContact>;
 // depends on the coordinate's speed (a damper), moment(q, qdot).
 using CoordinateMomentLaw =
     std::variant<CoordinateLimitTorque, LinearRotationalSpring, LinearRotationalDamper,
-                 TabulatedCoordinateMoment>;
+                 TabulatedCoordinateMoment, MidtarsalInsoleStep, MidtarsalInsoleSpring>;
 
 // A law chosen by name with every parameter value resolved (defaults filled in); kept next to
 // the constructed law in the model so that results and manifests can say what was used.

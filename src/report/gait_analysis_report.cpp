@@ -214,13 +214,18 @@ std::string gait_analysis_markdown(const json& r) {
   return s.str();
 }
 
+void write_gait_analysis_tables(const std::filesystem::path& dir, const Model& m,
+                                const GaitAnalysis& a) {
+  std::filesystem::create_directories(dir);
+  write_grf(dir, a);
+  write_contact(dir, m, a);
+  write_id(dir, m, a);
+  write_passive(dir, m, a);
+}
+
 json write_gait_analysis(const Model& m, const CoordinateTrajectory& t, const GaitAnalysis& a,
                          const GaitAnalysisRun& run) {
-  std::filesystem::create_directories(run.out_dir);
-  write_grf(run.out_dir, a);
-  write_contact(run.out_dir, m, a);
-  write_id(run.out_dir, m, a);
-  write_passive(run.out_dir, m, a);
+  write_gait_analysis_tables(run.out_dir, m, a);
   const json report = gait_analysis_json(m, t, a, run);
   std::ofstream(run.out_dir / "report.json") << report.dump(2) << "\n";
   std::ofstream(run.out_dir / "report.md") << gait_analysis_markdown(report);

@@ -37,6 +37,11 @@ nlohmann::json gait_analysis_json(const Model& model, const CoordinateTrajectory
 // report.md text.
 std::string gait_analysis_markdown(const nlohmann::json& report);
 
+// The tables alone (grf.mot, grf_external_loads.xml, contact.sto, id.sto, passive.sto), into
+// `dir` (gait predict writes them for its predicted cycle).
+void write_gait_analysis_tables(const std::filesystem::path& dir, const Model& model,
+                                const GaitAnalysis& analysis);
+
 // Writes every file above into run.out_dir (created if needed); returns report.json's content.
 nlohmann::json write_gait_analysis(const Model& model, const CoordinateTrajectory& trajectory,
                                    const GaitAnalysis& analysis, const GaitAnalysisRun& run);

@@ -18,6 +18,7 @@
 
 #include "import_test_util.hpp"
 #include "io/osim_import.hpp"
+#include "../shared_gait_csv.hpp"
 #include "model/load_model.hpp"
 
 namespace footbench {
@@ -50,27 +51,8 @@ std::string model_path(const GaitModel& g) { return kSource + "/models/" + g.mod
 
 using test::read_text;
 
-// A CSV of ../shared/gait as rows of column -> text (one header row, no quoting in these files).
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& name) {
-  std::ifstream in(kShared + "/gait/" + name);
-  std::vector<std::map<std::string, std::string>> rows;
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> out;
-    std::stringstream s(l);
-    for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
-    return out;
-  };
-  if (!std::getline(in, line)) return rows;
-  const std::vector<std::string> header = split(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
+  return test::read_shared_gait_csv(name);
 }
 
 double number(const std::string& text) { return std::stod(text); }

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The paper's gait predictions on this machine (issue 10 item 7; not CI: hours): from the
+# quasi-random guess to IPOPT tolerance 1e-4,
+#   gait2024/sagittal_4seg at 50 mesh intervals, gait2024/nominal_4seg at 50 and at 100,
+# each into results/gait_paper/<mesh>/gait2024/<case>/ with its log; report.json, report.md and
+# gait.png are copied to docs/gait-paper/<case>_N<mesh>/. Peak memory from /usr/bin/time when
+# present. A killed run keeps its last iterate in results/gait_paper/<mesh>/gait2024/<case>.last_iterate;
+# rerun with RESUME=1 to start from it.
+#   scripts/gait_paper.sh                 # all three
+#   scripts/gait_paper.sh sagittal_4seg:50
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scripts/build.sh >/dev/null
+runs=("$@")
+[ ${#runs[@]} -gt 0 ] || runs=(sagittal_4seg:50 nominal_4seg:50 nominal_4seg:100)
+status=0
+for run in "${runs[@]}"; do
+  case_name=${run%%:*}
+  mesh=${run##*:}
+  root=results/gait_paper/$mesh
+  mkdir -p "$root"
+  guess=()
+  if [ "${RESUME:-0}" = 1 ] && [ -f "$root/gait2024/$case_name.last_iterate" ]; then
+    guess=(--guess "$root/gait2024/$case_name.last_iterate")
+  fi
+  log=$root/$case_name.log
+  echo "gait_paper: $case_name, $mesh mesh intervals -> $root/gait2024/$case_name (log $log)"
+  timer=()
+  [ -x /usr/bin/time ] && timer=(/usr/bin/time -v)
+  set +e
+  "${timer[@]}" build/footbench gait predict "gait2024/$case_name" --mesh "$mesh" --tol 1e-4 \
+    --out "$root" "${guess[@]}" >"$log" 2>&1
+  rc=$?
+  set -e
+  grep -E "IPOPT:|Maximum resident" "$log" || true
+  if [ -f "$root/gait2024/$case_name/report.json" ]; then
+    dest=docs/gait-paper/${case_name}_N$mesh
+    mkdir -p "$dest"
+    cp "$root/gait2024/$case_name/report.json" "$root/gait2024/$case_name/report.md" \
+       "$root/gait2024/$case_name/gait.png" "$dest/"
+    grep -E "Maximum resident" "$log" > "$dest/peak_memory.txt" || true
+  fi
+  [ $rc -eq 0 ] || status=$rc
+done
+exit $status

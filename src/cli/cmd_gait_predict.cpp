@@ -1,0 +1,240 @@
+// footbench gait predict STUDY/CASE [--model FILE] [--set KEY=VALUE ...] [--law PART=LAW ...]
+//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--threads N|all]
+//   [--compare FILE.mot] [--out DIR]
+// A predictive gait simulation (predict/gait_prediction.hpp) of a case of a gait study
+// (experiments/gait2024.toml), written to DIR/<study>/<case>/ (report/gait_prediction_report.hpp)
+// with its figure gait.png. Exit status 0 when IPOPT converged, 3 when it did not (the last
+// iterate is still written, marked as not converged), 2 for bad input.
+#include "cli/cmd_gait_predict.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/option_checks.hpp"
+#include "fit/law_edits.hpp"
+#include "gait/trajectory.hpp"
+#include "io/input_error.hpp"
+#include "io/output_dir.hpp"
+#include "io/toml_reader.hpp"
+#include "ocp/progress.hpp"
+#include "plot/gait_plot.hpp"
+#include "report/gait_prediction_report.hpp"
+
+namespace footbench::cli {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::vector<double> percent_of(const Eigen::VectorXd& time, double period) {
+  std::vector<double> pct(static_cast<std::size_t>(time.size()));
+  for (Eigen::Index i = 0; i < time.size(); ++i)
+    pct[static_cast<std::size_t>(i)] = period > 0 ? 100.0 * (time[i] - time[0]) / period : 0.0;
+  return pct;
+}
+
+}  // namespace
+
+void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGait>& compare,
+                          const std::filesystem::path& file, const std::string& command) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  const GaitAnalysis& a = p.analysis;
+  plot::CycleFigure fig;
+  fig.title = "gait predict " + p.gait_case.label() + (p.converged() ? "" : " (NOT CONVERGED)");
+  fig.columns = 3;
+  const std::vector<double> pct = percent_of(c.time, c.stride_time_s);
+  std::vector<bool> stance(pct.size());
+  for (std::size_t i = 0; i < pct.size(); ++i) stance[i] = a.samples[i].feet[0].force.y() > a.stance_threshold_N;
+  fig.stance = plot::stance_intervals(pct, stance);
+  for (const char* joint : {"hip_flexion", "knee_angle", "ankle_angle", "subtalar_angle", "mtj_angle", "mtp_angle"}) {
+    const int ci = m.coordinate_index(std::string(joint) + "_r");
+    if (ci < 0) continue;
+    plot::CyclePanel panel{std::string(joint) + "_r", "angle (deg)", {}};
+    plot::CycleCurve curve{p.gait_case.name, pct, {}, 0, 1};
+    for (Eigen::Index i = 0; i < c.q.rows(); ++i) curve.y.push_back(c.q(i, ci) * kDeg);
+    panel.curves.push_back(curve);
+    int colour = 1;
+    for (const ComparedGait& g : compare) {
+      const int gi = g.model->coordinate_index(std::string(joint) + "_r");
+      if (gi >= 0 && !g.held(gi)) {
+        plot::CycleCurve cc{g.label, percent_of(g.trajectory.time, g.period_s), {}, colour, 2};
+        for (Eigen::Index i = 0; i < g.trajectory.q.rows(); ++i) cc.y.push_back(g.trajectory.q(i, gi) * kDeg);
+        panel.curves.push_back(cc);
+      }
+      ++colour;
+    }
+    fig.panels.push_back(panel);
+  }
+  const auto grf_panel = [&](const std::string& title, int axis) {
+    plot::CyclePanel panel{title, "force (BW)", {}};
+    const char* side[2] = {"right", "left"};
+    for (int f = 0; f < 2; ++f) {
+      plot::CycleCurve cc{side[f], pct, {}, f, f == 0 ? 1 : 2};
+      for (const GaitSample& g : a.samples) cc.y.push_back(g.feet[static_cast<std::size_t>(f)].force[axis] / a.body_weight_N);
+      panel.curves.push_back(cc);
+    }
+    return panel;
+  };
+  fig.panels.push_back(grf_panel("vertical GRF", 1));
+  fig.panels.push_back(grf_panel("fore-aft GRF", 0));
+  if (!m.plantar_fasciae.empty()) {
+    plot::CyclePanel pf{"plantar fascia force", "force (N)", {}};
+    for (std::size_t k = 0; k < m.plantar_fasciae.size(); ++k) {
+      plot::CycleCurve cc{m.plantar_fasciae[k].name, pct, {}, static_cast<int>(k), k == 0 ? 1 : 2};
+      for (const GaitSample& g : a.samples) cc.y.push_back(g.fascia_force[k]);
+      pf.curves.push_back(cc);
+    }
+    fig.panels.push_back(pf);
+  }
+  plot::CyclePanel act{"activations (right)", "activation (1)", {}};
+  int colour = 0;
+  for (const char* name : {"soleus_r", "med_gas_r", "gastroc_r", "tib_ant_r", "FDB_r"}) {
+    const int k = m.muscle_index(name);
+    if (k < 0) continue;
+    plot::CycleCurve cc{name, pct, {}, colour++, 1};
+    for (Eigen::Index i = 0; i < c.a.rows(); ++i) cc.y.push_back(c.a(i, k));
+    act.curves.push_back(cc);
+  }
+  fig.panels.push_back(act);
+  std::ostringstream cap;
+  cap << "Grey: right-foot stance (vertical GRF above " << std::lround(a.stance_threshold_N)
+      << " N); the cycle starts at right initial contact. Stride " << std::fixed
+      << std::setprecision(3) << c.stride_time_s << " s, " << c.stride_length_m << " m.";
+  fig.caption.push_back(cap.str());
+  if (!compare.empty()) {
+    std::string names;
+    for (const ComparedGait& g : compare) names += (names.empty() ? "" : ", ") + g.label;
+    fig.caption.push_back("Dashed: " + names + " (angles over its own cycle).");
+  }
+  plot::draw_cycle_figure(fig, plot::output_paths(file.string(), ""), command);
+}
+
+ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_ptr<const Model> model,
+                                const std::string& label) {
+  ComparedGait g;
+  g.model = std::move(model);
+  g.label = label.empty() ? file.stem().string() : label;
+  TrajectoryOptions opt;
+  opt.hold_missing_at_default = true;
+  opt.filter_cutoff_hz = 0;
+  g.trajectory = read_coordinate_trajectory(file, *g.model, opt);
+  const Eigen::VectorXd& t = g.trajectory.time;
+  g.period_s = t.size() > 1 ? (t[t.size() - 1] - t[0]) * t.size() / (t.size() - 1) : 0.0;
+  for (const std::string& h : g.trajectory.held_at_default) g.held_coordinates.push_back(g.model->coordinate_index(h));
+  return g;
+}
+
+GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
+  GaitCase c = find_gait_case(r.case_path);
+  if (!r.model.empty()) c.model_file = r.model;
+  GaitPredictionOptions o;
+  o.model_overrides = r.overrides;
+  o.law_texts = r.laws;
+  if (!r.laws.empty()) {
+    // The laws' edits, found on the case's model as it is before them.
+    const Model base = load_case_model(c, r.overrides);
+    std::vector<fit::LawChoice> choices;
+    for (const std::string& text : r.laws) choices.push_back(fit::parse_law_choice(text, std::filesystem::current_path()));
+    fit::check_law_choices(base, choices);
+    const fit::ModelEdits edits = fit::law_choice_edits(base, choices);
+    o.model_overrides.insert(o.model_overrides.end(), edits.every_case.begin(), edits.every_case.end());
+    o.model_overrides.insert(o.model_overrides.end(), edits.nominal_fascia_cases.begin(),
+                             edits.nominal_fascia_cases.end());
+  }
+  o.mesh_intervals = r.mesh;
+  o.tolerance = r.tolerance;
+  o.max_iterations = r.max_iterations;
+  o.max_wall_time_s = r.max_time_s;
+  o.guess = r.guess;
+  o.guess_hold_missing = r.guess_hold_missing;
+  o.out_root = r.out_root;
+  o.out_dir = r.out_dir;
+  o.threads = r.threads;
+  o.progress = r.progress;
+  const std::filesystem::path target = gait_case_dir(c, o);
+  std::vector<std::filesystem::path> inputs{c.model_file};
+  if (!r.guess.empty()) inputs.push_back(r.guess);
+  if (!r.compare.empty()) inputs.push_back(r.compare);
+  OutputDir out(target, inputs);  // a bad --out is refused before the solve
+  o.iterate_file = target.string() + ".last_iterate";
+  if (r.progress)
+    *r.progress << "gait predict " << c.label() << ": " << c.description << "\n";
+  GaitPredictCommandResult result;
+  result.prediction = predict_gait(c, o);
+  GaitPrediction& p = result.prediction;
+  GaitPredictionRun run;
+  run.command_line = r.command_line;
+  run.model_overrides = o.model_overrides;
+  run.laws = r.laws;
+  run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  result.report = write_gait_prediction(out.path(), p, run);
+  std::vector<ComparedGait> compare = r.compare_gaits;
+  if (!r.compare.empty()) compare.push_back(read_compared_gait(r.compare, p.model, r.compare_label));
+  draw_gait_prediction(p, compare, out.path() / "gait.png", r.command_line);
+  out.commit();
+  std::error_code ec;
+  if (p.converged()) std::filesystem::remove(o.iterate_file, ec);  // the solution is in the folder
+  result.out_dir = target;
+  return result;
+}
+
+void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
+  auto r = std::make_shared<GaitPredictRequest>();
+  CLI::App* cmd = gait.add_subcommand(
+      "predict", "predict walking: the optimal control problem of a gait study case solved with "
+                 "IPOPT (experiments/gait2024.toml)");
+  cmd->add_option("case", r->case_path, "STUDY/CASE, e.g. gait2024/sagittal_4seg")->required();
+  cmd->add_option("--model", r->model, "model file instead of the case's");
+  cmd->add_option("--set", r->overrides, "edit the model after the case's edits, KEY=VALUE; repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--law", r->laws, "candidate law PART=LAW[:NAME=VALUE,...]; repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_option("--guess", r->guess,
+                  "initial guess: a .mot/.sto of coordinates, or a previous solution (its folder or "
+                  "solution.iterate, or a .last_iterate)");
+  auto missing = std::make_shared<std::string>("error");
+  cmd->add_option("--guess-missing", *missing,
+                  "coordinates without a column in a .mot guess: error, or default (held at the "
+                  "model's default, as PredSim holds mtj at 0)")
+      ->capture_default_str();
+  cmd->add_option("--mesh", r->mesh, "mesh intervals (the case's otherwise)");
+  cmd->add_option("--tol", r->tolerance, "IPOPT tolerance (the case's otherwise)")->check(positive_number());
+  cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit");
+  cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(positive_number());
+  add_threads_option(cmd, r->threads)
+      ->description("collocation points evaluated in parallel: N >= 1 or all (default: all cores)");
+  cmd->add_option("--compare", r->compare, "a .mot of coordinates overlaid in gait.png");
+  cmd->add_option("--out", r->out_root, "output root: writes OUT/<study>/<case>/")->capture_default_str();
+  cmd->callback([r, missing, &outcome] {
+    if (*missing != "error" && *missing != "default")
+      throw InputError("command line", "--guess-missing", quote(*missing), "must be error or default");
+    r->guess_hold_missing = *missing == "default";
+    if (r->mesh && (*r->mesh < 2 || *r->mesh > 1000))
+      throw InputError("command line", "--mesh", std::to_string(*r->mesh), "must be from 2 to 1000");
+    if (r->max_iterations && *r->max_iterations < 1)
+      throw InputError("command line", "--max-iter", std::to_string(*r->max_iterations), "must be >= 1");
+    r->progress = &std::cout;
+    r->command_line = "footbench gait predict " + r->case_path;
+    const GaitPredictCommandResult res = run_gait_predict(*r);
+    std::cout << "\n" << ocp::format_summary(res.prediction.solve) << "\n\n"
+              << gait_prediction_markdown(res.report) << "\nwritten: " << res.out_dir.string()
+              << "/{gait.mot, grf.mot, activations.sto, tendon_forces.sto, metabolics.sto, id.sto, "
+                 "powers.sto, passive.sto, report.md, report.json, manifest.json, gait.png}\n";
+    if (!res.prediction.converged())
+      outcome.add(res.prediction.gait_case.label(),
+                  "IPOPT did not converge: " + res.prediction.solve.status +
+                      " (the last iterate is written, marked as not converged)");
+  });
+}
+
+}  // namespace footbench::cli

@@ -1,0 +1,68 @@
+// `footbench gait predict` (cmd_gait_predict.cpp) as a function, so that `validate --gait` runs
+// exactly the same prediction, and the gait figure with compared trajectories.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/exit_status.hpp"
+#include "gait/trajectory.hpp"
+#include "predict/gait_prediction.hpp"
+
+namespace footbench::cli {
+
+// Another gait drawn with a prediction (dashed): a .mot of coordinates or a second prediction.
+struct ComparedGait {
+  std::string label;
+  std::shared_ptr<const Model> model;
+  CoordinateTrajectory trajectory;  // time and q
+  double period_s = 0;
+  std::vector<int> held_coordinates;  // model coordinates the file does not have
+  bool held(int c) const {
+    for (int h : held_coordinates)
+      if (h == c) return true;
+    return false;
+  }
+};
+
+struct GaitPredictRequest {
+  std::string case_path;  // STUDY/CASE
+  std::string model;      // instead of the case's (empty: the case's)
+  std::vector<std::string> overrides, laws;
+  std::string guess;
+  bool guess_hold_missing = false;
+  std::optional<int> mesh, max_iterations;
+  std::optional<double> tolerance, max_time_s;
+  int threads = 0;
+  std::string compare, compare_label;
+  std::vector<ComparedGait> compare_gaits;  // drawn too (validate --gait: the nominal gait)
+  std::filesystem::path out_root = "results";
+  std::filesystem::path out_dir;  // exactly here instead of out_root/<study>/<case>
+  std::ostream* progress = nullptr;
+  std::string command_line;
+};
+
+struct GaitPredictCommandResult {
+  GaitPrediction prediction;
+  nlohmann::json report;
+  std::filesystem::path out_dir;
+};
+
+GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r);
+
+ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_ptr<const Model> model,
+                                const std::string& label);
+void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGait>& compare,
+                          const std::filesystem::path& file, const std::string& command);
+
+void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome);
+
+}  // namespace footbench::cli

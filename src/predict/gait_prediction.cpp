@@ -1,0 +1,329 @@
+#include "predict/gait_prediction.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "dynamics/gait_point.hpp"
+#include "gait/trajectory.hpp"
+#include "io/input_error.hpp"
+#include "io/toml_reader.hpp"
+#include "laws/activation_degroote2016.hpp"
+#include "model/load_model.hpp"
+#include "ocp/iterate_file.hpp"
+
+namespace footbench {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Row i of the half cycle (mesh point i) mirrored: limb coordinates and muscles take their
+// partner's values, opposite coordinates change sign, the forward coordinate moves on by d.
+void mirror_row(const GaitSymmetry& s, int forward, double d, const Eigen::RowVectorXd& q,
+                const Eigen::RowVectorXd& qdot, const Eigen::RowVectorXd& qddot,
+                Eigen::Ref<Eigen::RowVectorXd> mq, Eigen::Ref<Eigen::RowVectorXd> mqd,
+                Eigen::Ref<Eigen::RowVectorXd> mqdd) {
+  for (Eigen::Index c = 0; c < q.size(); ++c) {
+    const int p = s.partner[static_cast<std::size_t>(c)];
+    switch (s.kind[static_cast<std::size_t>(c)]) {
+      case Symmetry::kSwap:
+        mq[c] = q[p], mqd[c] = qdot[p], mqdd[c] = qddot[p];
+        break;
+      case Symmetry::kSame:
+        mq[c] = q[c], mqd[c] = qdot[c], mqdd[c] = qddot[c];
+        break;
+      case Symmetry::kOpposite:
+        mq[c] = -q[c], mqd[c] = -qdot[c], mqdd[c] = -qddot[c];
+        break;
+      case Symmetry::kForward:
+        mq[c] = q[c] + (c == forward ? d : 0.0), mqd[c] = qdot[c], mqdd[c] = qddot[c];
+        break;
+    }
+  }
+}
+
+Eigen::RowVectorXd mirror_by(const std::vector<int>& partner, const Eigen::RowVectorXd& v) {
+  Eigen::RowVectorXd m(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) m[i] = v[partner[static_cast<std::size_t>(i)]];
+  return m;
+}
+
+CoordinateTrajectory as_trajectory(const GaitCycle& c, const std::string& label) {
+  CoordinateTrajectory t;
+  t.file = label;
+  t.time = c.time;
+  t.q = c.q;
+  t.qdot = c.qdot;
+  t.qddot = c.qddot;
+  t.periodic = true;
+  t.period_s = c.stride_time_s;
+  t.method = "the optimal control solution's own speeds and accelerations (no differentiation)";
+  return t;
+}
+
+}  // namespace
+
+GaitCycle mirror_half_cycle(const GaitOcp& ocp, const GaitTrajectories& h) {
+  const Model& m = ocp.model();
+  const GaitSymmetry& s = ocp.symmetry();
+  const int N = h.N;
+  const int n = static_cast<int>(m.coordinates.size());
+  const int nm = static_cast<int>(m.muscles.size());
+  const int na = static_cast<int>(m.actuators.size());
+  const int fwd = m.coordinate_index(ocp.settings().bounds.forward_coordinate);
+  const double d = h.q_mesh(N, fwd) - h.q_mesh(0, fwd);
+  GaitCycle c;
+  c.stride_time_s = 2 * h.final_time;
+  c.stride_length_m = 2 * d;
+  const double step = h.final_time / N;
+  c.time = Eigen::VectorXd::LinSpaced(2 * N, 0.0, step * (2 * N - 1));
+  // Accelerations and tendon force rates at mesh point k = 1..N: collocation point 3 of interval
+  // k - 1; mesh point 0 takes the mirror of mesh point N's (spec §4.10 step 2).
+  Eigen::MatrixXd qdd_mesh(N + 1, n), dfT_mesh(N + 1, nm);
+  for (int k = 1; k <= N; ++k) {
+    qdd_mesh.row(k) = h.qddot_col.row(3 * (k - 1) + 2);
+    dfT_mesh.row(k) = h.dfT_col.row(3 * (k - 1) + 2);
+  }
+  {
+    Eigen::RowVectorXd mq(n), mqd(n), mqdd(n);
+    mirror_row(s, fwd, 0.0, h.q_mesh.row(N), h.qdot_mesh.row(N), qdd_mesh.row(N), mq, mqd, mqdd);
+    qdd_mesh.row(0) = mqdd;
+    dfT_mesh.row(0) = mirror_by(s.muscle_partner, dfT_mesh.row(N));
+  }
+  c.q.resize(2 * N, n);
+  c.qdot.resize(2 * N, n);
+  c.qddot.resize(2 * N, n);
+  c.a.resize(2 * N, nm);
+  c.excitation.resize(2 * N, nm);
+  c.fT.resize(2 * N, nm);
+  c.dfT.resize(2 * N, nm);
+  c.a_act.resize(2 * N, na);
+  c.e_act.resize(2 * N, na);
+  for (int k = 0; k < N; ++k) {
+    Eigen::RowVectorXd exc(nm);
+    for (int i = 0; i < nm; ++i) {
+      const Muscle& mu = m.muscles[static_cast<std::size_t>(i)];
+      exc[i] = activation::raasch_excitation(mu.activation.activation, mu.activation.deactivation, h.vA(k, i),
+                                             h.a_mesh(k, i));
+    }
+    const auto put = [&](int row, bool mirrored) {
+      if (!mirrored) {
+        c.q.row(row) = h.q_mesh.row(k);
+        c.qdot.row(row) = h.qdot_mesh.row(k);
+        c.qddot.row(row) = qdd_mesh.row(k);
+        c.a.row(row) = h.a_mesh.row(k);
+        c.excitation.row(row) = exc;
+        c.fT.row(row) = h.fT_mesh.row(k);
+        c.dfT.row(row) = dfT_mesh.row(k);
+        c.a_act.row(row) = h.a_act_mesh.row(k);
+        c.e_act.row(row) = h.e_act.row(k);
+        return;
+      }
+      Eigen::RowVectorXd mq(n), mqd(n), mqdd(n);
+      mirror_row(s, fwd, d, h.q_mesh.row(k), h.qdot_mesh.row(k), qdd_mesh.row(k), mq, mqd, mqdd);
+      c.q.row(row) = mq;
+      c.qdot.row(row) = mqd;
+      c.qddot.row(row) = mqdd;
+      c.a.row(row) = mirror_by(s.muscle_partner, h.a_mesh.row(k));
+      c.excitation.row(row) = mirror_by(s.muscle_partner, exc);
+      c.fT.row(row) = mirror_by(s.muscle_partner, h.fT_mesh.row(k));
+      c.dfT.row(row) = mirror_by(s.muscle_partner, dfT_mesh.row(k));
+      c.a_act.row(row) = mirror_by(s.actuator_partner, h.a_act_mesh.row(k));
+      c.e_act.row(row) = mirror_by(s.actuator_partner, h.e_act.row(k));
+    };
+    put(k, false);
+    put(N + k, true);
+  }
+  return c;
+}
+
+void start_cycle_at(GaitCycle& c, const std::vector<bool>& stance, int fwd) {
+  const int rows = static_cast<int>(c.time.size());
+  int i0 = -1;
+  for (int i = 0; i < rows; ++i)
+    if (stance[static_cast<std::size_t>(i)] && !stance[static_cast<std::size_t>((i + rows - 1) % rows)]) {
+      i0 = i;
+      break;
+    }
+  c.shifted_by = i0 > 0 ? i0 : 0;
+  if (c.shifted_by > 0) {
+    const auto rotate = [&](Eigen::MatrixXd& M) {
+      Eigen::MatrixXd R(M.rows(), M.cols());
+      for (int i = 0; i < rows; ++i) R.row(i) = M.row((i + c.shifted_by) % rows);
+      M = R;
+    };
+    for (Eigen::MatrixXd* M : {&c.q, &c.qdot, &c.qddot, &c.a, &c.excitation, &c.fT, &c.dfT, &c.a_act, &c.e_act})
+      rotate(*M);
+    for (int i = rows - c.shifted_by; i < rows; ++i) c.q(i, fwd) += c.stride_length_m;
+  }
+  c.q.col(fwd).array() -= c.q(0, fwd);
+}
+
+std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptions& o) {
+  if (!o.out_dir.empty()) return o.out_dir;
+  return o.out_root / c.study / c.name;
+}
+
+std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
+                                       const GaitPredictionOptions& o, std::string& description) {
+  namespace fs = std::filesystem;
+  const auto from_iterate = [&](const fs::path& file, const std::string& what) {
+    std::vector<double> x = ocp::read_iterate(file, ocp.num_variables());
+    description = what + " (" + file.string() + ")";
+    return x;
+  };
+  const auto from_trajectory = [&](const fs::path& file) {
+    TrajectoryOptions opt;
+    opt.hold_missing_at_default = o.guess_hold_missing;  // spec §4.8.2 holds e.g. mtj at 0
+    opt.periodic = Periodicity::kNo;
+    CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
+    differentiate(t, ocp.model(), opt);
+    std::string held;
+    for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
+    description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
+                  (held.empty() ? "" : "; held at their defaults: " + held) + ")";
+    return ocp.guess_from_trajectory(t);
+  };
+  if (!o.guess.empty()) {
+    const fs::path g = o.guess;
+    if (fs::is_directory(g)) {
+      if (!fs::exists(g / "solution.iterate"))
+        throw InputError("command line", "--guess", g.string(),
+                         "a folder must be a footbench gait predict output with solution.iterate");
+      return from_iterate(g / "solution.iterate", "warm start from a previous solution");
+    }
+    const std::string ext = g.extension().string();
+    if (ext == ".mot" || ext == ".sto") return from_trajectory(g);
+    if (ext == ".iterate") return from_iterate(g, "warm start from an iterate");
+    throw InputError("command line", "--guess", g.string(),
+                     "must be a .mot or .sto of coordinates, a solution.iterate or a gait predict "
+                     "output folder");
+  }
+  switch (c.guess.kind) {
+    case GuessKind::kQuasiRandom:
+      description = "quasi-random (spec gait.md §4.8.1)";
+      return ocp.quasi_random_guess();
+    case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
+    case GuessKind::kCase: {
+      GaitCase other = c;
+      other.name = c.guess.case_name;
+      GaitPredictionOptions root;
+      root.out_root = o.out_root;
+      const fs::path file = gait_case_dir(other, root) / "solution.iterate";
+      if (!fs::exists(file))
+        throw InputError(c.label(), "guess", quote(c.guess.text()),
+                         "warm start needs the solution of case " + c.guess.case_name + " in " +
+                             file.string() + ": run `footbench gait predict " + c.study + "/" +
+                             c.guess.case_name + "` first (same --out), or give --guess");
+      return from_iterate(file, "warm start from case " + c.guess.case_name);
+    }
+  }
+  return ocp.quasi_random_guess();
+}
+
+void decode_prediction(GaitPrediction& p, std::span<const double> x) {
+  const Model& m = *p.model;
+  GaitOcp& ocp = *p.ocp;
+  p.terms = ocp.objective_terms(x);
+  p.half = ocp.trajectories(x);
+  p.cycle = mirror_half_cycle(ocp, p.half);
+  const int fwd = m.coordinate_index(ocp.settings().bounds.forward_coordinate);
+  // Start at right initial contact: the analysis finds the threshold (PredSim's rule), then the
+  // right foot's first rising edge (spec §4.10 step 5; the left foot if the right never loads).
+  {
+    const GaitAnalysis a = analyze_gait(m, as_trajectory(p.cycle, p.gait_case.label()));
+    std::vector<bool> right(a.samples.size()), left(a.samples.size());
+    bool any_right = false;
+    for (std::size_t i = 0; i < a.samples.size(); ++i) {
+      right[i] = a.samples[i].feet[0].force.y() >= a.stance_threshold_N;
+      left[i] = a.samples[i].feet[1].force.y() >= a.stance_threshold_N;
+      any_right = any_right || right[i];
+    }
+    if (!any_right) p.cycle.initial_contact_foot = "left (the right foot never reaches the threshold)";
+    start_cycle_at(p.cycle, any_right ? right : left, fwd);
+  }
+  p.analysis = analyze_gait(m, as_trajectory(p.cycle, p.gait_case.label()));
+  // Metabolic rates at every row (spec §4.11 "Cost of transport").
+  const int rows = static_cast<int>(p.cycle.time.size());
+  const int nm = static_cast<int>(m.muscles.size());
+  p.metabolic_W.resize(rows, nm);
+  p.total_metabolic_W.resize(rows);
+  p.body_mass_kg = p.analysis.body_mass_kg;
+  auto ws = make_gait_point_workspace();
+  GaitPointValues v;
+  for (int i = 0; i < rows; ++i) {
+    const Eigen::RowVectorXd q = p.cycle.q.row(i), qd = p.cycle.qdot.row(i), qdd = p.cycle.qddot.row(i);
+    const Eigen::RowVectorXd fT = p.cycle.fT.row(i), dfT = p.cycle.dfT.row(i), a = p.cycle.a.row(i);
+    const Eigen::RowVectorXd aa = p.cycle.a_act.row(i);
+    GaitPointInput in{{q.data(), static_cast<std::size_t>(q.size())},
+                      {qd.data(), static_cast<std::size_t>(qd.size())},
+                      {qdd.data(), static_cast<std::size_t>(qdd.size())},
+                      {fT.data(), static_cast<std::size_t>(fT.size())},
+                      {dfT.data(), static_cast<std::size_t>(dfT.size())},
+                      {a.data(), static_cast<std::size_t>(a.size())},
+                      {aa.data(), static_cast<std::size_t>(aa.size())}};
+    evaluate_gait_point(ocp.point_model(), in, v, *ws);
+    double sum = 1.2 * p.body_mass_kg;  // basal, spec §3.2 item 9
+    for (int k = 0; k < nm; ++k) {
+      p.metabolic_W(i, k) = v.metabolic[static_cast<std::size_t>(k)];
+      sum += v.metabolic[static_cast<std::size_t>(k)];
+    }
+    p.total_metabolic_W[i] = sum;
+  }
+  const double h = p.half.final_time / p.half.N;
+  const double MD = p.body_mass_kg * p.cycle.stride_length_m;
+  p.cost_of_transport = MD > 0 ? h * p.total_metabolic_W.sum() / MD : 0.0;
+  double trap = 0;
+  for (int i = 0; i + 1 < rows; ++i) trap += 0.5 * h * (p.total_metabolic_W[i] + p.total_metabolic_W[i + 1]);
+  p.cost_of_transport_predsim = MD > 0 ? trap / MD : 0.0;
+}
+
+GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GaitPrediction p;
+  p.gait_case = c;
+  GaitOcpSettings settings = c.ocp;
+  if (o.mesh_intervals) settings.mesh_intervals = *o.mesh_intervals;
+  settings.threads = o.threads;
+  settings.label = c.label();
+  p.gait_case.ocp = settings;
+  p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
+  p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
+  std::vector<double> x0 = starting_point_for(*p.ocp, c, o, p.guess_description);
+  p.ocp->set_starting_point(x0);
+
+  ocp::IpoptOptions opt;
+  opt.tol = o.tolerance.value_or(c.tolerance);
+  opt.max_iter = o.max_iterations.value_or(c.max_iterations);
+  if (o.max_wall_time_s) opt.max_wall_time_s = *o.max_wall_time_s;
+  else if (c.max_wall_time_s > 0) opt.max_wall_time_s = c.max_wall_time_s;
+  opt.hessian = o.exact_hessian.value_or(c.exact_hessian) ? ocp::HessianMode::kExact
+                                                          : ocp::HessianMode::kLimitedMemory;
+  if (opt.hessian == ocp::HessianMode::kExact && !p.ocp->has_hessian())
+    throw InputError(c.label(), "hessian", "\"exact\"",
+                     "the gait problem has no exact Hessian yet; use \"limited_memory\" (L-BFGS, "
+                     "as PredSim)");
+  opt.progress = o.progress;
+  if (!o.iterate_file.empty()) {
+    const std::filesystem::path file = o.iterate_file;
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+    opt.on_iteration = [file, label = c.label()](const ocp::IterationInfo& info) {
+      if (info.iteration % 10 == 0 && !info.x.empty())
+        ocp::write_iterate(file, info.x,
+                           label + ": iteration " + std::to_string(info.iteration) +
+                               ", objective " + number_text(info.objective) + ", inf_pr " +
+                               number_text(info.inf_pr));
+      return true;
+    };
+  }
+  p.setup_time_s = seconds_since(t0);
+  p.solve = ocp::solve_with_ipopt(*p.ocp, opt);
+  const auto t1 = std::chrono::steady_clock::now();
+  decode_prediction(p, p.solve.x);
+  p.postprocess_time_s = seconds_since(t1);
+  return p;
+}
+
+}  // namespace footbench

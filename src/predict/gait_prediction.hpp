@@ -1,0 +1,100 @@
+// One predictive gait simulation (footbench gait predict STUDY/CASE): the case's model and
+// settings, the optimal control problem (predict/gait_problem.hpp) from its guess, solved with
+// IPOPT, and the solution decoded: the half cycle, the full cycle rebuilt from it and started at
+// right initial contact (spec gait.md §4.10), its analysis (GRF, inverse dynamics, passive loads,
+// gait/analysis.hpp) and the per-row muscle quantities (§4.11). A failed solve is decoded the
+// same way from its last iterate and marked as not converged; the files are written by
+// report/gait_prediction_report.hpp.
+// While IPOPT runs, the last iterate is kept on disk every 10 iterations (`iterate_file`), so a
+// killed run leaves its state there (a warm start can read it back with --guess).
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <span>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "gait/analysis.hpp"
+#include "ocp/ipopt_solver.hpp"
+#include "predict/gait_problem.hpp"
+#include "predict/gait_study.hpp"
+
+namespace footbench {
+
+struct GaitPredictionOptions {
+  std::vector<std::string> model_overrides;  // --set and --law edits, after the case's own
+  std::vector<std::string> law_texts;        // --law as given (for the report)
+  std::optional<int> mesh_intervals;
+  std::optional<double> tolerance;
+  std::optional<int> max_iterations;
+  std::optional<double> max_wall_time_s;
+  std::optional<bool> exact_hessian;
+  // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate.
+  std::filesystem::path guess;
+  // A trajectory guess without a column for a free coordinate: an error (false), or the
+  // coordinate at its default (true; spec §4.8.2 holds e.g. mtj at 0).
+  bool guess_hold_missing = false;
+  std::filesystem::path out_root = "results";  // the case goes to out_root/<study>/<case>
+  std::filesystem::path out_dir;               // if given, exactly here instead
+  int threads = 0;                             // 0: every core
+  std::ostream* progress = nullptr;            // per-iteration lines
+  // Where the last iterate is kept during the solve (empty: not kept).
+  std::filesystem::path iterate_file;
+};
+
+// The full gait cycle rebuilt from a half-cycle solution (spec §4.10), 2N rows.
+struct GaitCycle {
+  Eigen::VectorXd time;                       // s, from 0 in steps of h
+  Eigen::MatrixXd q, qdot, qddot;             // rows x model coordinates (SI)
+  Eigen::MatrixXd a, excitation, fT, dfT;     // rows x muscles
+  Eigen::MatrixXd a_act, e_act;               // rows x actuators
+  double stride_time_s = 0, stride_length_m = 0;
+  int shifted_by = 0;             // rows moved to the end to start at right initial contact
+  std::string initial_contact_foot = "right";
+};
+
+// Mirrors the half cycle into a full one (rows 0..2N-1), without the shift to initial contact.
+GaitCycle mirror_half_cycle(const GaitOcp& ocp, const GaitTrajectories& half);
+// Rotates the cycle so that row 0 is the first rising edge of `in_stance` (cyclically).
+void start_cycle_at(GaitCycle& cycle, const std::vector<bool>& in_stance, int forward_coordinate);
+
+struct GaitPrediction {
+  GaitCase gait_case;
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<GaitOcp> ocp;
+  std::string guess_description;
+  ocp::SolveResult solve;
+  ObjectiveTerms terms;  // at the returned iterate
+  GaitTrajectories half;
+  GaitCycle cycle;       // started at right initial contact
+  GaitAnalysis analysis; // of the cycle
+  Eigen::MatrixXd metabolic_W;      // rows x muscles
+  Eigen::VectorXd total_metabolic_W;  // rows: basal 1.2 W/kg x M + sum of the muscles
+  double body_mass_kg = 0;
+  double cost_of_transport = 0, cost_of_transport_predsim = 0;  // J / (kg m)
+  double setup_time_s = 0, postprocess_time_s = 0;
+  bool converged() const { return solve.converged; }
+};
+
+// Resolves the case's guess: `o.guess` (--guess) wins, then the case's; a warm start from another
+// case reads <out_root>/<study>/<case>/solution.iterate. InputError naming what is missing.
+std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
+                                       const GaitPredictionOptions& o, std::string& description);
+
+// The case's folder: out_root/<study>/<case>.
+std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptions& o);
+
+// Throws InputError for bad input (case, model, guess); a solve that fails is returned with
+// solve.converged == false.
+GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o);
+
+// Decodes an iterate (used by predict_gait; exposed for tests).
+void decode_prediction(GaitPrediction& p, std::span<const double> x);
+
+}  // namespace footbench

@@ -1,0 +1,194 @@
+// The predictive gait simulation as an NLP (spec gait.md §4, PredSim's formulation): half a gait
+// cycle with left-right symmetry, free final time, imposed average speed, third-order Radau
+// direct collocation of activation, contraction and skeletal dynamics with their slack controls,
+// arm actuators, anti-collision distances, and the objective of §4.6 (metabolic rate, activations,
+// joint accelerations, limit torques, arm excitations and slack terms, per metre walked).
+//
+// Variables (scaled: value / scale), in PredSim's order of blocks (§4.3): t_f; a and fT at the mesh
+// and collocation points; q and qdot of the free (unlocked) coordinates at mesh and collocation
+// points; actuator activations a_act likewise; per interval the activation rates v_A and the
+// actuator excitations e_act; per collocation point the tendon force rates dfT and the
+// accelerations qddot. Constraints per collocation point: the five collocations, the
+// generalized-force balance of every free coordinate, the Hill residual of every muscle, the two
+// activation-rate inequalities, the distances; per interval the continuity of a, fT, q, qdot, a_act
+// (scaled); once the symmetry (scaled) and the average speed. Every collocation-point block is
+// evaluated by the gait point (dynamics/gait_point.hpp) with its exact Jacobian, the points on
+// several threads; the constraint Jacobian is assembled into a triplet pattern computed once from
+// the structure (which coordinates share a kinematic chain, which coordinates each path spans).
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "dynamics/gait_point.hpp"
+#include "gait/trajectory.hpp"
+#include "model/model.hpp"
+#include "ocp/nlp.hpp"
+#include "ocp/radau.hpp"
+#include "predict/gait_bounds.hpp"
+#include "predict/symmetry.hpp"
+
+namespace footbench {
+
+struct GaitWeights {
+  double metabolic = 500, activation = 2000, joint_acceleration = 50000, limit_torque = 1000,
+         slack = 0.001, arm_excitation = 1e6;  // spec §4.6, PS getDefaultSettings.m
+};
+
+struct DistanceConstraint {
+  std::string body1, body2;  // body origins, distance in the ground x-z plane
+  double lower = 0, upper = 2;  // m (the constraint is on the squares)
+};
+
+struct GaitOcpSettings {
+  int mesh_intervals = 50;
+  double speed = 1.33;  // m/s, average forward speed
+  double final_time_lower = 0.1, final_time_upper = 2.0;  // s; the half cycle's upper bound is half
+  double activation_lower = 0.05, activation_upper = 1.0;
+  double tendon_force_upper = 25;  // spec §4.7 item 6, §9 Q3 (PredSim as run)
+  double tendon_force_scale = 5, activation_rate_scale = 100, tendon_rate_scale = 100,
+         tendon_rate_bound = 100;
+  GaitWeights weights;
+  double metabolic_smoothing = 100;  // tanh_b (100 D'Hondt, 10 gait1018)
+  CoordinateBoundRules bounds;
+  std::vector<DistanceConstraint> distances;
+  std::vector<std::string> fixed_activation_muscles;  // nerve block: a = activation_lower, v_A = 0
+  bool guess_velocity_quirk = true;  // spec §4.8.1, §9 Q5
+  int threads = 0;                   // collocation points in parallel; 0: every core
+  std::string label = "gait study";  // names the settings' source in messages (study/case)
+};
+
+// The value of each objective term (already divided by the distance) and their sum.
+struct ObjectiveTerms {
+  double metabolic = 0, activation = 0, joint_acceleration = 0, limit_torque = 0,
+         activation_rate = 0, tendon_rate = 0, arm_excitation = 0, arm_acceleration = 0;
+  double total() const {
+    return metabolic + activation + joint_acceleration + limit_torque + activation_rate +
+           tendon_rate + arm_excitation + arm_acceleration;
+  }
+};
+
+// The unscaled trajectories of a solution (half cycle).
+struct GaitTrajectories {
+  double final_time = 0;  // t_f [s] of the half cycle
+  int N = 0;
+  // Per mesh point k = 0..N (rows), model-sized columns: q, qdot (locked at their defaults).
+  Eigen::MatrixXd q_mesh, qdot_mesh;
+  Eigen::MatrixXd a_mesh, fT_mesh, a_act_mesh;  // (N+1) x muscles / actuators
+  // Per interval k = 0..N-1: v_A, e_act; per collocation point (3N rows): qddot (model-sized), dfT.
+  Eigen::MatrixXd vA, e_act, qddot_col, dfT_col;
+  // Collocation-point values (3N rows): q, qdot (model-sized), a, fT, a_act.
+  Eigen::MatrixXd q_col, qdot_col, a_col, fT_col, a_act_col;
+};
+
+class GaitOcp : public ocp::Nlp {
+ public:
+  GaitOcp(const Model& model, GaitOcpSettings settings);
+  ~GaitOcp() override;
+
+  // ocp::Nlp
+  int num_variables() const override { return n_vars_; }
+  int num_constraints() const override { return n_cons_; }
+  void variable_bounds(std::span<double> lower, std::span<double> upper) const override;
+  void constraint_bounds(std::span<double> lower, std::span<double> upper) const override;
+  void starting_point(std::span<double> x) const override;
+  void new_point(std::span<const double> x) override;
+  double objective(std::span<const double> x) override;
+  void objective_gradient(std::span<const double> x, std::span<double> gradient) override;
+  void constraints(std::span<const double> x, std::span<double> g) override;
+  ocp::SparsityPattern jacobian_pattern() const override;
+  void jacobian_values(std::span<const double> x, std::span<double> values) override;
+  std::vector<ocp::Block> constraint_blocks() const override;
+  std::vector<ocp::Block> variable_blocks() const override;
+
+  // Starting points (scaled variables).
+  std::vector<double> quasi_random_guess() const;               // spec §4.8.1
+  std::vector<double> guess_from_trajectory(const CoordinateTrajectory& t) const;  // §4.8.2
+  void set_starting_point(std::vector<double> x);
+  // Quasi-random t_f0 for a speed (PredSim's speed table, §4.8.1).
+  static double quasi_random_final_time(double speed);
+
+  // Decoding.
+  GaitTrajectories trajectories(std::span<const double> x) const;
+  ObjectiveTerms objective_terms(std::span<const double> x);
+  std::vector<double> scaled_from(const GaitTrajectories& t) const;  // inverse of trajectories()
+
+  const Model& model() const { return model_; }
+  const GaitOcpSettings& settings() const { return settings_; }
+  const GaitSymmetry& symmetry() const { return symmetry_; }
+  const std::vector<OcpCoordinateBounds>& bounds() const { return bounds_; }
+  const GaitPointModel& point_model() const { return point_model_; }
+  const std::vector<int>& free_coordinates() const { return free_; }
+  const std::vector<int>& actuators() const { return actuators_; }
+  int mesh_intervals() const { return N_; }
+  // Counts of equalities and inequalities (for the sizes test against spec §5.1).
+  int num_equalities() const;
+  int num_inequalities() const;
+
+ private:
+  struct PointCache;
+  void evaluate_points(std::span<const double> x, bool jacobian);
+  GaitPointInput point_input(std::span<const double> x, int k, int j, std::vector<double>& store) const;
+  template <typename Emit>
+  void walk_jacobian(Emit& emit, std::span<const double> x) const;
+  double scale_of(int var) const { return scale_[static_cast<std::size_t>(var)]; }
+
+  const Model& model_;
+  GaitOcpSettings settings_;
+  int N_ = 0;
+  std::vector<int> free_, actuators_;  // model coordinate / actuator indices that are variables
+  std::vector<int> free_slot_;         // per model coordinate: index in free_ or -1
+  std::vector<char> arm_;              // per free coordinate: an arm coordinate (slack q̈ term)
+  std::vector<int> limit_torques_;     // coordinate-moment indices of the limit torques (free)
+  std::vector<std::vector<int>> related_;  // per free coordinate: free coordinates sharing a chain
+  std::vector<std::vector<int>> dyn_muscles_;  // per free coordinate: muscles with a moment on it
+  std::vector<std::vector<int>> muscle_free_span_;  // per muscle: free-coordinate indices
+  std::vector<int> fixed_activation_;  // per muscle: 1 if nerve-blocked
+  std::vector<std::pair<int, int>> distance_bodies_;
+  std::vector<std::vector<int>> distance_coords_;  // free coordinate indices moving either body
+  GaitSymmetry symmetry_;
+  std::vector<OcpCoordinateBounds> bounds_;
+  GaitPointModel point_model_;
+  const ocp::CollocationScheme& radau_;
+  double body_mass_ = 0;
+  // Layout.
+  int n_vars_ = 0, n_cons_ = 0;
+  int nm_ = 0, nq_ = 0, na_ = 0, nd_ = 0;
+  int off_a_ = 0, off_ac_ = 0, off_f_ = 0, off_fc_ = 0, off_q_ = 0, off_qc_ = 0, off_qd_ = 0,
+      off_qdc_ = 0, off_aa_ = 0, off_aac_ = 0, off_va_ = 0, off_ea_ = 0, off_df_ = 0, off_qdd_ = 0;
+  int rows_per_point_ = 0, rows_per_interval_ = 0, off_sym_ = 0, row_speed_ = 0;
+  std::vector<double> scale_;
+  std::vector<double> x0_;
+  // Evaluation cache.
+  std::unique_ptr<PointCache> cache_;
+  std::vector<double> x_cached_;
+  bool values_ok_ = false, jacobian_ok_ = false;
+
+ public:
+  // Variable indices (scaled vector). k: mesh 0..N / interval 0..N-1; j: collocation 1..3.
+  int i_tf() const { return 0; }
+  int i_a(int m, int k) const { return off_a_ + k * nm_ + m; }
+  int i_ac(int m, int k, int j) const { return off_ac_ + (3 * k + j - 1) * nm_ + m; }
+  int i_f(int m, int k) const { return off_f_ + k * nm_ + m; }
+  int i_fc(int m, int k, int j) const { return off_fc_ + (3 * k + j - 1) * nm_ + m; }
+  int i_q(int c, int k) const { return off_q_ + k * nq_ + c; }
+  int i_qc(int c, int k, int j) const { return off_qc_ + (3 * k + j - 1) * nq_ + c; }
+  int i_qd(int c, int k) const { return off_qd_ + k * nq_ + c; }
+  int i_qdc(int c, int k, int j) const { return off_qdc_ + (3 * k + j - 1) * nq_ + c; }
+  int i_aa(int i, int k) const { return off_aa_ + k * na_ + i; }
+  int i_aac(int i, int k, int j) const { return off_aac_ + (3 * k + j - 1) * na_ + i; }
+  int i_va(int m, int k) const { return off_va_ + k * nm_ + m; }
+  int i_ea(int i, int k) const { return off_ea_ + k * na_ + i; }
+  int i_df(int m, int k, int j) const { return off_df_ + (3 * k + j - 1) * nm_ + m; }
+  int i_qdd(int c, int k, int j) const { return off_qdd_ + (3 * k + j - 1) * nq_ + c; }
+  // The value at collocation index i = 0..3 of interval k (i = 0: the mesh point).
+  int i_a_at(int m, int k, int i) const { return i == 0 ? i_a(m, k) : i_ac(m, k, i); }
+  int i_f_at(int m, int k, int i) const { return i == 0 ? i_f(m, k) : i_fc(m, k, i); }
+  int i_q_at(int c, int k, int i) const { return i == 0 ? i_q(c, k) : i_qc(c, k, i); }
+  int i_qd_at(int c, int k, int i) const { return i == 0 ? i_qd(c, k) : i_qdc(c, k, i); }
+  int i_aa_at(int a, int k, int i) const { return i == 0 ? i_aa(a, k) : i_aac(a, k, i); }
+};
+
+}  // namespace footbench

@@ -1,0 +1,410 @@
+#include "predict/gait_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "io/toml_reader.hpp"
+#include "laws/registry.hpp"
+#include "model/toml_overrides.hpp"
+#include "model/validate_model.hpp"
+
+namespace footbench {
+namespace {
+
+constexpr const char* kFormat = "footbench-gait-study-1";
+
+// One table of settings (defaults or a case) as read, every key optional.
+struct CasePatch {
+  std::optional<std::string> description, base, model, guess, hessian;
+  std::vector<std::string> set, remove_muscles, fixed_activation;
+  std::vector<std::pair<std::string, double>> lock;
+  std::optional<AddedCoordinateMoment> insole;
+  std::optional<int> mesh_intervals, max_iterations;
+  std::optional<double> speed, tolerance, metabolic_smoothing, tendon_force_upper,
+      activation_lower, max_wall_time;
+  std::optional<std::pair<double, double>> final_time;
+  std::optional<std::vector<DistanceConstraint>> distances;
+  std::optional<GaitWeights> weights;
+  // [bounds] is taken as a whole: a case that gives it gives every rule it wants.
+  struct Bounds {
+    std::optional<std::string> file;
+    std::optional<double> pelvis_tilt_lower, pelvis_height_guess;
+    std::optional<std::pair<double, double>> pelvis_ty, pelvis_height_factors;
+  };
+  std::optional<Bounds> bounds;
+};
+
+const std::vector<std::string> kCaseKeys = {
+    "description", "base", "model", "set", "lock", "remove_muscles", "insole",
+    "fixed_activation", "mesh_intervals", "speed", "final_time", "tolerance", "max_iterations",
+    "max_wall_time", "hessian", "guess", "metabolic_smoothing", "tendon_force_upper",
+    "activation_lower", "bounds", "distances", "weights"};
+
+double positive(const TableReader& r, std::string_view k) {
+  const double v = r.get_float(k);
+  if (!(v > 0)) r.fail(k, "must be > 0");
+  return v;
+}
+
+std::pair<double, double> interval(const TableReader& r, std::string_view k, bool positive_only) {
+  const std::vector<double> v = r.get_floats(k, 2);
+  if (!(v[0] < v[1])) r.fail(k, "must be [lower, upper] with lower < upper");
+  if (positive_only && !(v[0] > 0)) r.fail(k, "must be > 0");
+  return {v[0], v[1]};
+}
+
+CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_dir) {
+  CasePatch p;
+  const auto resolve = [&](const std::string& s) {
+    const std::filesystem::path f(s);
+    return (f.is_absolute() ? f : (study_dir / f).lexically_normal()).string();
+  };
+  if (r.has("description")) p.description = r.get_string("description");
+  if (r.has("base")) p.base = r.get_string("base");
+  if (r.has("model")) p.model = resolve(r.get_string("model"));
+  if (r.has("set")) {
+    p.set = r.get_strings("set");
+    for (const std::string& s : p.set)
+      if (s.find('=') == std::string::npos)
+        throw InputError(r.file(), r.key("set"), quote(s), "must be KEY=VALUE");
+  }
+  if (r.has("lock")) {
+    for (const auto& [name, value] : r.get_float_table("lock")) p.lock.emplace_back(name, value);
+  }
+  if (r.has("remove_muscles")) p.remove_muscles = r.get_strings("remove_muscles");
+  if (r.has("fixed_activation")) p.fixed_activation = r.get_strings("fixed_activation");
+  if (r.has("insole")) {
+    const TableReader t = r.get_table("insole", {"law", "coordinates", "parameters"});
+    AddedCoordinateMoment m;
+    m.law = t.get_string("law");
+    m.coordinates = t.get_strings("coordinates");
+    if (m.coordinates.empty()) t.fail("coordinates", "must name at least one coordinate");
+    if (t.has("parameters"))
+      for (const auto& [name, value] : t.get_float_table("parameters")) m.parameters[name] = value;
+    // The law and its parameters are checked here, so that the study names the error.
+    (void)make_coordinate_moment_law(m.law, m.parameters, r.file(), t.key("law"));
+    p.insole = m;
+  }
+  if (r.has("mesh_intervals")) {
+    const std::int64_t n = r.get_int("mesh_intervals");
+    if (n < 2 || n > 1000) r.fail("mesh_intervals", "must be an integer from 2 to 1000");
+    p.mesh_intervals = static_cast<int>(n);
+  }
+  if (r.has("speed")) p.speed = positive(r, "speed");
+  if (r.has("final_time")) p.final_time = interval(r, "final_time", true);
+  if (r.has("tolerance")) p.tolerance = positive(r, "tolerance");
+  if (r.has("max_iterations")) {
+    const std::int64_t n = r.get_int("max_iterations");
+    if (n < 1 || n > 1000000) r.fail("max_iterations", "must be an integer from 1 to 1000000");
+    p.max_iterations = static_cast<int>(n);
+  }
+  if (r.has("max_wall_time")) p.max_wall_time = positive(r, "max_wall_time");
+  if (r.has("hessian")) {
+    p.hessian = r.get_string("hessian");
+    if (*p.hessian != "limited_memory" && *p.hessian != "exact")
+      r.fail("hessian", "must be \"limited_memory\" or \"exact\"");
+  }
+  if (r.has("guess")) {
+    p.guess = r.get_string("guess");
+    const std::string& g = *p.guess;
+    if (g != "quasi_random" && g.rfind("case:", 0) != 0 && g.rfind("trajectory:", 0) != 0)
+      r.fail("guess", "must be \"quasi_random\", \"trajectory:FILE.mot\" or \"case:NAME\"");
+    if (g.rfind("trajectory:", 0) == 0) p.guess = "trajectory:" + resolve(g.substr(11));
+  }
+  if (r.has("metabolic_smoothing")) p.metabolic_smoothing = positive(r, "metabolic_smoothing");
+  if (r.has("tendon_force_upper")) p.tendon_force_upper = positive(r, "tendon_force_upper");
+  if (r.has("activation_lower")) {
+    const double a = r.get_float("activation_lower");
+    if (!(a >= 0 && a < 1)) r.fail("activation_lower", "must be in [0, 1)");
+    p.activation_lower = a;
+  }
+  if (r.has("bounds")) {
+    const TableReader b = r.get_table(
+        "bounds", {"file", "pelvis_tilt_lower", "pelvis_ty", "pelvis_height_guess",
+                   "pelvis_height_factors"});
+    CasePatch::Bounds bp;
+    if (b.has("file")) bp.file = resolve(b.get_string("file"));
+    if (b.has("pelvis_tilt_lower")) bp.pelvis_tilt_lower = b.get_float("pelvis_tilt_lower");
+    if (b.has("pelvis_ty")) bp.pelvis_ty = interval(b, "pelvis_ty", true);
+    if (b.has("pelvis_height_guess")) bp.pelvis_height_guess = positive(b, "pelvis_height_guess");
+    if (b.has("pelvis_height_factors"))
+      bp.pelvis_height_factors = interval(b, "pelvis_height_factors", true);
+    p.bounds = bp;
+  }
+  if (r.has("distances")) {
+    std::vector<DistanceConstraint> d;
+    for (const TableEntry& e : r.get_table_array("distances")) {
+      const TableReader t(*e.table, r.file(), e.path, {"body1", "body2", "lower", "upper"});
+      DistanceConstraint c;
+      c.body1 = t.get_string("body1");
+      c.body2 = t.get_string("body2");
+      c.lower = t.get_float("lower");
+      c.upper = t.get_float("upper");
+      if (!(c.lower >= 0)) t.fail("lower", "must be >= 0 (m)");
+      if (!(c.upper > c.lower)) t.fail("upper", "must be > lower (m)");
+      d.push_back(c);
+    }
+    p.distances = d;
+  }
+  if (r.has("weights")) {
+    const TableReader w = r.get_table("weights", {"metabolic", "activation", "joint_acceleration",
+                                                  "limit_torque", "slack", "arm_excitation"});
+    GaitWeights g;
+    const auto get = [&](const char* k, double& v) {
+      if (!w.has(k)) w.fail(k, "missing key (a weights table gives every weight)");
+      v = w.get_float(k);
+      if (!(v >= 0)) w.fail(k, "must be >= 0");
+    };
+    get("metabolic", g.metabolic);
+    get("activation", g.activation);
+    get("joint_acceleration", g.joint_acceleration);
+    get("limit_torque", g.limit_torque);
+    get("slack", g.slack);
+    get("arm_excitation", g.arm_excitation);
+    p.weights = g;
+  }
+  return p;
+}
+
+template <typename T>
+void take(std::optional<T>& into, const std::optional<T>& from) {
+  if (from) into = from;
+}
+
+// Overlay `over` on `base` (the merge rules of the header).
+CasePatch overlay(CasePatch base, const CasePatch& over) {
+  take(base.description, over.description);
+  take(base.model, over.model);
+  take(base.guess, over.guess);
+  take(base.hessian, over.hessian);
+  base.set.insert(base.set.end(), over.set.begin(), over.set.end());
+  base.remove_muscles.insert(base.remove_muscles.end(), over.remove_muscles.begin(),
+                             over.remove_muscles.end());
+  base.fixed_activation.insert(base.fixed_activation.end(), over.fixed_activation.begin(),
+                               over.fixed_activation.end());
+  for (const auto& l : over.lock) {
+    auto it = std::find_if(base.lock.begin(), base.lock.end(),
+                           [&](const auto& b) { return b.first == l.first; });
+    if (it == base.lock.end())
+      base.lock.push_back(l);
+    else
+      it->second = l.second;
+  }
+  take(base.insole, over.insole);
+  take(base.mesh_intervals, over.mesh_intervals);
+  take(base.max_iterations, over.max_iterations);
+  take(base.speed, over.speed);
+  take(base.tolerance, over.tolerance);
+  take(base.metabolic_smoothing, over.metabolic_smoothing);
+  take(base.tendon_force_upper, over.tendon_force_upper);
+  take(base.activation_lower, over.activation_lower);
+  take(base.max_wall_time, over.max_wall_time);
+  take(base.final_time, over.final_time);
+  take(base.distances, over.distances);
+  take(base.weights, over.weights);
+  take(base.bounds, over.bounds);
+  return base;
+}
+
+GaitCase make_case(const std::string& study, const std::string& name, const CasePatch& p,
+                   const std::string& file, const std::string& key) {
+  GaitCase c;
+  c.study = study;
+  c.name = name;
+  if (!p.description) throw InputError(file, key + ".description", "", "missing key");
+  c.description = *p.description;
+  if (!p.model)
+    throw InputError(file, key + ".model", "",
+                     "missing key (give it in [defaults] or in the case)");
+  c.model_file = *p.model;
+  c.model_overrides = p.set;
+  c.lock = p.lock;
+  c.remove_muscles = p.remove_muscles;
+  c.insole = p.insole;
+  GaitOcpSettings& s = c.ocp;
+  if (p.mesh_intervals) s.mesh_intervals = *p.mesh_intervals;
+  if (p.speed) s.speed = *p.speed;
+  if (p.final_time) std::tie(s.final_time_lower, s.final_time_upper) = *p.final_time;
+  if (p.activation_lower) s.activation_lower = *p.activation_lower;
+  if (p.tendon_force_upper) s.tendon_force_upper = *p.tendon_force_upper;
+  if (p.metabolic_smoothing) s.metabolic_smoothing = *p.metabolic_smoothing;
+  if (p.weights) s.weights = *p.weights;
+  if (p.distances) s.distances = *p.distances;
+  s.fixed_activation_muscles = p.fixed_activation;
+  if (p.bounds) {
+    if (p.bounds->file) s.bounds.default_bounds_file = *p.bounds->file;
+    s.bounds.pelvis_tilt_lower = p.bounds->pelvis_tilt_lower;
+    s.bounds.pelvis_ty = p.bounds->pelvis_ty;
+    if (p.bounds->pelvis_height_guess) s.bounds.pelvis_height_guess = *p.bounds->pelvis_height_guess;
+    if (p.bounds->pelvis_height_factors)
+      s.bounds.pelvis_height_factors = *p.bounds->pelvis_height_factors;
+  }
+  if (p.tolerance) c.tolerance = *p.tolerance;
+  if (p.max_iterations) c.max_iterations = *p.max_iterations;
+  if (p.max_wall_time) c.max_wall_time_s = *p.max_wall_time;
+  c.exact_hessian = p.hessian && *p.hessian == "exact";
+  const std::string g = p.guess.value_or("quasi_random");
+  if (g.rfind("case:", 0) == 0) {
+    c.guess.kind = GuessKind::kCase;
+    c.guess.case_name = g.substr(5);
+  } else if (g.rfind("trajectory:", 0) == 0) {
+    c.guess.kind = GuessKind::kTrajectory;
+    c.guess.trajectory = g.substr(11);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string GaitGuess::text() const {
+  switch (kind) {
+    case GuessKind::kQuasiRandom: return "quasi_random";
+    case GuessKind::kTrajectory: return "trajectory:" + trajectory.string();
+    case GuessKind::kCase: return "case:" + case_name;
+  }
+  return "";
+}
+
+const GaitCase& GaitStudy::at(const std::string& case_name) const {
+  const auto it = cases.find(case_name);
+  if (it == cases.end()) {
+    std::string known;
+    for (const std::string& n : case_names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(file, "cases", quote(case_name), "unknown case (known: " + known + ")");
+  }
+  return it->second;
+}
+
+std::filesystem::path gait_study_path(const std::string& study) {
+  const std::filesystem::path p(study);
+  if (p.has_extension() || p.has_parent_path()) return p;
+  return std::filesystem::path(FOOTBENCH_SOURCE_DIR) / "experiments" / (study + ".toml");
+}
+
+GaitStudy read_gait_study(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const toml::table root = parse_toml_file(path, file);
+  const TableReader r(root, file, "", {"format", "name", "description", "source", "defaults", "cases"});
+  if (r.get_string("format") != kFormat) r.fail("format", std::string("must be \"") + kFormat + "\"");
+  GaitStudy study;
+  study.file = file;
+  study.name = r.get_string("name");
+  if (!is_label_name(study.name)) r.fail("name", "must be a name without spaces, dots, brackets");
+  study.description = r.get_string("description");
+  if (r.has("source")) study.source = r.get_string("source");
+  const std::filesystem::path dir = path.parent_path();
+
+  const TableReader defaults_reader = r.get_table("defaults", kCaseKeys);
+  if (defaults_reader.has("base")) defaults_reader.fail("base", "not allowed in [defaults]");
+  const CasePatch defaults = read_patch(defaults_reader, dir);
+
+  const toml::table& cases = r.get_table("cases");
+  std::map<std::string, CasePatch> patches;
+  for (const auto& [k, node] : cases) {
+    const std::string name(k.str());
+    const std::string key = "cases." + name;
+    if (!is_label_name(name))
+      throw InputError(file, key, "", "a case name has no spaces, dots or brackets");
+    if (!node.is_table()) throw InputError(file, key, node_text(node), "must be a table");
+    study.case_names.push_back(name);
+    patches[name] = read_patch(TableReader(*node.as_table(), file, key, kCaseKeys), dir);
+  }
+  if (study.case_names.empty()) throw InputError(file, "cases", "", "the study has no case");
+
+  for (const std::string& name : study.case_names) {
+    // The chain of bases, nearest first.
+    std::vector<std::string> chain;
+    std::string at = name;
+    while (patches.at(at).base) {
+      const std::string b = *patches.at(at).base;
+      if (!patches.count(b))
+        throw InputError(file, "cases." + at + ".base", quote(b),
+                         "unknown case (a base is another case of this study)");
+      if (b == name || std::find(chain.begin(), chain.end(), b) != chain.end())
+        throw InputError(file, "cases." + at + ".base", quote(b), "bases form a cycle");
+      chain.push_back(b);
+      at = b;
+    }
+    CasePatch merged = defaults;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      CasePatch p = patches.at(*it);
+      p.description.reset();  // a case describes itself
+      merged = overlay(merged, p);
+    }
+    merged = overlay(merged, patches.at(name));
+    if (!patches.at(name).description)
+      throw InputError(file, "cases." + name + ".description", "", "missing key");
+    GaitCase c = make_case(study.name, name, merged, file, "cases." + name);
+    c.bases = chain;
+    if (c.guess.kind == GuessKind::kCase && !patches.count(c.guess.case_name))
+      throw InputError(file, "cases." + name + ".guess", quote(c.guess.text()),
+                       "unknown case to warm-start from");
+    study.cases.emplace(name, std::move(c));
+  }
+  return study;
+}
+
+GaitCase find_gait_case(const std::string& text) {
+  const auto slash = text.rfind('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == text.size())
+    throw InputError("command line", "case", quote(text),
+                     "must be STUDY/CASE, e.g. gait2024/sagittal_4seg");
+  const GaitStudy study = read_gait_study(gait_study_path(text.substr(0, slash)));
+  return study.at(text.substr(slash + 1));
+}
+
+Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides) {
+  const std::string label = c.model_file.string();
+  toml::table root = parse_toml_file(c.model_file, label);
+  std::vector<std::string> edits = c.model_overrides;
+  for (const auto& [coordinate, value] : c.lock) {
+    edits.push_back("coordinates[" + coordinate + "].locked=true");
+    edits.push_back("coordinates[" + coordinate + "].default=" + number_text(value));
+  }
+  apply_overrides(root, edits, label + " (study case " + c.label() + ")");
+  if (!c.remove_muscles.empty()) {
+    toml::array* muscles = root["muscles"].as_array();
+    for (const std::string& name : c.remove_muscles) {
+      bool found = false;
+      if (muscles)
+        for (std::size_t i = 0; i < muscles->size(); ++i) {
+          const toml::table* t = (*muscles)[i].as_table();
+          if (t && t->get("name") && t->get("name")->value<std::string>() == name) {
+            muscles->erase(muscles->begin() + static_cast<std::ptrdiff_t>(i));
+            found = true;
+            break;
+          }
+        }
+      if (!found)
+        throw InputError(label + " (study case " + c.label() + ")", "remove_muscles", quote(name),
+                         "no muscle of that name in the model");
+    }
+  }
+  if (c.insole) {
+    toml::array* moments = root["coordinate_moments"].as_array();
+    if (!moments) {
+      root.insert("coordinate_moments", toml::array{});
+      moments = root["coordinate_moments"].as_array();
+    }
+    for (const std::string& coordinate : c.insole->coordinates) {
+      toml::table t;
+      t.insert("name", coordinate + "_insole");
+      t.insert("coordinate", coordinate);
+      t.insert("law", c.insole->law);
+      if (!c.insole->parameters.empty()) {
+        toml::table params;
+        for (const auto& [k, v] : c.insole->parameters) params.insert(k, v);
+        t.insert("parameters", params);
+      }
+      t.insert("in_static_tests", false);
+      t.insert("in_gait", true);
+      t.insert("source", "study case " + c.label() + ": insole");
+      moments->push_back(std::move(t));
+    }
+  }
+  apply_overrides(root, extra_overrides, label);
+  return validate_model(read_model_document(root, label));
+}
+
+}  // namespace footbench

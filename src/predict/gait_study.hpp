@@ -1,0 +1,78 @@
+// Gait studies as data (experiments/gait2024.toml; docs/gait-study-format.md): named cases of the
+// predictive gait simulation, each the `[defaults]` plus what the case (and its `base` case, if
+// any) changes. A case says which model file to use and how to edit it (model overrides by the
+// model's key paths, locked coordinates, removed muscles, an insole moment), and the optimal
+// control settings (mesh, speed, bounds rules, distances, weights, guess, tolerance).
+//
+// Merging: scalars and tables of settings replace the inherited value; `set`, `remove_muscles`
+// and `fixed_activation` append to it; `lock` adds coordinates. A case's `base` is another case
+// of the same study (chains allowed, cycles refused).
+//
+// Errors: InputError(study file, "cases.X.key" or "defaults.key", value, rule) for every problem
+// of the file, including an unknown case asked for (listing the known ones).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/model.hpp"
+#include "predict/gait_problem.hpp"
+
+namespace footbench {
+
+enum class GuessKind { kQuasiRandom, kTrajectory, kCase };
+
+struct GaitGuess {
+  GuessKind kind = GuessKind::kQuasiRandom;
+  std::filesystem::path trajectory;  // kTrajectory: an OpenSim .mot/.sto of coordinates
+  std::string case_name;             // kCase: warm start from that case's solution
+  std::string text() const;          // as written in the study ("quasi_random", ...)
+};
+
+// An extra coordinate moment added to the model by the case (the insole of spec gait.md §7).
+struct AddedCoordinateMoment {
+  std::string law;                     // a coordinate-moment law of the registry
+  std::vector<std::string> coordinates;
+  std::map<std::string, double> parameters;
+};
+
+struct GaitCase {
+  std::string study, name, description;
+  std::vector<std::string> bases;  // the chain of base cases, nearest first
+  std::filesystem::path model_file;  // absolute or relative to the working directory
+  std::vector<std::string> model_overrides;  // "KEY=VALUE" (model/toml_overrides.hpp)
+  std::vector<std::pair<std::string, double>> lock;  // coordinate, value [rad or m]
+  std::vector<std::string> remove_muscles;
+  std::optional<AddedCoordinateMoment> insole;
+  GaitOcpSettings ocp;  // mesh, speed, bounds rules, distances, weights, nerve block, ...
+  double tolerance = 1e-4;
+  int max_iterations = 10000;
+  double max_wall_time_s = 0;  // 0: none
+  bool exact_hessian = false;
+  GaitGuess guess;
+  std::string label() const { return study + "/" + name; }
+};
+
+struct GaitStudy {
+  std::string file, name, description, source;
+  std::vector<std::string> case_names;  // in file order
+  std::map<std::string, GaitCase> cases;
+  const GaitCase& at(const std::string& case_name) const;  // InputError listing the cases
+};
+
+// The study file: an existing path, or a bare study name looked up as experiments/<name>.toml of
+// the source tree.
+std::filesystem::path gait_study_path(const std::string& study);
+GaitStudy read_gait_study(const std::filesystem::path& file);
+// "<study>/<case>" -> the case (InputError("command line", "case", text, ...) if malformed).
+GaitCase find_gait_case(const std::string& study_slash_case);
+
+// The case's model: its file with the case's edits, then `extra_overrides` (the command line's
+// --set and --law edits, applied last), read and validated like any model file.
+Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides = {});
+
+}  // namespace footbench

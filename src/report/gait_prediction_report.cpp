@@ -1,0 +1,299 @@
+#include "report/gait_prediction_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "io/output_dir.hpp"
+#include "io/sha256.hpp"
+#include "io/storage.hpp"
+#include "ocp/iterate_file.hpp"
+#include "ocp/progress.hpp"
+#include "report/gait_analysis_report.hpp"
+#include "report/git_revision.hpp"
+
+namespace footbench {
+namespace {
+
+using nlohmann::json;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+StorageTable make_table(const std::string& name, const Eigen::VectorXd& time,
+                        std::vector<std::string> labels, std::vector<Eigen::VectorXd> columns) {
+  StorageTable t;
+  t.name = name;
+  t.in_degrees = false;
+  t.columns = {"time"};
+  t.columns.insert(t.columns.end(), labels.begin(), labels.end());
+  t.data.resize(time.size(), static_cast<Eigen::Index>(columns.size() + 1));
+  t.data.col(0) = time;
+  for (std::size_t k = 0; k < columns.size(); ++k) t.data.col(static_cast<Eigen::Index>(k + 1)) = columns[k];
+  return t;
+}
+
+// A coordinate's column by name (-1 when the model has none).
+int coordinate(const Model& m, const std::string& name) { return m.coordinate_index(name); }
+
+double max_of(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : 0.0; }
+
+json nullable(int c, double v) { return c < 0 ? json(nullptr) : json(v); }
+
+std::string now_utc() {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return stamp;
+}
+
+}  // namespace
+
+json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  const GaitAnalysis& a = p.analysis;
+  const ocp::SolveResult& s = p.solve;
+  const int rows = static_cast<int>(c.time.size());
+  const double mass = p.body_mass_kg;
+  // Stance rows of the right foot (the analysis's rule).
+  std::vector<bool> stance_r(static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; ++i)
+    stance_r[static_cast<std::size_t>(i)] = a.samples[static_cast<std::size_t>(i)].feet[0].force.y() > a.stance_threshold_N;
+  const int ankle = coordinate(m, "ankle_angle_r"), mtp = coordinate(m, "mtp_angle_r"),
+            mtj = coordinate(m, "mtj_angle_r");
+  double peak_df = -HUGE_VAL;
+  for (int i = 0; i < rows && ankle >= 0; ++i)
+    if (stance_r[static_cast<std::size_t>(i)]) peak_df = std::max(peak_df, c.q(i, ankle) * kDeg);
+  const bool mtj_free = mtj >= 0 && !m.coordinates[static_cast<std::size_t>(mtj)].locked;
+  double peak_ankle_power = 0;
+  for (int i = 0; i < rows && ankle >= 0; ++i)
+    peak_ankle_power = std::max(peak_ankle_power,
+                                a.samples[static_cast<std::size_t>(i)].tau_id[static_cast<std::size_t>(ankle)] * c.qdot(i, ankle) / mass);
+  const double d = c.stride_length_m / 2, tf = c.stride_time_s / 2;
+  const ObjectiveTerms& t = p.terms;
+  const double J = t.total();
+  json terms = {{"metabolic", t.metabolic},
+                {"activation", t.activation},
+                {"joint_acceleration", t.joint_acceleration},
+                {"limit_torque", t.limit_torque},
+                {"activation_rate", t.activation_rate},
+                {"tendon_force_rate", t.tendon_rate},
+                {"arm_excitation", t.arm_excitation},
+                {"arm_acceleration", t.arm_acceleration}};
+  json shares = json::object();
+  for (auto& [k, v] : terms.items()) shares[k] = J != 0 ? 100.0 * v.get<double>() / J : 0.0;
+  json j = {
+      {"study", p.gait_case.study},
+      {"case", p.gait_case.name},
+      {"description", p.gait_case.description},
+      {"model", p.gait_case.model_file.string()},
+      {"converged", s.converged},
+      {"ipopt_status", s.status},
+      {"ipopt_status_code", s.ipopt_status},
+      {"iterate", s.converged ? "solution" : "last iterate (NOT converged): " + s.x_source},
+      {"iterations", s.iterations},
+      {"solve_time_s", s.solve_time_s},
+      {"evaluation_time_s", s.evaluation_time_s},
+      {"ipopt_time_s", s.ipopt_time_s},
+      {"callback_time_s", s.callback_time_s},
+      {"setup_time_s", p.setup_time_s},
+      {"postprocess_time_s", p.postprocess_time_s},
+      {"evaluations",
+       {{"objective", s.evaluations.objective.calls}, {"gradient", s.evaluations.gradient.calls},
+        {"constraints", s.evaluations.constraints.calls}, {"jacobian", s.evaluations.jacobian.calls},
+        {"objective_s", s.evaluations.objective.seconds}, {"gradient_s", s.evaluations.gradient.seconds},
+        {"constraints_s", s.evaluations.constraints.seconds},
+        {"jacobian_s", s.evaluations.jacobian.seconds}}},
+      {"hessian", s.hessian == ocp::HessianMode::kExact ? "exact" : "limited-memory (L-BFGS)"},
+      {"threads", run.threads},
+      {"guess", p.guess_description},
+      {"mesh_intervals", p.half.N},
+      {"variables", p.ocp->num_variables()},
+      {"constraints", p.ocp->num_constraints()},
+      {"equalities", p.ocp->num_equalities()},
+      {"inequalities", p.ocp->num_inequalities()},
+      {"objective", s.objective},
+      {"objective_terms", terms},
+      {"objective_terms_percent", shares},
+      {"constraint_violation", s.constraint_violation},
+      {"target_speed_m_per_s", p.gait_case.ocp.speed},
+      {"half_cycle_time_s", tf},
+      {"stride_time_s", c.stride_time_s},
+      {"stride_length_m", c.stride_length_m},
+      {"speed_m_per_s", tf > 0 ? d / tf : 0.0},
+      {"cadence_steps_per_min", c.stride_time_s > 0 ? 120.0 / c.stride_time_s : 0.0},
+      {"stance_percent_r", a.stance_percent[0]},
+      {"stance_percent_l", a.stance_percent[1]},
+      {"stance_threshold_N", a.stance_threshold_N},
+      {"initial_contact_foot", c.initial_contact_foot},
+      {"body_mass_kg", mass},
+      {"mean_vertical_grf_N", a.mean_vertical_grf_N},
+      {"mean_vertical_grf_bw", a.mean_vertical_grf_N / a.body_weight_N},
+      {"pelvis_residual_rms_N", a.pelvis_residual_rms_N},
+      {"cost_of_transport_J_per_kg_m", p.cost_of_transport},
+      {"cot_predsim_J_per_kg_m", p.cost_of_transport_predsim},
+      {"peak_ankle_dorsiflexion_stance_deg", nullable(ankle, peak_df)},
+      {"peak_mtp_extension_deg", nullable(mtp, mtp >= 0 ? max_of(c.q.col(mtp)) * kDeg : 0.0)},
+      {"midtarsal_range_deg",
+       mtj_free ? json((c.q.col(mtj).maxCoeff() - c.q.col(mtj).minCoeff()) * kDeg) : json(nullptr)},
+      {"peak_plantar_fascia_force_N", a.peak_plantar_fascia_force_N},
+      {"peak_ankle_power_W_per_kg", nullable(ankle, peak_ankle_power)},
+      {"model_overrides", run.model_overrides},
+      {"laws", run.laws},
+      {"git_revision", git_revision()}};
+  return j;
+}
+
+std::string gait_prediction_markdown(const json& r) {
+  std::ostringstream s;
+  const auto num = [&](const char* key, int digits) {
+    std::ostringstream v;
+    if (r.contains(key) && r[key].is_number())
+      v << std::fixed << std::setprecision(digits) << r[key].get<double>();
+    else
+      v << "n/a";
+    return v.str();
+  };
+  s << "# gait predict " << r["study"].get<std::string>() << "/" << r["case"].get<std::string>() << "\n\n";
+  s << r["description"].get<std::string>() << "\n\n";
+  s << (r["converged"].get<bool>() ? "**Converged**" : "**NOT converged**") << ": IPOPT "
+    << r["ipopt_status"].get<std::string>() << ", " << r["iterations"].get<int>() << " iterations, "
+    << num("solve_time_s", 1) << " s (evaluations " << num("evaluation_time_s", 1) << " s, IPOPT "
+    << num("ipopt_time_s", 1) << " s); " << r["hessian"].get<std::string>() << "; guess: "
+    << r["guess"].get<std::string>() << ".\n\n";
+  s << "| quantity | value |\n|---|---|\n";
+  const std::vector<std::pair<const char*, int>> rows = {
+      {"objective", 4}, {"constraint_violation", 10}, {"stride_time_s", 4}, {"stride_length_m", 4},
+      {"speed_m_per_s", 4}, {"stance_percent_r", 1}, {"stance_percent_l", 1},
+      {"cost_of_transport_J_per_kg_m", 3}, {"cot_predsim_J_per_kg_m", 3},
+      {"mean_vertical_grf_bw", 4}, {"peak_ankle_dorsiflexion_stance_deg", 1},
+      {"peak_mtp_extension_deg", 1}, {"midtarsal_range_deg", 1}, {"peak_plantar_fascia_force_N", 0},
+      {"peak_ankle_power_W_per_kg", 2}};
+  for (const auto& [k, d] : rows) s << "| `" << k << "` | " << num(k, d) << " |\n";
+  s << "\n## Objective terms (per metre walked)\n\n| term | value | share (%) |\n|---|---|---|\n";
+  for (auto& [k, v] : r["objective_terms"].items()) {
+    std::ostringstream line;
+    line << std::setprecision(6) << v.get<double>() << " | " << std::fixed << std::setprecision(1)
+         << r["objective_terms_percent"][k].get<double>();
+    s << "| " << k << " | " << line.str() << " |\n";
+  }
+  s << "\nNLP: " << r["variables"].get<int>() << " variables, " << r["equalities"].get<int>()
+    << " equalities, " << r["inequalities"].get<int>() << " inequalities, "
+    << r["mesh_intervals"].get<int>() << " mesh intervals (Radau IIA, degree 3).\n";
+  s << "The cycle starts at initial contact of the " << r["initial_contact_foot"].get<std::string>()
+    << " foot (vertical GRF >= " << num("stance_threshold_N", 1) << " N).\n";
+  return s.str();
+}
+
+json write_gait_prediction(const std::filesystem::path& dir, const GaitPrediction& p,
+                           const GaitPredictionRun& run) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  const Eigen::Index rows = c.time.size();
+  // gait.mot: coordinates (degrees for rotations) and activations.
+  {
+    StorageTable t;
+    t.name = p.gait_case.label();
+    t.in_degrees = true;
+    t.columns = {"time"};
+    for (const Coordinate& co : m.coordinates) t.columns.push_back(co.name);
+    for (const Muscle& mu : m.muscles) t.columns.push_back(mu.name + "/activation");
+    t.data.resize(rows, static_cast<Eigen::Index>(t.columns.size()));
+    t.data.col(0) = c.time;
+    for (std::size_t k = 0; k < m.coordinates.size(); ++k)
+      t.data.col(static_cast<Eigen::Index>(k + 1)) =
+          c.q.col(static_cast<Eigen::Index>(k)) * (m.coordinates[k].is_translation ? 1.0 : kDeg);
+    for (std::size_t k = 0; k < m.muscles.size(); ++k)
+      t.data.col(static_cast<Eigen::Index>(1 + m.coordinates.size() + k)) = c.a.col(static_cast<Eigen::Index>(k));
+    t.description.push_back(std::string("footbench gait predict: ") +
+                            (p.converged() ? "converged solution" : "NOT CONVERGED (last iterate)") +
+                            "; full cycle from right initial contact");
+    write_storage(dir / "gait.mot", t);
+  }
+  write_gait_analysis_tables(dir, m, p.analysis);
+  {
+    std::vector<std::string> labels;
+    std::vector<Eigen::VectorXd> cols;
+    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+      labels.push_back(m.muscles[k].name + "/activation");
+      cols.push_back(c.a.col(static_cast<Eigen::Index>(k)));
+      labels.push_back(m.muscles[k].name + "/excitation");
+      cols.push_back(c.excitation.col(static_cast<Eigen::Index>(k)));
+    }
+    for (std::size_t k = 0; k < m.actuators.size(); ++k) {
+      labels.push_back(m.actuators[k].name + "/activation");
+      cols.push_back(c.a_act.col(static_cast<Eigen::Index>(k)));
+      labels.push_back(m.actuators[k].name + "/excitation");
+      cols.push_back(c.e_act.col(static_cast<Eigen::Index>(k)));
+    }
+    StorageTable t = make_table("activations", c.time, labels, cols);
+    t.description.push_back("units: 1; excitation from the activation rate by Raasch's model (spec gait.md §2.1)");
+    write_storage(dir / "activations.sto", t);
+  }
+  {
+    std::vector<std::string> labels;
+    std::vector<Eigen::VectorXd> cols;
+    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+      labels.push_back(m.muscles[k].name + "/tendon_force_norm");
+      cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)));
+      labels.push_back(m.muscles[k].name + "/tendon_force_N");
+      cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)) * m.muscles[k].hill.max_isometric_force);
+    }
+    write_storage(dir / "tendon_forces.sto", make_table("tendon forces", c.time, labels, cols));
+  }
+  {
+    std::vector<std::string> labels;
+    std::vector<Eigen::VectorXd> cols;
+    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+      labels.push_back(m.muscles[k].name + "/metabolic_rate_W");
+      cols.push_back(p.metabolic_W.col(static_cast<Eigen::Index>(k)));
+    }
+    labels.push_back("total_metabolic_rate_W");
+    cols.push_back(p.total_metabolic_W);
+    StorageTable t = make_table("metabolics", c.time, labels, cols);
+    t.description.push_back("Bhargava et al. 2004 as PredSim smooths it (spec gait.md §3); total with basal 1.2 W/kg");
+    write_storage(dir / "metabolics.sto", t);
+  }
+  {
+    std::vector<std::string> labels;
+    std::vector<Eigen::VectorXd> cols;
+    for (std::size_t k = 0; k < m.coordinates.size(); ++k) {
+      const Coordinate& co = m.coordinates[k];
+      Eigen::VectorXd tau(rows), power(rows);
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        tau[i] = p.analysis.samples[static_cast<std::size_t>(i)].tau_id[k];
+        power[i] = tau[i] * c.qdot(i, static_cast<Eigen::Index>(k));
+      }
+      labels.push_back(co.name + (co.is_translation ? "_force" : "_moment"));
+      cols.push_back(tau);
+      labels.push_back(co.name + "_power_W");
+      cols.push_back(power);
+    }
+    StorageTable t = make_table("joint moments and powers", c.time, labels, cols);
+    t.description.push_back("units: N m (_moment), N (_force), W (_power_W, moment times speed)");
+    write_storage(dir / "powers.sto", t);
+  }
+  ocp::write_iterate(dir / "solution.iterate", p.solve.x,
+                     p.gait_case.label() + (p.converged() ? " solution" : " last iterate, not converged"));
+  const json report = gait_prediction_json(p, run);
+  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.md", gait_prediction_markdown(report));
+  json manifest = {{"footbench_version", "0.1.0"},
+                   {"git_revision", git_revision()},
+                   {"command", run.command_line},
+                   {"study", p.gait_case.study},
+                   {"case", p.gait_case.name},
+                   {"model_file", p.gait_case.model_file.string()},
+                   {"model_sha256", sha256_file(p.gait_case.model_file)},
+                   {"case_model_edits", p.gait_case.model_overrides},
+                   {"model_overrides", run.model_overrides},
+                   {"laws", run.laws},
+                   {"ipopt_version", ocp::ipopt_version()},
+                   {"finished_utc", now_utc()}};
+  write_output_file(dir / "manifest.json", manifest.dump(2) + "\n");
+  return report;
+}
+
+}  // namespace footbench

@@ -1,0 +1,39 @@
+// The files of `footbench gait predict` (predict/gait_prediction.hpp), in DIR:
+//   gait.mot           the full cycle from right initial contact: time, every coordinate
+//                      (inDegrees=yes: rotations in degrees, translations in m), then
+//                      <muscle>/activation (so that OpenSim's GUI colours the muscles);
+//   grf.mot, grf_external_loads.xml, contact.sto, id.sto, passive.sto   as gait analyze
+//                      (report/gait_analysis_report.hpp);
+//   activations.sto    <muscle>/activation, <muscle>/excitation [1], <actuator>/activation [1];
+//   tendon_forces.sto  <muscle>/tendon_force_norm [1], <muscle>/tendon_force_N;
+//   metabolics.sto     <muscle>/metabolic_rate_W, total_metabolic_rate_W (with basal 1.2 W/kg);
+//   powers.sto         <coordinate>_moment [N m] (or _force [N]) and <coordinate>_power_W;
+//   solution.iterate   the solution's NLP variables (a warm start: --guess DIR);
+//   report.json, report.md, manifest.json.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "predict/gait_prediction.hpp"
+
+namespace footbench {
+
+struct GaitPredictionRun {
+  std::string command_line;
+  std::vector<std::string> model_overrides, laws;
+  int threads = 1;
+};
+
+// report.json's content (spec gait.md §4.11; the keys listed in docs/gait-predict.md).
+nlohmann::json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run);
+std::string gait_prediction_markdown(const nlohmann::json& report);
+
+// Writes every file above into `dir` (which must exist); returns report.json's content.
+nlohmann::json write_gait_prediction(const std::filesystem::path& dir, const GaitPrediction& p,
+                                     const GaitPredictionRun& run);
+
+}  // namespace footbench

@@ -1,0 +1,128 @@
+// `footbench gait predict` end to end on the planar model (spec gait.md §6.2, the CI model) at a
+// small mesh and a loose tolerance, from the quasi-random guess:
+//   * IPOPT converges; the constraint violation (every collocation, continuity, symmetry and
+//     speed row, unscaled) is below IPOPT's constr_viol_tol 1e-6, so the half cycle is symmetric
+//     and the average speed is the target to 1e-6;
+//   * t_f lies strictly inside its bounds; the objective terms sum to the objective;
+//   * the mean vertical GRF over the rebuilt cycle is the body weight: the collocated dynamics
+//     close the vertical momentum over the cycle exactly, but the mean over 2N mesh rows is
+//     another quadrature than the collocation's, so at N = 12 it is checked to 3 %;
+//   * every output file exists; gait.mot reads back (inDegrees=yes) with one column per
+//     coordinate and starts at right initial contact (right vertical GRF at the threshold in
+//     row 0, below it in the last row);
+//   * a warm start from the solution converges again in a few iterations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/storage.hpp"
+
+namespace footbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(FOOTBENCH_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
+  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_test";
+  fs::remove_all(out);
+  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_test.log";
+  const int rc = run("gait predict gait2024/gait1018 --mesh 12 --tol 1e-3 --threads 2 --out " + out.string(), log);
+  ASSERT_EQ(rc, 0) << text(log);
+  const fs::path dir = out / "gait2024" / "gait1018";
+  for (const char* f : {"gait.mot", "grf.mot", "grf_external_loads.xml", "contact.sto", "activations.sto",
+                        "tendon_forces.sto", "metabolics.sto", "id.sto", "powers.sto", "passive.sto",
+                        "solution.iterate", "report.md", "report.json", "manifest.json", "gait.png"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+  std::cout << r.dump(2) << "\n";
+  EXPECT_TRUE(r["converged"].get<bool>());
+  EXPECT_LE(r["constraint_violation"].get<double>(), 1e-6);
+  EXPECT_NEAR(r["speed_m_per_s"].get<double>(), 1.25, 1e-6);
+  EXPECT_NEAR(r["target_speed_m_per_s"].get<double>(), 1.25, 0.0);
+  const double tf = r["half_cycle_time_s"].get<double>();
+  EXPECT_GT(tf, 0.1 + 1e-3);
+  EXPECT_LT(tf, 1.0 - 1e-3);
+  double sum = 0;
+  for (auto& [k, v] : r["objective_terms"].items()) sum += v.get<double>();
+  EXPECT_NEAR(sum, r["objective"].get<double>(), 1e-9 * std::abs(sum));
+  EXPECT_NEAR(r["mean_vertical_grf_bw"].get<double>(), 1.0, 0.03);
+  EXPECT_GT(r["stance_percent_r"].get<double>(), 40.0);
+  EXPECT_LT(r["stance_percent_r"].get<double>(), 80.0);
+  EXPECT_GT(r["cost_of_transport_J_per_kg_m"].get<double>(), 0.0);
+  // gait.mot: OpenSim's layout, degrees, every coordinate.
+  const StorageTable mot = read_storage(dir / "gait.mot");
+  ASSERT_TRUE(mot.in_degrees.has_value());
+  EXPECT_TRUE(*mot.in_degrees);
+  EXPECT_EQ(mot.rows(), 24);
+  for (const char* c : {"pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r", "knee_angle_l", "ankle_angle_r", "lumbar_extension"}) {
+    EXPECT_TRUE(mot.find_column(c).has_value()) << c;
+  }
+  EXPECT_DOUBLE_EQ(mot.column("pelvis_tx")[0], 0.0);
+  const StorageTable grf = read_storage(dir / "grf.mot");
+  const double threshold = r["stance_threshold_N"].get<double>();
+  EXPECT_GE(grf.column("ground_force_r_vy")[0], threshold);
+  EXPECT_LT(grf.column("ground_force_r_vy")[grf.rows() - 1], threshold);
+  // Warm start from the solution: converged again, in few iterations.
+  const fs::path warm = out / "warm";
+  const int rc2 = run("gait predict gait2024/gait1018 --mesh 12 --tol 1e-3 --threads 2 --guess " +
+                          dir.string() + " --out " + warm.string(), log);
+  ASSERT_EQ(rc2, 0) << text(log);
+  const nlohmann::json w = nlohmann::json::parse(text(warm / "gait2024" / "gait1018" / "report.json"));
+  EXPECT_TRUE(w["converged"].get<bool>());
+  EXPECT_LT(w["iterations"].get<int>(), r["iterations"].get<int>());
+  EXPECT_NEAR(w["objective"].get<double>(), r["objective"].get<double>(), 0.02 * std::abs(r["objective"].get<double>()));
+  fs::remove_all(out);
+}
+
+// A solve that cannot converge in its budget exits 3, says so, and still writes its last
+// iterate marked as not converged.
+TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
+  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_fail_test";
+  fs::remove_all(out);
+  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_fail_test.log";
+  const int rc = run("gait predict gait2024/gait1018 --mesh 4 --max-iter 3 --threads 1 --out " + out.string(), log);
+  EXPECT_EQ(rc, 3) << text(log);
+  EXPECT_NE(text(log).find("IPOPT did not converge"), std::string::npos) << text(log);
+  const fs::path dir = out / "gait2024" / "gait1018";
+  ASSERT_TRUE(fs::exists(dir / "report.json"));
+  const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+  EXPECT_FALSE(r["converged"].get<bool>());
+  EXPECT_NE(r["iterate"].get<std::string>().find("NOT converged"), std::string::npos);
+  EXPECT_NE(text(dir / "gait.mot").find("NOT CONVERGED"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
+  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_bad.log";
+  EXPECT_EQ(run("gait predict gait2024/nope", log), 2);
+  EXPECT_NE(text(log).find("unknown case"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 1", log), 2);
+  EXPECT_NE(text(log).find("--mesh"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --tol -1", log), 2);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --threads 0", log), 2);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --guess nothing.txt", log), 2);
+  EXPECT_NE(text(log).find("--guess"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --law plantar_fascia=PlantarFasciaGefen2002", log), 2);
+  EXPECT_NE(text(log).find("plantar_fascia"), std::string::npos) << text(log);
+}
+
+}  // namespace
+}  // namespace footbench

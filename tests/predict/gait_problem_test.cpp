@@ -1,0 +1,337 @@
+// The gait optimal control problem (predict/gait_problem.hpp) and its study file:
+//   * NLP sizes against spec gait.md §5.1 (computed there from §4.3-4.4 and equal to PredSim's log
+//     for the 4-segment model at N = 100);
+//   * coordinate bounds and scale factors against ../shared/gait/ocp_coordinates_*.csv (PredSim's
+//     rules applied to these models; spec §10 item 5: to 1e-12) and the symmetry classes against
+//     the same files' half_cycle_symmetry column;
+//   * the constraint Jacobian and objective gradient against central finite differences at random
+//     points inside the bounds (planar model, small mesh; a sample of columns of the sagittal
+//     4-segment model);
+//   * the objective at the quasi-random guess after IPOPT's bound push against PredSim's
+//     iteration-0 objective 7503.0403 (spec §5.5: "to a few tenths of a percent");
+//   * every case of experiments/gait2024.toml gives a valid model, and bad study files, cases and
+//     guesses get named errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../shared_gait_csv.hpp"
+#include "io/input_error.hpp"
+#include "ocp/derivative_check.hpp"
+#include "predict/gait_prediction.hpp"
+#include "predict/gait_study.hpp"
+
+namespace footbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+const GaitStudy& study() {
+  static const GaitStudy s = read_gait_study(gait_study_path("gait2024"));
+  return s;
+}
+
+struct Problem {
+  std::shared_ptr<const Model> model;
+  std::unique_ptr<GaitOcp> ocp;
+};
+
+Problem make_problem(const std::string& case_name, int mesh) {
+  GaitCase c = study().at(case_name);
+  c.ocp.mesh_intervals = mesh;
+  Problem p;
+  p.model = std::make_shared<const Model>(load_case_model(c));
+  p.ocp = std::make_unique<GaitOcp>(*p.model, c.ocp);
+  return p;
+}
+
+// IPOPT's initial bound push (bound_push = bound_frac = 0.01; IpoptAlgorithm / IpDefaultIterateInitializer):
+// a value is moved inside [lo + p_l, hi - p_u], p = min(0.01 max(1, |bound|), 0.01 (hi - lo)).
+std::vector<double> bound_pushed(const GaitOcp& ocp, std::vector<double> x) {
+  const int n = ocp.num_variables();
+  std::vector<double> lo(n), hi(n);
+  ocp.variable_bounds(lo, hi);
+  for (int i = 0; i < n; ++i) {
+    if (lo[i] == hi[i]) continue;
+    const double pl = std::min(0.01 * std::max(1.0, std::abs(lo[i])), 0.01 * (hi[i] - lo[i]));
+    const double pu = std::min(0.01 * std::max(1.0, std::abs(hi[i])), 0.01 * (hi[i] - lo[i]));
+    x[i] = std::clamp(x[i], lo[i] + pl, hi[i] - pu);
+  }
+  return x;
+}
+
+std::vector<double> random_point(const GaitOcp& ocp, unsigned seed) {
+  const int n = ocp.num_variables();
+  std::vector<double> lo(n), hi(n), x(n);
+  ocp.variable_bounds(lo, hi);
+  std::vector<double> x0(n);
+  ocp.starting_point(x0);
+  x0 = bound_pushed(ocp, x0);
+  std::mt19937 rng(seed);
+  for (int i = 0; i < n; ++i) {
+    // Near the guess, perturbed by 2 % of each range, inside the bounds. (At 10 % the objective
+    // reaches 1e11 through the limit torques' exponentials and the metabolic rates of random
+    // tendon forces, and central differences of it lose every digit: 1e11 x 1e-16 / 1e-6.)
+    const double w = 0.02 * (hi[i] - lo[i]);
+    std::uniform_real_distribution<double> u(-w, w);
+    x[i] = lo[i] == hi[i] ? lo[i] : std::clamp(x0[i] + u(rng), lo[i] + 0.01 * (hi[i] - lo[i]), hi[i] - 0.01 * (hi[i] - lo[i]));
+  }
+  return x;
+}
+
+TEST(GaitStudy, EveryCaseOfThePaperGivesAValidModel) {
+  const GaitStudy& s = study();
+  EXPECT_EQ(s.name, "gait2024");
+  for (const char* required : {"nominal_4seg", "nominal_3seg", "sagittal_4seg", "gait1018",
+                               "compliant_contact_4seg", "stiff_achilles_4seg", "fascia_area_24",
+                               "fascia_gefen2002", "intrinsic_strength_x2", "no_intrinsic_muscle",
+                               "insole_walking", "nerve_block", "running"}) {
+    EXPECT_TRUE(s.cases.count(required)) << required;
+  }
+  for (const std::string& name : s.case_names) {
+    const GaitCase& c = s.at(name);
+    SCOPED_TRACE(name);
+    const Model m = load_case_model(c);
+    if (name == "no_intrinsic_muscle") {
+      EXPECT_EQ(m.muscles.size(), 92u);
+    }
+    if (name == "sagittal_4seg") {
+      int free = 0;
+      for (const Coordinate& co : m.coordinates) free += co.locked ? 0 : 1;
+      EXPECT_EQ(free, 14);
+    }
+    if (name == "insole_walking") {
+      int insoles = 0;
+      for (const CoordinateMoment& cm : m.coordinate_moments) insoles += cm.law_spec.name == "MidtarsalInsoleStep";
+      EXPECT_EQ(insoles, 2);
+    }
+  }
+  // A case states only what it changes: the 3-segment compliant-contact case inherits the
+  // 3-segment model from its base and the distances from the defaults.
+  const GaitCase& cc3 = s.at("compliant_contact_3seg");
+  EXPECT_EQ(cc3.model_file.filename(), "dhondt2024_3seg_gait.toml");
+  EXPECT_EQ(cc3.ocp.distances.size(), 5u);
+  EXPECT_EQ(cc3.ocp.mesh_intervals, 100);
+  EXPECT_TRUE(s.at("gait1018").ocp.distances.empty());
+  EXPECT_DOUBLE_EQ(s.at("running").ocp.speed, 2.7);
+  EXPECT_EQ(s.at("nerve_block").guess.kind, GuessKind::kCase);
+  EXPECT_EQ(s.at("nerve_block").ocp.fixed_activation_muscles.size(), 2u);
+}
+
+// spec gait.md §5.1 (IPOPT's count: pelvis_tx at mesh 0 has equal bounds and is not counted).
+TEST(GaitOcpSizes, MatchTheSpecTable) {
+  struct Row { const char* c; int N; int vars, eq, ineq; };
+  for (const Row& r : {Row{"nominal_4seg", 100, 153362, 143162, 57900},
+                       Row{"nominal_4seg", 50, 76812, 71712, 28950},
+                       Row{"nominal_3seg", 100, 148754, 138754, 56700},
+                       Row{"sagittal_4seg", 50, 64316, 59616, 28950},
+                       Row{"gait1018", 50, 16607, 15657, 5400}}) {
+    SCOPED_TRACE(std::string(r.c) + " N = " + std::to_string(r.N));
+    const Problem p = make_problem(r.c, r.N);
+    std::vector<double> lo(p.ocp->num_variables()), hi(p.ocp->num_variables());
+    p.ocp->variable_bounds(lo, hi);
+    int fixed = 0;
+    for (std::size_t i = 0; i < lo.size(); ++i) fixed += lo[i] == hi[i];
+    EXPECT_EQ(fixed, 1);  // pelvis_tx(0) = 0
+    EXPECT_EQ(p.ocp->num_variables() - fixed, r.vars);
+    EXPECT_EQ(p.ocp->num_equalities(), r.eq);
+    EXPECT_EQ(p.ocp->num_inequalities(), r.ineq);
+  }
+}
+
+void expect_bounds_match_csv(const std::string& case_name, const std::string& csv) {
+  const Problem p = make_problem(case_name, 4);
+  const Model& m = *p.model;
+  const auto rows = test::read_shared_gait_csv(csv);
+  ASSERT_FALSE(rows.empty()) << csv;
+  const auto& b = p.ocp->bounds();
+  const auto near = [](double a, double e) { return std::abs(a - e) <= 1e-12 * std::max(1.0, std::abs(e)); };
+  for (const auto& r : rows) {
+    const std::string name = r.at("coordinate");
+    const int c = m.coordinate_index(name);
+    ASSERT_GE(c, 0) << name;
+    SCOPED_TRACE(name);
+    const OcpCoordinateBounds& cb = b[static_cast<std::size_t>(c)];
+    EXPECT_PRED2(near, cb.q_lo, std::stod(r.at("q_lower")));
+    EXPECT_PRED2(near, cb.q_hi, std::stod(r.at("q_upper")));
+    EXPECT_PRED2(near, cb.qdot_lo, std::stod(r.at("qdot_lower_per_s")));
+    EXPECT_PRED2(near, cb.qdot_hi, std::stod(r.at("qdot_upper_per_s")));
+    EXPECT_PRED2(near, cb.qddot_lo, std::stod(r.at("qddot_lower_per_s2")));
+    EXPECT_PRED2(near, cb.qddot_hi, std::stod(r.at("qddot_upper_per_s2")));
+    EXPECT_PRED2(near, cb.q_scale, std::stod(r.at("q_scale")));
+    EXPECT_PRED2(near, cb.qdot_scale, std::stod(r.at("qdot_scale")));
+    EXPECT_PRED2(near, cb.qddot_scale, std::stod(r.at("qddot_scale")));
+    // "swap:<partner>", "same", "opposite", "forward".
+    const Symmetry kind = p.ocp->symmetry().kind[static_cast<std::size_t>(c)];
+    std::string expected = to_string(kind);
+    if (kind == Symmetry::kSwap)
+      expected += ":" + m.coordinates[static_cast<std::size_t>(p.ocp->symmetry().partner[static_cast<std::size_t>(c)])].name;
+    EXPECT_EQ(expected, r.at("half_cycle_symmetry"));
+  }
+}
+
+TEST(GaitOcpBounds, FourSegmentModelMatchesPredSimRules) {
+  expect_bounds_match_csv("nominal_4seg", "ocp_coordinates_DHondt2024_4seg.csv");
+}
+TEST(GaitOcpBounds, ThreeSegmentModelMatchesPredSimRules) {
+  expect_bounds_match_csv("nominal_3seg", "ocp_coordinates_DHondt2024_3seg.csv");
+}
+TEST(GaitOcpBounds, PlanarModelMatchesPredSimRules) {
+  expect_bounds_match_csv("gait1018", "ocp_coordinates_gait1018.csv");
+}
+
+// Central differences with h = 1e-6 max(1, |x|) on scaled variables of order 1: truncation
+// ~h^2 and rounding ~1e-16 |g| / h; rows reach 1e3 (contact, N), so entries are compared
+// relative to max(|analytic|, |fd|, 1) at 1e-5 (errors seen: ~1e-8).
+void expect_derivatives_agree(const std::string& case_name, int mesh, int columns_per_block) {
+  Problem p = make_problem(case_name, mesh);
+  for (unsigned seed : {1u, 2u}) {
+    const std::vector<double> x = random_point(*p.ocp, seed);
+    ocp::DerivativeCheckOptions o;
+    o.tolerance = 1e-5;
+    o.columns_per_block = columns_per_block;
+    const ocp::DerivativeCheck check = ocp::check_derivatives(*p.ocp, x, o);
+    std::cout << case_name << " seed " << seed << ":\n" << ocp::format_derivative_check(check);
+    EXPECT_GT(check.columns_checked, 0);
+    for (const ocp::BlockCheck& b : check.blocks) {
+      EXPECT_EQ(b.failures, 0) << b.name << ": worst at " << b.worst_row_name << ", " << b.worst_col_name
+                               << " analytic " << b.worst_analytic << " fd " << b.worst_fd;
+      EXPECT_EQ(b.outside_pattern, 0) << b.name;
+    }
+  }
+}
+
+TEST(GaitOcpDerivatives, PlanarModelJacobianAndGradientMatchFiniteDifferences) {
+  expect_derivatives_agree("gait1018", 3, 0);
+}
+TEST(GaitOcpDerivatives, SagittalFourSegmentSampleMatchesFiniteDifferences) {
+  expect_derivatives_agree("sagittal_4seg", 2, 12);
+}
+
+// Every value the solver asks for is written at every call and depends on x alone: the
+// Jacobian values, gradient and constraints filled over NaN buffers are finite, and a second
+// evaluation at the same x (after another point) is bit-identical.
+TEST(GaitOcpEvaluation, EveryEntryIsWrittenAndDependsOnXAlone) {
+  Problem p = make_problem("gait1018", 3);
+  GaitOcp& ocp = *p.ocp;
+  const int n = ocp.num_variables(), m = ocp.num_constraints();
+  const std::size_t nnz = ocp.jacobian_pattern().size();
+  const std::vector<double> x = random_point(ocp, 7), y = random_point(ocp, 8);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto evaluate = [&](const std::vector<double>& at) {
+    std::vector<double> g(m, nan), grad(n, nan), jac(nnz, nan);
+    ocp.new_point(at);
+    const double f = ocp.objective(at);
+    ocp.objective_gradient(at, grad);
+    ocp.constraints(at, g);
+    ocp.jacobian_values(at, jac);
+    std::vector<double> all{f};
+    all.insert(all.end(), g.begin(), g.end());
+    all.insert(all.end(), grad.begin(), grad.end());
+    all.insert(all.end(), jac.begin(), jac.end());
+    return all;
+  };
+  const std::vector<double> first = evaluate(x);
+  (void)evaluate(y);
+  const std::vector<double> again = evaluate(x);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(first[i])) << "entry " << i;
+    ASSERT_EQ(first[i], again[i]) << "entry " << i;
+  }
+}
+
+// spec §5.5: PredSim's iteration 0 of the nominal 4-segment problem (N = 100) has objective
+// 7503.0403, of which the arm-excitation term is 7443.6 and the activations 14.9.
+TEST(GaitOcpObjective, QuasiRandomGuessMatchesPredSimsIterationZero) {
+  Problem p = make_problem("nominal_4seg", 100);
+  std::vector<double> x(p.ocp->num_variables());
+  p.ocp->starting_point(x);
+  x = bound_pushed(*p.ocp, x);
+  p.ocp->new_point(x);
+  const ObjectiveTerms t = p.ocp->objective_terms(x);
+  std::cout << "objective " << t.total() << ": metabolic " << t.metabolic << ", activation "
+            << t.activation << ", qddot " << t.joint_acceleration << ", limit " << t.limit_torque
+            << ", arm excitation " << t.arm_excitation << "\n";
+  EXPECT_NEAR(t.arm_excitation, 7443.6, 0.5);
+  EXPECT_NEAR(t.activation, 14.9, 0.1);
+  EXPECT_NEAR(t.total(), 7503.0403, 7503.0403 * 3e-3);
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
+  const fs::path dir = fs::temp_directory_path() / "footbench_gait_study_test";
+  fs::create_directories(dir);
+  const std::string head = "format = \"footbench-gait-study-1\"\nname = \"s\"\ndescription = \"d\"\n"
+                           "[defaults]\ndescription = \"x\"\nmodel = \"" +
+                           (fs::path(FOOTBENCH_SOURCE_DIR) / "models/gait1018.toml").string() + "\"\n";
+  const auto study_error = [&](const std::string& body) {
+    write(dir / "s.toml", head + body);
+    return error_of([&] { read_gait_study(dir / "s.toml"); });
+  };
+  EXPECT_NE(study_error("mesh_intervals = 0\n[cases.a]\ndescription = \"a\"\n").find("defaults.mesh_intervals = 0"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nspeed = -1\n").find("cases.a.speed = -1: must be > 0"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nsped = 1\n").find("cases.a.sped: unknown key"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nbase = \"b\"\n[cases.b]\ndescription = \"b\"\nbase = \"a\"\n").find("cycle"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nfinal_time = [1.0, 0.5]\n").find("cases.a.final_time"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nbounds = { pelvis_ty = [1.1, 0.5] }\n").find("cases.a.bounds.pelvis_ty"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\ninsole = { law = \"NoSuchLaw\", coordinates = [\"knee_angle_r\"] }\n").find("NoSuchLaw"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
+  // An unknown case lists the known ones.
+  const std::string unknown = error_of([] { find_gait_case("gait2024/no_such_case"); });
+  EXPECT_NE(unknown.find("unknown case"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("sagittal_4seg"), std::string::npos) << unknown;
+  EXPECT_NE(error_of([] { find_gait_case("gait2024"); }).find("STUDY/CASE"), std::string::npos);
+  // A case edit of a key the model does not have, and a muscle to remove that it does not have.
+  write(dir / "s.toml", head + "[cases.a]\ndescription = \"a\"\nset = [\"muscles[nope].strength=2\"]\n"
+                               "[cases.b]\ndescription = \"b\"\nremove_muscles = [\"nope\"]\n"
+                               "[cases.c]\ndescription = \"c\"\nfixed_activation = [\"nope\"]\n");
+  const GaitStudy s = read_gait_study(dir / "s.toml");
+  EXPECT_NE(error_of([&] { load_case_model(s.at("a")); }).find("muscles[nope]"), std::string::npos);
+  EXPECT_NE(error_of([&] { load_case_model(s.at("b")); }).find("remove_muscles = \"nope\""), std::string::npos);
+  const Model m = load_case_model(s.at("c"));
+  EXPECT_NE(error_of([&] { GaitOcp ocp(m, s.at("c").ocp); }).find("fixed_activation = \"nope\""), std::string::npos);
+  // A guess without a column for a free coordinate is an error naming it (unless held).
+  std::string rows;
+  for (int i = 0; i < 10; ++i) rows += std::to_string(0.01 * i) + "\t" + std::to_string(i) + "\n";
+  write(dir / "guess.mot", "guess\nversion=1\nnRows=10\nnColumns=2\ninDegrees=yes\nendheader\n"
+                           "time\tpelvis_tilt\n" + rows);
+  GaitCase plain = s.at("c");
+  plain.ocp.fixed_activation_muscles.clear();
+  GaitOcp ocp(m, plain.ocp);
+  GaitPredictionOptions o;
+  o.guess = dir / "guess.mot";
+  std::string description;
+  const std::string missing = error_of([&] { starting_point_for(ocp, plain, o, description); });
+  EXPECT_NE(missing.find("pelvis_tx"), std::string::npos) << missing;
+  // A warm start from a case that has not been run names the file it needs.
+  GaitCase warm = plain;
+  warm.guess.kind = GuessKind::kCase;
+  warm.guess.case_name = "b";
+  o.guess.clear();
+  o.out_root = dir / "no_results";
+  const std::string cold = error_of([&] { starting_point_for(ocp, warm, o, description); });
+  EXPECT_NE(cold.find("solution.iterate"), std::string::npos) << cold;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace footbench
