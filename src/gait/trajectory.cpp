@@ -20,12 +20,54 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 // Does coordinate column x close one cycle (see the header)?
-bool closes(const Eigen::VectorXd& x) {
+// The value one sample past the end, by the quadratic through the last three samples (error
+// O(dt^3); a linear extrapolation is off by the curvature, a x (w dt)^2, which biased the ramp).
+double next_after_end(const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  return 3 * x[n - 1] - 3 * x[n - 2] + x[n - 3];
+}
+
+// The rate r of the ramp r t that a cycle's samples x_0..x_{m-1} carry on top of a periodic
+// motion (drift of measured data, the forward translation): the samples continue past the end as
+// x_k + r T. r makes the six samples across the seam, x_{m-3}, x_{m-2}, x_{m-1}, x_0 + rT,
+// x_1 + rT, x_2 + rT, a quartic: their fifth difference (1, -5, 10, -10, 5, -1) vanishes, so a
+// periodic motion gets r = O(dt^5) and the periodic part no seam (an extrapolation of the end
+// alone leaves a jump of O(dt^3), which the second derivative sees divided by dt^2).
+double seam_ramp_rate(const Eigen::VectorXd& x, double period) {
+  const Eigen::Index m = x.size();
+  const double d = -x[m - 3] + 5 * x[m - 2] - 10 * x[m - 1] + 10 * x[0] - 5 * x[1] + x[2];
+  // d + r T (10 - 5 + 1) = 0.
+  return -d / (6 * period);
+}
+
+// Whether the samples are one cycle: the end continues into the start in value and in slope.
+// `duplicate_end`: the last sample repeats the first (a cycle from 0 to 100 %), else it is the
+// one before it (0 to 100 % - dt). The value may miss by a few steps (measured cycles drift;
+// the miss is taken out as a ramp); the slope must agree to a step, which a half cycle of a
+// symmetric motion (same value, reversed slope) does not.
+bool closes(const Eigen::VectorXd& x, bool duplicate_end) {
   const Eigen::Index n = x.size();
   double largest_step = 0;
   for (Eigen::Index i = 0; i + 1 < n; ++i) largest_step = std::max(largest_step, std::abs(x[i + 1] - x[i]));
-  const double jump = std::min(std::abs(x[n - 1] - x[0]), std::abs(2 * x[n - 1] - x[n - 2] - x[0]));
-  return jump <= 5 * largest_step + 1e-12;
+  const double value_gap = duplicate_end ? std::abs(x[n - 1] - x[0]) : std::abs(next_after_end(x) - x[0]);
+  const double slope_gap = std::abs((x[n - 1] - x[n - 2]) - (x[1] - x[0]));
+  return value_gap <= 5 * largest_step + 1e-12 && slope_gap <= largest_step + 1e-12;
+}
+
+// Whether the last sample repeats the first, by majority over the coordinates (the forward one
+// excluded): nearer the first sample itself than one step past it.
+bool ends_on_the_first_sample(const Eigen::MatrixXd& q, const Model& model, const std::string& forward) {
+  int votes = 0, voters = 0;
+  const Eigen::Index n = q.rows();
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    if (model.coordinates[static_cast<std::size_t>(c)].name == forward) continue;
+    const Eigen::VectorXd x = q.col(c);
+    const double closed = std::abs(x[n - 1] - x[0]), open = std::abs(next_after_end(x) - x[0]);
+    if (closed == open) continue;  // e.g. a constant
+    ++voters;
+    votes += closed < open;
+  }
+  return voters > 0 && 2 * votes > voters;
 }
 
 }  // namespace
@@ -78,10 +120,13 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
   const Eigen::Index n = t.time.size(), nc = t.q.cols();
   const double dt = (t.time[n - 1] - t.time[0]) / static_cast<double>(n - 1);
   bool periodic = options.periodic == Periodicity::kYes;
+  const bool duplicate_end = ends_on_the_first_sample(t.q, model, options.forward_coordinate);
   if (options.periodic == Periodicity::kAuto) {
     periodic = true;
     for (Eigen::Index c = 0; c < nc; ++c)
-      if (model.coordinates[c].name != options.forward_coordinate && !closes(t.q.col(c))) periodic = false;
+      if (model.coordinates[c].name != options.forward_coordinate &&
+          model.coordinates[c].name != options.lateral_coordinate && !closes(t.q.col(c), duplicate_end))
+        periodic = false;
   }
   t.periodic = periodic;
   t.qdot.resize(n, nc);
@@ -91,20 +136,21 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
     method << "2nd-order Butterworth low-pass at " << options.filter_cutoff_hz
            << " Hz forward and backward, then ";
   if (periodic) {
-    t.period_s = dt * static_cast<double>(n);
-    // Knots: the n samples and the cycle's end at t_0 + T with the first value (after the ramp
+    // m samples of one cycle (the last one dropped when it repeats the first), period m dt.
+    const Eigen::Index m = duplicate_end ? n - 1 : n;
+    t.period_s = dt * static_cast<double>(m);
+    // Knots: the m samples and the cycle's end at t_0 + T with the first value (after the ramp
     // is taken out).
-    Eigen::VectorXd knots(n + 1);
-    knots.head(n) = t.time;
-    knots[n] = t.time[0] + t.period_s;
-    Eigen::MatrixXd periodic_part(n + 1, nc);
+    Eigen::VectorXd knots(m + 1);
+    knots.head(m) = t.time.head(m);
+    knots[m] = t.time[0] + t.period_s;
+    Eigen::MatrixXd periodic_part(m + 1, nc);
     Eigen::VectorXd ramp_rate(nc);
     for (Eigen::Index c = 0; c < nc; ++c) {
-      const Eigen::VectorXd x = t.q.col(c);
-      const double e = (2 * x[n - 1] - x[n - 2]) - x[0];  // mismatch one step past the end
-      ramp_rate[c] = e / t.period_s;
-      for (Eigen::Index i = 0; i < n; ++i) periodic_part(i, c) = x[i] - ramp_rate[c] * (t.time[i] - t.time[0]);
-      periodic_part(n, c) = periodic_part(0, c);
+      const Eigen::VectorXd x = t.q.col(c).head(m);
+      ramp_rate[c] = seam_ramp_rate(x, t.period_s);
+      for (Eigen::Index i = 0; i < m; ++i) periodic_part(i, c) = x[i] - ramp_rate[c] * (t.time[i] - t.time[0]);
+      periodic_part(m, c) = periodic_part(0, c);
     }
     if (options.filter_cutoff_hz > 0)
       periodic_part = signal::lowpass_zero_phase_periodic(knots, periodic_part, options.filter_cutoff_hz);

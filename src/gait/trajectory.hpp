@@ -45,7 +45,11 @@ struct TrajectoryOptions {
   bool hold_missing_at_default = false;  // false: a missing unlocked coordinate is an error
   double filter_cutoff_hz = 6.0;          // 0: no filter
   Periodicity periodic = Periodicity::kAuto;
-  std::string forward_coordinate = "pelvis_tx";  // excluded from the repeat test
+  // Excluded from the repeat test: the horizontal translations of the floating base, which a
+  // cycle need not repeat (walking moves on; a measured cycle drifts sideways, 14 mm in
+  // IK_Guess_Full_GC.mot). Their change over the cycle is taken out as a ramp like any drift.
+  std::string forward_coordinate = "pelvis_tx";
+  std::string lateral_coordinate = "pelvis_tz";
 };
 
 struct CoordinateTrajectory {

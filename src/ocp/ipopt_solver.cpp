@@ -186,7 +186,7 @@ class Adapter : public Ipopt::TNLP {
     if (error_) {
       go_on = false;
     } else {
-      if (options_.progress) *options_.progress << format_progress_line(info) << '\n';
+      if (options_.progress) *options_.progress << format_progress_line(info) << std::endl;  // a log being followed sees every line
       try {
         if (!nlp_.on_iteration(info)) {
           go_on = false;

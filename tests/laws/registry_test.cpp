@@ -30,7 +30,7 @@ TEST(LawRegistry, EveryLawIsRegisteredByName) {
   EXPECT_EQ(contact_law_names(), (std::vector<std::string>{"SmoothHuntCrossleyContact"}));
   EXPECT_EQ(coordinate_moment_law_names(),
             (std::vector<std::string>{"CoordinateLimitTorque", "LinearRotationalSpring",
-                                      "LinearRotationalDamper", "TabulatedCoordinateMoment"}));
+                                      "LinearRotationalDamper", "TabulatedCoordinateMoment", "MidtarsalInsoleStep", "MidtarsalInsoleSpring"}));
   for (const std::string& n : path_force_law_names()) {
     if (n.rfind("Tabulated", 0) == 0) continue;  // needs a table
     EXPECT_STREQ(law_name(make_path_force_law(n, {}, "t", "k")), n.c_str());
@@ -51,7 +51,7 @@ TEST(LawRegistry, UnknownLawNameIsAnInputError) {
   expect_input_error([] { coordinate_moment_law_parameters("Spring", "m.toml", "coordinate_moments[x]"); },
                      "m.toml: coordinate_moments[x] = \"Spring\": unknown coordinate-moment law (known: "
                      "CoordinateLimitTorque, LinearRotationalSpring, LinearRotationalDamper, "
-                     "TabulatedCoordinateMoment)");
+                     "TabulatedCoordinateMoment, MidtarsalInsoleStep, MidtarsalInsoleSpring)");
 }
 
 TEST(LawRegistry, UnknownParameterIsAnInputError) {

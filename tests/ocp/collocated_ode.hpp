@@ -417,7 +417,10 @@ class Brachistochrone : public CollocatedOde {
     s.terminal = {{0, xf}, {1, yf}};
     s.state_lower = {-kInf, -kInf, -kInf};
     s.state_upper = {kInf, kInf, kInf};
-    s.control_lower = {-std::numbers::pi};
+    // The heading from the vertical, towards +x: [0, pi]. (On [-pi, pi] L-BFGS found a local
+    // optimum 0.05 s slower, with the first controls, where v = 0 makes them free, on the
+    // mirror branch.)
+    s.control_lower = {0.0};
     s.control_upper = {std::numbers::pi};
     return s;
   }
