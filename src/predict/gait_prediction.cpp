@@ -205,6 +205,9 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     case GuessKind::kQuasiRandom:
       description = "quasi-random (spec gait.md §4.8.1)";
       return ocp.quasi_random_guess();
+    case GuessKind::kAntiphase:
+      description = "quasi-random (spec gait.md §4.8.1) with the hips in antiphase, +-0.3 rad";
+      return ocp.antiphase_guess(0.3);
     case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
     case GuessKind::kCase: {
       GaitCase other = c;

@@ -1,6 +1,7 @@
 #include "predict/gait_problem.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -319,6 +320,33 @@ std::vector<double> GaitOcp::quasi_random_guess() const {
     }
   }
   for (int v_i = 0; v_i < n_vars_; ++v_i) x[v_i] /= scale_of(v_i);
+  return x;
+}
+
+std::vector<double> GaitOcp::antiphase_guess(double amplitude) const {
+  // The quasi-random guess with the hips swinging in antiphase over the half cycle:
+  //   hip_flexion_r = A cos(pi t / t_f),  hip_flexion_l = -A cos(pi t / t_f),
+  // which meets the swap symmetry (hip_l(t_f) = A = hip_r(0)). From PredSim's guess, where both
+  // legs are identical, the NLP (symmetric under left-right exchange) keeps every iterate
+  // symmetric and converges to a two-legged hop; this one starts a walk.
+  std::vector<double> x = quasi_random_guess();
+  const Model& m = model_;
+  const double tf = x[i_tf()] * scale_of(i_tf());
+  const std::pair<const char*, double> hips[] = {{"hip_flexion_r", 1.0}, {"hip_flexion_l", -1.0}};
+  for (const auto& [name, sign] : hips) {
+    const int mc = m.coordinate_index(name);
+    if (mc < 0 || free_slot_[mc] < 0) continue;
+    const int c = free_slot_[mc];
+    const double w = std::numbers::pi / tf;
+    for (int k = 0; k <= N_; ++k)
+      for (int i = 0; i <= (k < N_ ? 3 : 0); ++i) {
+        const double t = tf * (k + radau_.tau[static_cast<std::size_t>(i)]) / N_;
+        const int iq = i_q_at(c, k, i), iqd = i_qd_at(c, k, i);
+        x[iq] = sign * amplitude * std::cos(w * t) / scale_of(iq);
+        x[iqd] = -sign * amplitude * w * std::sin(w * t) / scale_of(iqd);
+        if (i > 0) x[i_qdd(c, k, i)] = -sign * amplitude * w * w * std::cos(w * t) / scale_of(i_qdd(c, k, i));
+      }
+  }
   return x;
 }
 

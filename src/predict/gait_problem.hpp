@@ -105,6 +105,8 @@ class GaitOcp : public ocp::Nlp {
 
   // Starting points (scaled variables).
   std::vector<double> quasi_random_guess() const;               // spec §4.8.1
+  // The same with the hips in antiphase, +-amplitude [rad] (see the .cpp).
+  std::vector<double> antiphase_guess(double amplitude = 0.3) const;
   std::vector<double> guess_from_trajectory(const CoordinateTrajectory& t) const;  // §4.8.2
   void set_starting_point(std::vector<double> x);
   // Quasi-random t_f0 for a speed (PredSim's speed table, §4.8.1).

@@ -108,8 +108,8 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
   if (r.has("guess")) {
     p.guess = r.get_string("guess");
     const std::string& g = *p.guess;
-    if (g != "quasi_random" && g.rfind("case:", 0) != 0 && g.rfind("trajectory:", 0) != 0)
-      r.fail("guess", "must be \"quasi_random\", \"trajectory:FILE.mot\" or \"case:NAME\"");
+    if (g != "quasi_random" && g != "antiphase" && g.rfind("case:", 0) != 0 && g.rfind("trajectory:", 0) != 0)
+      r.fail("guess", "must be \"quasi_random\", \"antiphase\", \"trajectory:FILE.mot\" or \"case:NAME\"");
     if (g.rfind("trajectory:", 0) == 0) p.guess = "trajectory:" + resolve(g.substr(11));
   }
   if (r.has("metabolic_smoothing")) p.metabolic_smoothing = positive(r, "metabolic_smoothing");
@@ -245,7 +245,9 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
   if (p.max_wall_time) c.max_wall_time_s = *p.max_wall_time;
   c.exact_hessian = p.hessian && *p.hessian == "exact";
   const std::string g = p.guess.value_or("quasi_random");
-  if (g.rfind("case:", 0) == 0) {
+  if (g == "antiphase") {
+    c.guess.kind = GuessKind::kAntiphase;
+  } else if (g.rfind("case:", 0) == 0) {
     c.guess.kind = GuessKind::kCase;
     c.guess.case_name = g.substr(5);
   } else if (g.rfind("trajectory:", 0) == 0) {
@@ -260,6 +262,7 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
 std::string GaitGuess::text() const {
   switch (kind) {
     case GuessKind::kQuasiRandom: return "quasi_random";
+    case GuessKind::kAntiphase: return "antiphase";
     case GuessKind::kTrajectory: return "trajectory:" + trajectory.string();
     case GuessKind::kCase: return "case:" + case_name;
   }

@@ -24,7 +24,7 @@
 
 namespace footbench {
 
-enum class GuessKind { kQuasiRandom, kTrajectory, kCase };
+enum class GuessKind { kQuasiRandom, kAntiphase, kTrajectory, kCase };
 
 struct GaitGuess {
   GuessKind kind = GuessKind::kQuasiRandom;
