@@ -12,6 +12,8 @@
 //     coordinate and starts at right initial contact (right vertical GRF at the threshold in
 //     row 0, below it in the last row);
 //   * a warm start from the solution converges again in a few iterations.
+// (From this guess the legs stay identical: the solution is a two-legged hop; the next test
+// walks.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +94,48 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
   EXPECT_TRUE(w["converged"].get<bool>());
   EXPECT_LT(w["iterations"].get<int>(), r["iterations"].get<int>());
   EXPECT_NEAR(w["objective"].get<double>(), r["objective"].get<double>(), 0.02 * std::abs(r["objective"].get<double>()));
+  fs::remove_all(out);
+}
+
+// From the measured cycle as data-informed guess (spec §4.8.2; mtj is not in the planar model)
+// the planar problem converges to walking, not to the two-legged hop the quasi-random guess
+// leads to: each foot has one stance phase per cycle, a single-support share of a walk, and a
+// cost of transport of a walk (measured 3.47 J/kg/m; the hop costs 7.9 and its objective is ten
+// times larger).
+TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
+  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_walk_test";
+  fs::remove_all(out);
+  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_walk_test.log";
+  const std::string guess = std::string(FOOTBENCH_SHARED_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
+  const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --threads 2 --guess " + guess +
+                         " --out " + out.string(), log);
+  ASSERT_EQ(rc, 0) << text(log);
+  const fs::path dir = out / "gait2024" / "gait1018";
+  const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+  EXPECT_TRUE(r["converged"].get<bool>());
+  EXPECT_LE(r["constraint_violation"].get<double>(), 1e-6);
+  EXPECT_NEAR(r["speed_m_per_s"].get<double>(), 1.25, 1e-6);
+  EXPECT_NE(r["guess"].get<std::string>().find("data-informed"), std::string::npos);
+  EXPECT_GT(r["stance_percent_r"].get<double>(), 45.0);
+  EXPECT_LT(r["stance_percent_r"].get<double>(), 70.0);
+  EXPECT_GT(r["cost_of_transport_J_per_kg_m"].get<double>(), 2.0);
+  EXPECT_LT(r["cost_of_transport_J_per_kg_m"].get<double>(), 6.0);
+  EXPECT_NEAR(r["mean_vertical_grf_bw"].get<double>(), 1.0, 0.03);
+  // One stance phase per foot and cycle: one rising edge of the vertical GRF through the
+  // threshold, and the feet out of phase (the left loads while the right swings).
+  const StorageTable grf = read_storage(dir / "grf.mot");
+  const double threshold = r["stance_threshold_N"].get<double>();
+  for (const char* side : {"r", "l"}) {
+    const Eigen::VectorXd fy = grf.column(std::string("ground_force_") + side + "_vy");
+    int rising = 0;
+    for (Eigen::Index i = 0; i < fy.size(); ++i)
+      rising += fy[i] >= threshold && fy[(i + fy.size() - 1) % fy.size()] < threshold;
+    EXPECT_EQ(rising, 1) << side;
+  }
+  const Eigen::VectorXd r_fy = grf.column("ground_force_r_vy"), l_fy = grf.column("ground_force_l_vy");
+  const Eigen::Index mid = r_fy.size() * 3 / 4;  // late in the cycle: right swing
+  EXPECT_LT(r_fy[mid], threshold);
+  EXPECT_GT(l_fy[mid], threshold);
   fs::remove_all(out);
 }
 
