@@ -143,6 +143,7 @@ double max_value(const Parameter& p) {
 json spec_json(const TaskSpec& s) {
   return {{"command", s.command}, {"experiment", s.experiment}, {"experiments", s.experiments},
           {"model", s.model.string()}, {"set", s.set}, {"laws", s.laws}, {"case_set", s.case_set},
+          {"case", s.gait_case}, {"mesh", s.mesh}, {"tolerance", s.tolerance}, {"guess", s.guess},
           {"threads", s.threads}};
 }
 
@@ -155,6 +156,11 @@ TaskSpec spec_from(const json& j) {
   s.set = j.at("set").get<std::vector<std::string>>();
   s.laws = j.at("laws").get<std::vector<std::string>>();
   s.case_set = j.at("case_set").get<std::vector<std::string>>();
+  // Plans of earlier footbench versions have no gait keys.
+  s.gait_case = j.value("case", std::string());
+  s.mesh = j.value("mesh", 0);
+  s.tolerance = j.value("tolerance", 0.0);
+  s.guess = j.value("guess", std::string());
   s.threads = j.at("threads").get<int>();
   return s;
 }

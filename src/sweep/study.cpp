@@ -71,6 +71,17 @@ TaskSpec read_task(const TableReader& root, const std::filesystem::path& dir) {
   if (r.has("set")) s.set = r.get_strings("set");
   if (r.has("laws")) s.laws = r.get_strings("laws");
   if (r.has("case_set")) s.case_set = r.get_strings("case_set");
+  if (r.has("case")) s.gait_case = r.get_string("case");
+  if (r.has("mesh")) {
+    const std::int64_t n = r.get_int("mesh");
+    if (n < 2 || n > 1000) r.fail("mesh", "must be an integer from 2 to 1000");
+    s.mesh = static_cast<int>(n);
+  }
+  if (r.has("tolerance")) {
+    s.tolerance = r.get_float("tolerance");
+    if (!(s.tolerance > 0)) r.fail("tolerance", "must be > 0");
+  }
+  if (r.has("guess")) s.guess = relative_to(dir, r.get_string("guess")).string();
   if (r.has("threads")) {
     const std::int64_t n = r.get_int("threads");
     if (n < 1 || n > 1024) r.fail("threads", "must be an integer from 1 to 1024");

@@ -7,7 +7,7 @@
 //   format = "footbench-study-1"
 //   name = "fascia_area"                       # label of the study (letters, digits, _ - .)
 //   [task]                                     # what each task runs (sweep/task_kinds.hpp)
-//   command = "run"                            #   run | validate
+//   command = "run"                            #   run | validate | gait_predict
 //   experiment = "ker1987"                     #   run: ker1987 | yawar2021 | welte2018 | all | FILE.toml
 //   [sampling]
 //   method = "grid"                            # list | grid | random | latin_hypercube | saltelli
@@ -68,7 +68,11 @@ struct TaskSpec {
   std::vector<std::string> set;          // fixed model overrides
   std::vector<std::string> laws;         // fixed law choices PART=LAW[:k=v,...]
   std::vector<std::string> case_set;     // run: fixed experiment-file overrides
-  int threads = 1;                       // cases solved in parallel inside one task
+  std::string gait_case;                 // gait_predict: STUDY/CASE
+  int mesh = 0;                          // gait_predict: mesh intervals (0: the case's)
+  double tolerance = 0;                  // gait_predict: IPOPT tolerance (0: the case's)
+  std::string guess;                     // gait_predict: --guess (absolute path; empty: the case's)
+  int threads = 1;                       // cases solved (or collocation points) in parallel inside one task
 };
 
 struct CollectSpec {

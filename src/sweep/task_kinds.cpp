@@ -12,6 +12,7 @@
 #include "io/toml_reader.hpp"
 #include "model/load_model.hpp"
 #include "plot/result_table.hpp"
+#include "predict/gait_study.hpp"
 
 namespace footbench::sweep {
 namespace {
@@ -93,7 +94,36 @@ std::string unit_suffix(const json& agreement) {
   return u.empty() ? "1" : u;
 }
 
+// The report figures of gait predict a sweep collects (report.json keys, units in the names).
+const char* const kGaitResults[] = {
+    "objective", "iterations", "solve_time_s", "constraint_violation", "stride_time_s",
+    "stride_length_m", "speed_m_per_s", "stance_percent_r", "cost_of_transport_J_per_kg_m",
+    "peak_ankle_dorsiflexion_stance_deg", "peak_mtp_extension_deg", "midtarsal_range_deg",
+    "peak_plantar_fascia_force_N", "peak_ankle_power_W_per_kg"};
+
 }  // namespace
+
+KeyResults gait_predict_results(const fs::path& out) {
+  // gait predict writes OUT/<study>/<case>/: the one report.json two levels down.
+  fs::path file;
+  std::error_code ec;
+  for (const auto& study : fs::directory_iterator(out, ec))
+    if (study.is_directory())
+      for (const auto& c : fs::directory_iterator(study.path(), ec))
+        if (fs::exists(c.path() / "report.json")) file = c.path() / "report.json";
+  if (file.empty()) throw InputError(out.string(), "report", "", "missing: gait predict wrote no report.json");
+  const json report = read_json(file);
+  KeyResults r;
+  const auto number = [&](const char* k) {
+    return report.contains(k) && report[k].is_number() ? report[k].get<double>() : kNaN;
+  };
+  const bool converged = report.value("converged", false);
+  r.values.emplace_back("converged_1", converged ? 1.0 : 0.0);
+  for (const char* k : kGaitResults) r.values.emplace_back(k, number(k));
+  if (!converged)
+    r.problems.push_back("gait predict: IPOPT did not converge (" + report.value("ipopt_status", std::string("?")) + ")");
+  return r;
+}
 
 KeyResults run_results(const fs::path& dir) {
   const json report = read_json(dir / "report.json");
@@ -190,6 +220,42 @@ const std::vector<TaskKind>& task_kinds() {
     };
     validate.results = [](const fs::path& out) { return run_results(out / "candidate"); };
     k.push_back(validate);
+
+    TaskKind gait;
+    gait.name = "gait_predict";
+    gait.task_keys = {"case", "model", "set", "laws", "mesh", "tolerance", "guess", "threads"};
+    gait.required_keys = {"case"};
+    gait.takes_laws = true;
+    gait.check_spec = [](const TaskSpec& s, const std::string& file) {
+      (void)file;
+      (void)find_gait_case(s.gait_case);  // the study and the case exist
+      if (!s.guess.empty() && !fs::exists(s.guess))
+        throw InputError(file, "task.guess", quote(s.guess), "no such file or folder");
+    };
+    gait.check_edits = [](const TaskSpec& s, const TaskEdits& e) {
+      GaitCase c = find_gait_case(s.gait_case);
+      if (!s.model.empty()) c.model_file = s.model;
+      const Model base = load_case_model(c, e.set);
+      if (e.laws.empty()) return;
+      std::vector<fit::LawChoice> laws;
+      for (const std::string& t : e.laws) laws.push_back(fit::parse_law_choice(t));
+      fit::check_law_choices(base, laws);
+      const fit::ModelEdits edits = fit::law_choice_edits(base, laws);
+      std::vector<std::string> all = e.set;
+      all.insert(all.end(), edits.every_case.begin(), edits.every_case.end());
+      all.insert(all.end(), edits.nominal_fascia_cases.begin(), edits.nominal_fascia_cases.end());
+      (void)load_case_model(c, all);
+    };
+    gait.arguments = [](const TaskSpec& s, const TaskEdits& e, int threads, const fs::path& out) {
+      std::vector<std::string> a = {"gait", "predict", s.gait_case};
+      add_common(a, s, e, threads, out);
+      if (s.mesh > 0) a.push_back("--mesh=" + std::to_string(s.mesh));
+      if (s.tolerance > 0) a.push_back("--tol=" + number_text(s.tolerance));
+      if (!s.guess.empty()) a.push_back("--guess=" + s.guess);
+      return a;
+    };
+    gait.results = gait_predict_results;
+    k.push_back(gait);
     return k;
   }();
   return kinds;

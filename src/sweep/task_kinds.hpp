@@ -9,9 +9,15 @@
 //                           [--set K=V ...] --threads T --no-figure --out OUT
 //             (results: the candidate's, OUT/candidate/)
 //
-// Adding a command (e.g. `gait predict <study>/<case>` once it exists) is one more TaskKind in
-// task_kinds.cpp: its keys (e.g. `case`), a check, its argument list and a reader of its report
-// figures.
+//   gait_predict  footbench gait predict STUDY/CASE [--model M] [--set K=V ...] [--law ...]
+//                           [--mesh N] [--tol X] [--guess G] --threads T --out OUT
+//             (results: converged_1 and the report figures of OUT/<study>/<case>/report.json:
+//             objective, iterations, solve_time_s, stride_time_s, stride_length_m, speed_m_per_s,
+//             stance_percent_r, cost_of_transport_J_per_kg_m, peak_* ...; a solve that did not
+//             converge makes the task incomplete)
+//
+// Adding a command is one more TaskKind in task_kinds.cpp: its keys, a check, its argument list
+// and a reader of its report figures.
 //
 // Key results of `run` and `validate` (from report.json and the case CSVs), units in the names:
 //   <experiment>/<case>/rms_<unit>                 RMS difference from the digitised curve at
@@ -71,5 +77,7 @@ std::string task_kind_names();  // "run or validate"
 
 // Key results of a `footbench run` output folder (report.json and <experiment>/<case>.csv).
 KeyResults run_results(const std::filesystem::path& dir);
+// Key results of a `footbench gait predict` output root (its one <study>/<case>/report.json).
+KeyResults gait_predict_results(const std::filesystem::path& out);
 
 }  // namespace footbench::sweep
