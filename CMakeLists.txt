@@ -8,19 +8,40 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-option(FOOTBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# Instrumented builds (scripts/test_sanitizers.sh, scripts/fuzz.sh, docs/fuzzing.md).
+set(FOOTBENCH_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, as for -fsanitize=: address,undefined (ON means that) or thread; empty: none")
+option(FOOTBENCH_FUZZ "Also build the libFuzzer targets fuzz_<name> (clang only; tests/fuzz)" OFF)
+set(FOOTBENCH_TEST_FILES "" CACHE STRING
+    "Build footbench_tests from these files only (;-list relative to tests/, e.g. the parallel tests); empty: every *_test.cpp")
 option(FOOTBENCH_WERROR "Treat warnings as errors" ON)
 
 set(FOOTBENCH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion-null)
 if(FOOTBENCH_WERROR)
   list(APPEND FOOTBENCH_WARNINGS -Werror)
 endif()
-if(FOOTBENCH_SANITIZE)
-  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) once
-  # the sanitizers instrument it; every other warning stays an error.
-  list(APPEND FOOTBENCH_WARNINGS -Wno-maybe-uninitialized)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+if(FOOTBENCH_SANITIZE STREQUAL "ON")
+  set(FOOTBENCH_SANITIZE "address,undefined")
+endif()
+if(FOOTBENCH_SANITIZE AND NOT FOOTBENCH_SANITIZE STREQUAL "OFF")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) once
+    # the sanitizers instrument it; every other warning stays an error.
+    list(APPEND FOOTBENCH_WARNINGS -Wno-maybe-uninitialized)
+  endif()
+  add_compile_options(-fsanitize=${FOOTBENCH_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FOOTBENCH_SANITIZE})
+  if(FOOTBENCH_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(FOOTBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FOOTBENCH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for libFuzzer in every object (the sanitizer runtime answers its
+  # callbacks in the binaries that do not link libFuzzer, such as the test binary).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -71,8 +92,16 @@ target_link_libraries(footbench PRIVATE footbench_core)
 # Tests: one executable, every tests/**/*_test.cpp; slow tests are named Slow*.
 enable_testing()
 include(GoogleTest)
-file(GLOB_RECURSE FOOTBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-add_executable(footbench_tests ${FOOTBENCH_TEST_SOURCES})
+if(FOOTBENCH_TEST_FILES)
+  list(TRANSFORM FOOTBENCH_TEST_FILES PREPEND ${CMAKE_SOURCE_DIR}/tests/ OUTPUT_VARIABLE FOOTBENCH_TEST_SOURCES)
+else()
+  file(GLOB_RECURSE FOOTBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+endif()
+# The fuzz targets (tests/fuzz/targets.hpp) also replay their seeds and findings in the tests.
+add_library(footbench_fuzz_targets OBJECT tests/fuzz/targets.cpp)
+target_compile_options(footbench_fuzz_targets PRIVATE ${FOOTBENCH_WARNINGS})
+target_link_libraries(footbench_fuzz_targets PUBLIC footbench_core)
+add_executable(footbench_tests ${FOOTBENCH_TEST_SOURCES} $<TARGET_OBJECTS:footbench_fuzz_targets>)
 target_compile_options(footbench_tests PRIVATE ${FOOTBENCH_WARNINGS})
 # The Simbody oracle: its headers do not compile as C++20, so it is one C++17 library behind a
 # plain interface (tests/multibody/simbody_oracle.hpp).
@@ -99,3 +128,14 @@ target_link_libraries(footbench_bench PRIVATE footbench_core)
 add_executable(footbench_bench_gait bench/bench_gait.cpp)
 target_compile_options(footbench_bench_gait PRIVATE ${FOOTBENCH_WARNINGS})
 target_link_libraries(footbench_bench_gait PRIVATE footbench_core)
+
+# libFuzzer targets, one per reader (tests/fuzz/targets.hpp; run by scripts/fuzz.sh).
+if(FOOTBENCH_FUZZ)
+  foreach(name model experiment reference law_table osim storage study)
+    add_executable(fuzz_${name} tests/fuzz/fuzz_main.cpp $<TARGET_OBJECTS:footbench_fuzz_targets>)
+    target_compile_options(fuzz_${name} PRIVATE ${FOOTBENCH_WARNINGS})
+    target_compile_definitions(fuzz_${name} PRIVATE FOOTBENCH_FUZZ_TARGET="${name}")
+    target_link_libraries(fuzz_${name} PRIVATE footbench_core)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

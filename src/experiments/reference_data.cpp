@@ -87,10 +87,11 @@ std::string branch_name(ReferenceBranch b) {
 
 class Parser {
  public:
-  explicit Parser(const std::filesystem::path& path) : path_(path), file_(path.string()) {}
+  Parser(std::string_view text, const std::filesystem::path& path)
+      : text_(text), path_(path), file_(path.string()) {}
 
   ReferenceCurve parse() {
-    read_lines();
+    split_lines();
     split_metadata();
     check_keys();
     fill_metadata();
@@ -106,14 +107,14 @@ class Parser {
   }
   static std::string line_key(size_t line) { return "line " + std::to_string(line); }
 
-  void read_lines() {
-    const std::string text = read_input_file(path_, file_);
+  void split_lines() {
+    const std::string_view text = text_;
     if (text.empty()) fail("file", "", "is empty");
     size_t start = 0;
     while (start < text.size()) {
       size_t nl = text.find('\n', start);
       if (nl == std::string::npos) nl = text.size();
-      lines_.push_back(text.substr(start, nl - start));
+      lines_.emplace_back(text.substr(start, nl - start));
       start = nl + 1;
     }
     for (size_t i = 0; i < lines_.size(); ++i) {
@@ -354,6 +355,7 @@ class Parser {
     }
   }
 
+  std::string_view text_;
   std::filesystem::path path_;
   std::string file_;
   std::vector<std::string> lines_;
@@ -427,8 +429,12 @@ ForceDeformationCurve ReferenceCurve::unloading_branch() const {
   throw InputError(file, "branch", "loading", "a loading file has no unloading branch");
 }
 
+ReferenceCurve parse_reference_curve(std::string_view text, const std::filesystem::path& path) {
+  return Parser(text, path).parse();
+}
+
 ReferenceCurve read_reference_curve(const std::filesystem::path& path) {
-  return Parser(path).parse();
+  return parse_reference_curve(read_input_file(path, path.string()), path);
 }
 
 ReferenceCurve find_reference_curve(const std::filesystem::path& dir, const std::string& id) {

@@ -82,6 +82,8 @@ struct ReferenceCurve {
 
 // Read and validate one file (strict; InputError on any fault).
 ReferenceCurve read_reference_curve(const std::filesystem::path& path);
+// The same for the text of a file; `path` gives the id (its stem) and labels the messages.
+ReferenceCurve parse_reference_curve(std::string_view text, const std::filesystem::path& path);
 
 // The file <dir>/<id>.csv. InputError naming the available ids when there is none.
 ReferenceCurve find_reference_curve(const std::filesystem::path& dir, const std::string& id);

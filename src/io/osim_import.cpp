@@ -18,6 +18,7 @@
 #include <pugixml.hpp>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/model_writer.hpp"
 #include "io/sha256.hpp"
 
@@ -508,7 +509,9 @@ class Importer {
 
 void Importer::load() {
   if (!fs::exists(src_.file)) fail(src_, "", "", "cannot read file: no such file");
-  const pugi::xml_parse_result ok = xml_.load_file(src_.file.c_str());
+  // Only a regular file of bounded size (io/input_file.hpp), parsed from memory.
+  const std::string text = read_input_file(src_.file, src_.file);
+  const pugi::xml_parse_result ok = xml_.load_buffer(text.data(), text.size());
   if (!ok)
     fail(src_, "", "", std::string("XML parse error: ") + ok.description() + " at byte offset " +
                            std::to_string(ok.offset));
@@ -1688,7 +1691,8 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
     if (!fs::exists(options.settings_path))
       throw InputError(options.settings_path, "", "", "cannot read file: no such file");
     try {
-      settings = toml::parse_file(options.settings_path);
+      settings = toml::parse(read_input_file(options.settings_path, options.settings_path),
+                             options.settings_path);
     } catch (const toml::parse_error& e) {
       std::ostringstream where;
       where << "line " << e.source().begin.line << ", column " << e.source().begin.column;

@@ -257,7 +257,7 @@ bool has_line_break_or_tab(std::string_view s) { return s.find_first_of("\t\r\n"
 
 }  // namespace
 
-std::string storage_text(const StorageTable& t) {
+std::string storage_text(const StorageTable& t, StorageKind kind) {
   // Refuse what the reader would refuse.
   const std::string_view name = trim(t.name);
   if (name.empty() || name != t.name || t.name.find('=') != std::string::npos ||
@@ -266,7 +266,7 @@ std::string storage_text(const StorageTable& t) {
   for (const std::string& d : t.description)
     if (trim(d).empty() || trim(d) != d || d.find('=') != std::string::npos || has_line_break_or_tab(d) || d == "endheader")
       refuse("description line " + in_quotes(d) + " must be non-empty free text without '='");
-  if (!t.in_degrees) refuse("inDegrees must be set (yes or no)");
+  if (!t.in_degrees && kind == StorageKind::kMotion) refuse("inDegrees must be set (yes or no) in a .mot file");
   if (t.columns.empty() || t.columns[0] != "time") refuse("the first column must be named time");
   if (static_cast<std::size_t>(t.data.cols()) != t.columns.size())
     refuse(std::to_string(t.columns.size()) + " column names for " + std::to_string(t.data.cols()) + " data columns");
@@ -300,7 +300,7 @@ std::string storage_text(const StorageTable& t) {
   out += "version=1\n";
   out += "nRows=" + std::to_string(t.data.rows()) + "\n";
   out += "nColumns=" + std::to_string(t.data.cols()) + "\n";
-  out += std::string("inDegrees=") + (*t.in_degrees ? "yes" : "no") + "\n";
+  if (t.in_degrees) out += std::string("inDegrees=") + (*t.in_degrees ? "yes" : "no") + "\n";
   for (const auto& [k, v] : t.metadata) {
     bool own = false;
     for (const char* o : kOwn) own = own || k == o;
@@ -324,13 +324,14 @@ std::string storage_text(const StorageTable& t) {
 }
 
 void write_storage(const std::filesystem::path& path, const StorageTable& table) {
+  const StorageKind kind = path.extension() == ".sto" ? StorageKind::kStorage : StorageKind::kMotion;
   std::string text;
   if (table.name.empty()) {
     StorageTable named = table;
     named.name = path.filename().string();
-    text = storage_text(named);
+    text = storage_text(named, kind);
   } else {
-    text = storage_text(table);
+    text = storage_text(table, kind);
   }
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");

@@ -19,8 +19,8 @@
 // too many values; time not strictly increasing; no data rows. Lines that hold only whitespace
 // are skipped everywhere; '\r' line ends are accepted.
 //
-// The writer writes the name line, version=1, nRows, nColumns, inDegrees=yes|no, the other
-// metadata, endheader, the tab-separated header row and rows with the shortest text that reads
+// The writer writes the name line, version=1, nRows, nColumns, inDegrees=yes|no (when set; a .mot
+// table must set it), the other metadata, endheader, the tab-separated header row and rows with the shortest text that reads
 // back to the same double (std::to_chars). It refuses (std::invalid_argument) a table the reader
 // would refuse, so every written file reads back equal.
 #pragma once
@@ -70,10 +70,10 @@ StorageTable parse_storage(std::string_view text, const std::string& file, Stora
 // path as given).
 StorageTable read_storage(const std::filesystem::path& path, const std::string& file = "");
 
-// The text the writer writes (see the header comment).
-std::string storage_text(const StorageTable& table);
+// The text the writer writes (see the header comment) for a file of that kind.
+std::string storage_text(const StorageTable& table, StorageKind kind = StorageKind::kMotion);
 
-// Write the table to `path`; an empty name line becomes the file name (OpenSim's habit).
+// Write the table to `path` (a .sto file when the extension is .sto, else a .mot); an empty name line becomes the file name (OpenSim's habit).
 // std::runtime_error if the file cannot be written.
 void write_storage(const std::filesystem::path& path, const StorageTable& table);
 

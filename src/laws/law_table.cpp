@@ -78,9 +78,13 @@ void validate_law_table(const LawTable& t, LawTableKind kind) {
 }
 
 LawTable read_law_table(const std::string& path, LawTableKind kind) {
+  return parse_law_table(read_input_file(path, path), path, kind);
+}
+
+LawTable parse_law_table(const std::string& text, const std::string& path, LawTableKind kind) {
   const LawTableColumns cols = law_table_columns(kind);
   const std::string header = std::string(cols.x) + "," + cols.y;
-  std::istringstream in(read_input_file(path, path));
+  std::istringstream in(text);
   LawTable t;
   t.file = path;
   bool have_header = false;

@@ -37,6 +37,8 @@ struct LawTable {
 // Reads and validates a law table of the given kind. Throws InputError for an unreadable file,
 // a wrong header, a malformed or non-finite value, too few rows, or a monotonicity violation.
 LawTable read_law_table(const std::string& path, LawTableKind kind);
+// The same for the text of a file; `path` labels the messages.
+LawTable parse_law_table(const std::string& text, const std::string& path, LawTableKind kind);
 
 // The checks read_law_table applies to its rows, for tables built in memory (rows named
 // "row i" then, 1-based).

@@ -114,6 +114,11 @@ TEST_F(StorageFile, WriterRefusesTablesTheReaderWouldRefuse) {
   StorageTable bad = t;
   bad.in_degrees.reset();
   EXPECT_THROW(storage_text(bad), std::invalid_argument);
+  // ... but a .sto need not say inDegrees (found by tests/fuzz: the reader took such a .sto
+  // and the writer refused it).
+  const StorageTable back = parse_storage(storage_text(bad, StorageKind::kStorage), "x.sto", StorageKind::kStorage);
+  EXPECT_FALSE(back.in_degrees.has_value());
+  EXPECT_EQ(back.data, bad.data);
   bad = t;
   bad.columns = {"time", "time"};
   EXPECT_THROW(storage_text(bad), std::invalid_argument);

@@ -50,8 +50,9 @@ TEST(DerivativeCheck, CollocationProblemsAgreeWithFiniteDifferences) {
       for (const BlockCheck& b : check.blocks) {
         EXPECT_EQ(b.failures, 0) << b.name;
         EXPECT_LT(b.worst_error, 1e-6) << b.name;
-        if (b.name != "Hessian: continuity" && b.name != "Hessian: terminal")
+        if (b.name != "Hessian: continuity" && b.name != "Hessian: terminal") {
           EXPECT_GT(b.entries, 0) << b.name;
+        }
       }
     }
 }
