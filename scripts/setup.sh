@@ -20,6 +20,8 @@ PACKAGES=(
   slurm-wlm munge          # footbench sweep slurm: the single-node cluster of tests/slurm/run_cluster_test.sh
   coinor-libipopt-dev pkg-config  # optimal control (IPOPT 3.11.9 with MUMPS; CMake finds it by pkg-config)
   libopenblas-dev          # makes MUMPS faster (the libblas.so.3 alternative IPOPT uses at run time)
+  clang libclang-rt-14-dev libfuzzer-14-dev  # scripts/test_sanitizers.sh, scripts/fuzz.sh: clang 14 with the
+                           # libFuzzer, ASan, UBSan and TSan runtimes (--no-install-recommends skips clang-rt)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
