@@ -18,6 +18,10 @@ const std::vector<std::string> kCaseKeys = {
     "tendon_bound", "displacement_reference_case", "normalisation_group", "source"};
 
 // Loads: numbers and {from, to, step} ranges (inclusive of `to` within 1e-9 of a step).
+// Most load points a case may have (a range is expanded before it is solved; the published
+// experiments have 8 to 40).
+constexpr double kMaxLoads = 100000;
+
 std::vector<double> read_loads(const toml::node& n, const std::string& file, const std::string& key) {
   const toml::array* arr = n.as_array();
   if (!arr || arr->empty())
@@ -31,7 +35,11 @@ std::vector<double> read_loads(const toml::node& n, const std::string& file, con
       const double from = r.get_float("from"), to = r.get_float("to"), step = r.get_float("step");
       if (!(step > 0)) r.fail("step", "must be > 0");
       if (!(to >= from)) r.fail("to", "must be >= from");
-      const long n_steps = std::lround(std::floor((to - from) / step + 1e-9));
+      const double steps = std::floor((to - from) / step + 1e-9);
+      if (!(steps + static_cast<double>(loads.size()) < kMaxLoads))
+        r.fail("step", "gives " + number_text(steps + 1) + " loads from " + number_text(from) + " to " +
+                           number_text(to) + "; a case may have at most " + number_text(kMaxLoads));
+      const long n_steps = std::lround(steps);
       for (long s = 0; s <= n_steps; ++s) loads.push_back(from + step * static_cast<double>(s));
     } else {
       loads.push_back(node_float(e, file, k));

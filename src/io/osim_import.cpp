@@ -563,6 +563,8 @@ void Importer::select_subsystem() {
     grew = false;
     for (const Joint& j : joints_) {
       if (!bodies_.count(j.parent.body) || bodies_.count(j.child.body)) continue;
+      if (!body_nodes_.count(j.child.body))
+        fail(src_, xpath(j.node) + "/socket_child_frame", dq(j.child.body), "no such body in the BodySet");
       bodies_.insert(j.child.body);
       body_order_.push_back(j.child.body);
       tree_joints_.push_back(&j);
@@ -576,7 +578,11 @@ void Importer::select_subsystem() {
       fail(src_, xpath(j.node), "", "body " + j.child.body + " is the child of two joints (closed loop)");
     if (!in_tree && &j != root_joint_) report_.ignored[j.type]++;
   }
-  if (root_joint_->parent.body != "ground") frame_ = root_joint_->parent.body;
+  if (root_joint_->parent.body != "ground") {
+    frame_ = root_joint_->parent.body;
+    if (!body_nodes_.count(frame_))
+      fail(src_, xpath(root_joint_->node) + "/socket_parent_frame", dq(frame_), "no such body in the BodySet");
+  }
   for (const auto& [name, node] : body_nodes_)
     if (!in_subsystem(name)) report_.ignored["Body"]++;
 }

@@ -260,9 +260,9 @@ bool has_line_break_or_tab(std::string_view s) { return s.find_first_of("\t\r\n"
 std::string storage_text(const StorageTable& t, StorageKind kind) {
   // Refuse what the reader would refuse.
   const std::string_view name = trim(t.name);
-  if (name.empty() || name != t.name || t.name.find('=') != std::string::npos ||
-      has_line_break_or_tab(t.name) || t.name == "endheader")
-    refuse("the name line " + in_quotes(t.name) + " must be non-empty free text without '=', tabs or line breaks");
+  if (name != t.name || t.name.find('=') != std::string::npos || has_line_break_or_tab(t.name) ||
+      t.name == "endheader")
+    refuse("the name line " + in_quotes(t.name) + " must be free text without '=', tabs or line breaks");
   for (const std::string& d : t.description)
     if (trim(d).empty() || trim(d) != d || d.find('=') != std::string::npos || has_line_break_or_tab(d) || d == "endheader")
       refuse("description line " + in_quotes(d) + " must be non-empty free text without '='");
@@ -295,9 +295,11 @@ std::string storage_text(const StorageTable& t, StorageKind kind) {
     if (++seen[k] > 1) refuse("metadata key " + k + " given twice");
   }
   // Header.
-  std::string out = t.name + "\n";
+  // Without a name the file starts with its metadata, and free lines after it are description
+  // (as the reader takes them).
+  std::string out = t.name.empty() ? "version=1\n" : t.name + "\n";
   for (const std::string& d : t.description) out += d + "\n";
-  out += "version=1\n";
+  if (!t.name.empty()) out += "version=1\n";
   out += "nRows=" + std::to_string(t.data.rows()) + "\n";
   out += "nColumns=" + std::to_string(t.data.cols()) + "\n";
   if (t.in_degrees) out += std::string("inDegrees=") + (*t.in_degrees ? "yes" : "no") + "\n";

@@ -19,7 +19,7 @@
 // too many values; time not strictly increasing; no data rows. Lines that hold only whitespace
 // are skipped everywhere; '\r' line ends are accepted.
 //
-// The writer writes the name line, version=1, nRows, nColumns, inDegrees=yes|no (when set; a .mot
+// The writer writes the name line (none for an empty name), version=1, nRows, nColumns, inDegrees=yes|no (when set; a .mot
 // table must set it), the other metadata, endheader, the tab-separated header row and rows with the shortest text that reads
 // back to the same double (std::to_chars). It refuses (std::invalid_argument) a table the reader
 // would refuse, so every written file reads back equal.
