@@ -253,18 +253,19 @@ namespace {
   throw std::invalid_argument("storage writer: " + what);
 }
 
-bool has_line_break_or_tab(std::string_view s) { return s.find_first_of("\t\r\n") != std::string_view::npos; }
+// The reader takes any character but '\n' in a header line (tabs, a '\r' inside it).
+bool has_newline(std::string_view s) { return s.find('\n') != std::string_view::npos; }
 
 }  // namespace
 
 std::string storage_text(const StorageTable& t, StorageKind kind) {
   // Refuse what the reader would refuse.
   const std::string_view name = trim(t.name);
-  if (name != t.name || t.name.find('=') != std::string::npos || has_line_break_or_tab(t.name) ||
+  if (name != t.name || t.name.find('=') != std::string::npos || has_newline(t.name) ||
       t.name == "endheader")
-    refuse("the name line " + in_quotes(t.name) + " must be free text without '=', tabs or line breaks");
+    refuse("the name line " + in_quotes(t.name) + " must be free text without '=' or line breaks");
   for (const std::string& d : t.description)
-    if (trim(d).empty() || trim(d) != d || d.find('=') != std::string::npos || has_line_break_or_tab(d) || d == "endheader")
+    if (trim(d).empty() || trim(d) != d || d.find('=') != std::string::npos || has_newline(d) || d == "endheader")
       refuse("description line " + in_quotes(d) + " must be non-empty free text without '='");
   if (!t.in_degrees && kind == StorageKind::kMotion) refuse("inDegrees must be set (yes or no) in a .mot file");
   if (t.columns.empty() || t.columns[0] != "time") refuse("the first column must be named time");
@@ -273,8 +274,9 @@ std::string storage_text(const StorageTable& t, StorageKind kind) {
   if (t.data.rows() == 0) refuse("no data rows");
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     const std::string& label = t.columns[c];
-    if (label.empty() || label.find_first_of(kWhitespace) != std::string::npos || label.find('\n') != std::string::npos)
-      refuse("column name " + in_quotes(label) + " must be non-empty without whitespace");
+    // The header row is written tab separated, so a name may hold spaces (the reader takes them).
+    if (label.empty() || trim(label) != label || label.find_first_of("\t\n") != std::string::npos)
+      refuse("column name " + in_quotes(label) + " must be non-empty, without tabs or surrounding whitespace");
     for (std::size_t p = 0; p < c; ++p)
       if (t.columns[p] == label) refuse("duplicate column name " + in_quotes(label));
   }
@@ -289,8 +291,8 @@ std::string storage_text(const StorageTable& t, StorageKind kind) {
   static const char* const kOwn[] = {"version", "nRows", "nColumns", "inDegrees"};
   std::map<std::string, int> seen;
   for (const auto& [k, v] : t.metadata) {
-    if (trim(k).empty() || trim(k) != k || k.find('=') != std::string::npos || has_line_break_or_tab(k) ||
-        has_line_break_or_tab(v) || trim(v) != v)
+    if (trim(k).empty() || trim(k) != k || k.find('=') != std::string::npos || has_newline(k) ||
+        has_newline(v) || trim(v) != v)
       refuse("metadata " + in_quotes(k) + "=" + in_quotes(v) + " must be key=value text on one line");
     if (++seen[k] > 1) refuse("metadata key " + k + " given twice");
   }
