@@ -15,6 +15,10 @@ jobs="$(nproc)"
 FUZZ_TARGETS=(fuzz_model fuzz_experiment fuzz_reference fuzz_law_table fuzz_osim fuzz_storage fuzz_study)
 # The tests that solve cases in parallel, in threads or processes.
 TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;fit/cli_test.cpp;cli/verbs_exit_status_test.cpp;sweep/round_trip_test.cpp"
+# Not under ASan: the slow tier (suites or tests named Slow*), and for time the four longest fast
+# tests (45-110 s each there; measured 2026-12-15), whose code the shorter tests also run: the
+# one-second energy integrations of the forward dynamics and the Fig 2 layout renderings.
+ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.'
 # Instrumented builds: warnings are the normal build's business (it treats them as errors).
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" -DFOOTBENCH_WERROR=OFF)
@@ -30,7 +34,7 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   cmake -S . -B build-san "${common[@]}" -DFOOTBENCH_SANITIZE=address,undefined -DFOOTBENCH_FUZZ=ON > /dev/null
   timed "asan build" cmake --build build-san -j"$jobs" --target footbench footbench_tests "${FUZZ_TARGETS[@]}"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    timed "asan fast tier" ctest --test-dir build-san --output-on-failure -j"$jobs" -E '(^|/)Slow'
+    timed "asan fast tier" ctest --test-dir build-san --output-on-failure -j"$jobs" -E "$ASAN_EXCLUDE"
 fi
 if [ "$what" = tsan ] || [ "$what" = all ]; then
   cmake -S . -B build-tsan "${common[@]}" -DFOOTBENCH_SANITIZE=thread -DFOOTBENCH_TEST_FILES="$TSAN_TEST_FILES" > /dev/null
