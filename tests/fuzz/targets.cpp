@@ -127,6 +127,13 @@ void osim(std::string_view bytes) {
   else return;
   const fs::path dir = fs::temp_directory_path() / ("footbench_fuzz_osim_" + std::to_string(getpid()));
   fs::create_directories(dir);
+  struct RemoveAtEnd {
+    fs::path dir;
+    ~RemoveAtEnd() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } remove_at_end{dir};
   const fs::path file = dir / "model.osim";
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(text.data(), static_cast<std::streamsize>(text.size()));
   if (whole_body) {
