@@ -18,6 +18,7 @@
 #include <pugixml.hpp>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 #include "io/model_writer.hpp"
 #include "io/sha256.hpp"
 
@@ -508,7 +509,9 @@ class Importer {
 
 void Importer::load() {
   if (!fs::exists(src_.file)) fail(src_, "", "", "cannot read file: no such file");
-  const pugi::xml_parse_result ok = xml_.load_file(src_.file.c_str());
+  // Only a regular file of bounded size (io/input_file.hpp), parsed from memory.
+  const std::string text = read_input_file(src_.file, src_.file);
+  const pugi::xml_parse_result ok = xml_.load_buffer(text.data(), text.size());
   if (!ok)
     fail(src_, "", "", std::string("XML parse error: ") + ok.description() + " at byte offset " +
                            std::to_string(ok.offset));
@@ -560,6 +563,8 @@ void Importer::select_subsystem() {
     grew = false;
     for (const Joint& j : joints_) {
       if (!bodies_.count(j.parent.body) || bodies_.count(j.child.body)) continue;
+      if (!body_nodes_.count(j.child.body))
+        fail(src_, xpath(j.node) + "/socket_child_frame", dq(j.child.body), "no such body in the BodySet");
       bodies_.insert(j.child.body);
       body_order_.push_back(j.child.body);
       tree_joints_.push_back(&j);
@@ -573,7 +578,11 @@ void Importer::select_subsystem() {
       fail(src_, xpath(j.node), "", "body " + j.child.body + " is the child of two joints (closed loop)");
     if (!in_tree && &j != root_joint_) report_.ignored[j.type]++;
   }
-  if (root_joint_->parent.body != "ground") frame_ = root_joint_->parent.body;
+  if (root_joint_->parent.body != "ground") {
+    frame_ = root_joint_->parent.body;
+    if (!body_nodes_.count(frame_))
+      fail(src_, xpath(root_joint_->node) + "/socket_parent_frame", dq(frame_), "no such body in the BodySet");
+  }
   for (const auto& [name, node] : body_nodes_)
     if (!in_subsystem(name)) report_.ignored["Body"]++;
 }
@@ -1688,7 +1697,8 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
     if (!fs::exists(options.settings_path))
       throw InputError(options.settings_path, "", "", "cannot read file: no such file");
     try {
-      settings = toml::parse_file(options.settings_path);
+      settings = toml::parse(read_input_file(options.settings_path, options.settings_path),
+                             options.settings_path);
     } catch (const toml::parse_error& e) {
       std::ostringstream where;
       where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
