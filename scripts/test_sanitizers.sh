@@ -18,7 +18,10 @@ TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;f
 # Not under ASan: the slow tier (suites or tests named Slow*), and for time the four longest fast
 # tests (45-110 s each there; measured 2026-12-15), whose code the shorter tests also run: the
 # one-second energy integrations of the forward dynamics and the Fig 2 layout renderings.
-ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.'
+# GaitPredict: planar gait predictions through the (instrumented) CLI, 1-2 min each uninstrumented;
+# the NLP they solve is covered under ASan by tests/predict/gait_problem_test.cpp (evaluations,
+# derivatives) and tests/ocp (IPOPT on small problems).
+ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.'
 # Instrumented builds: warnings are the normal build's business (it treats them as errors).
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" -DFOOTBENCH_WERROR=OFF)

@@ -196,7 +196,7 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     }
     const std::string ext = g.extension().string();
     if (ext == ".mot" || ext == ".sto") return from_trajectory(g);
-    if (ext == ".iterate") return from_iterate(g, "warm start from an iterate");
+    if (ext == ".iterate" || ext == ".last_iterate") return from_iterate(g, "warm start from an iterate");
     throw InputError("command line", "--guess", g.string(),
                      "must be a .mot or .sto of coordinates, a solution.iterate or a gait predict "
                      "output folder");

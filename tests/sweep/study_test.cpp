@@ -148,7 +148,7 @@ name = "t"
 [task]
 command = "gait"
 )"),
-            "s.toml: task.command = \"gait\": must be run or validate");
+            "s.toml: task.command = \"gait\": must be run, validate or gait_predict");
   EXPECT_EQ(error_of(R"(format = "footbench-study-1"
 name = "t"
 [task]
