@@ -137,17 +137,12 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (!r.model.empty()) c.model_file = r.model;
   GaitPredictionOptions o;
   o.model_overrides = r.overrides;
-  o.law_texts = r.laws;
   if (!r.laws.empty()) {
     // The laws' edits, found on the case's model as it is before them.
     const Model base = load_case_model(c, r.overrides);
-    std::vector<fit::LawChoice> choices;
-    for (const std::string& text : r.laws) choices.push_back(fit::parse_law_choice(text, std::filesystem::current_path()));
-    fit::check_law_choices(base, choices);
-    const fit::ModelEdits edits = fit::law_choice_edits(base, choices);
-    o.model_overrides.insert(o.model_overrides.end(), edits.every_case.begin(), edits.every_case.end());
-    o.model_overrides.insert(o.model_overrides.end(), edits.nominal_fascia_cases.begin(),
-                             edits.nominal_fascia_cases.end());
+    const std::vector<std::string> law_edits =
+        fit::model_law_overrides(base, r.laws, std::filesystem::current_path());
+    o.model_overrides.insert(o.model_overrides.end(), law_edits.begin(), law_edits.end());
   }
   o.mesh_intervals = r.mesh;
   o.tolerance = r.tolerance;
@@ -177,7 +172,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   result.report = write_gait_prediction(out.path(), p, run);
   std::vector<ComparedGait> compare = r.compare_gaits;
-  if (!r.compare.empty()) compare.push_back(read_compared_gait(r.compare, p.model, r.compare_label));
+  if (!r.compare.empty()) compare.push_back(read_compared_gait(r.compare, p.model, ""));
   draw_gait_prediction(p, compare, out.path() / "gait.png", r.command_line);
   out.commit();
   std::error_code ec;

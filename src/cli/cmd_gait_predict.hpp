@@ -42,7 +42,7 @@ struct GaitPredictRequest {
   std::optional<int> mesh, max_iterations;
   std::optional<double> tolerance, max_time_s;
   int threads = 0;
-  std::string compare, compare_label;
+  std::string compare;  // --compare FILE.mot (labelled by its file name)
   std::vector<ComparedGait> compare_gaits;  // drawn too (validate --gait: the nominal gait)
   std::filesystem::path out_root = "results";
   std::filesystem::path out_dir;  // exactly here instead of out_root/<study>/<case>

@@ -356,6 +356,17 @@ ModelEdits law_choice_edits(const Model& m, const std::vector<LawChoice>& laws) 
   return edits;
 }
 
+std::vector<std::string> model_law_overrides(const Model& m, const std::vector<std::string>& law_texts,
+                                             const std::filesystem::path& cwd) {
+  std::vector<LawChoice> choices;
+  for (const std::string& text : law_texts) choices.push_back(parse_law_choice(text, cwd));
+  check_law_choices(m, choices);
+  const ModelEdits edits = law_choice_edits(m, choices);
+  std::vector<std::string> out = edits.every_case;
+  out.insert(out.end(), edits.nominal_fascia_cases.begin(), edits.nominal_fascia_cases.end());
+  return out;
+}
+
 void add_parameter_edits(const Model& m, const FitParameter& p, double value, ModelEdits& edits) {
   std::vector<std::string>& out =
       p.part == Part::kPlantarFascia ? edits.nominal_fascia_cases : edits.every_case;

@@ -96,6 +96,10 @@ struct ModelEdits {
 
 // The overrides that install the law choices.
 ModelEdits law_choice_edits(const Model& m, const std::vector<LawChoice>& laws);
+// For a model without experiment cases (gait): parses and checks the "--law" texts against `m`
+// and returns every override that installs them (the fascia's included).
+std::vector<std::string> model_law_overrides(const Model& m, const std::vector<std::string>& law_texts,
+                                             const std::filesystem::path& cwd = {});
 // Adds the overrides that set parameter `p` to `value` (after any law choice: later edits win).
 void add_parameter_edits(const Model& m, const FitParameter& p, double value, ModelEdits& edits);
 

@@ -29,7 +29,6 @@ namespace footbench {
 
 struct GaitPredictionOptions {
   std::vector<std::string> model_overrides;  // --set and --law edits, after the case's own
-  std::vector<std::string> law_texts;        // --law as given (for the report)
   std::optional<int> mesh_intervals;
   std::optional<double> tolerance;
   std::optional<int> max_iterations;

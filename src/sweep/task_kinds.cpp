@@ -237,13 +237,9 @@ const std::vector<TaskKind>& task_kinds() {
       if (!s.model.empty()) c.model_file = s.model;
       const Model base = load_case_model(c, e.set);
       if (e.laws.empty()) return;
-      std::vector<fit::LawChoice> laws;
-      for (const std::string& t : e.laws) laws.push_back(fit::parse_law_choice(t));
-      fit::check_law_choices(base, laws);
-      const fit::ModelEdits edits = fit::law_choice_edits(base, laws);
       std::vector<std::string> all = e.set;
-      all.insert(all.end(), edits.every_case.begin(), edits.every_case.end());
-      all.insert(all.end(), edits.nominal_fascia_cases.begin(), edits.nominal_fascia_cases.end());
+      const std::vector<std::string> law_edits = fit::model_law_overrides(base, e.laws);
+      all.insert(all.end(), law_edits.begin(), law_edits.end());
       (void)load_case_model(c, all);
     };
     gait.arguments = [](const TaskSpec& s, const TaskEdits& e, int threads, const fs::path& out) {
