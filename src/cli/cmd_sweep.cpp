@@ -54,7 +54,7 @@ VerbOutcome*& sweep_outcome_slot() {
   return outcome;
 }
 void add_problems(const sweep::Collected& c) {
-  for (const std::string& l : sweep::problem_lines(c)) sweep_outcome_slot()->add("task", l);
+  sweep_outcome_slot()->add(sweep::task_problems(c));
 }
 
 // Prints the outcome of a local run; the tasks not done are the verb's shortfalls.

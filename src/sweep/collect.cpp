@@ -98,10 +98,10 @@ std::string sweep_markdown(const Collected& c, bool figure) {
   md << ".\n\n";
   md << "Tasks: " << p.tasks.size() << " — done " << c.done << ", incomplete " << c.incomplete << ", failed "
      << c.failed << ", missing " << c.missing << ".\n\n";
-  const std::vector<std::string> problems = problem_lines(c);
+  const Shortfalls problems = task_problems(c);
   if (!problems.empty()) {
     md << "## Tasks not done\n\n";
-    for (const std::string& l : problems) md << "- " << l << "\n";
+    for (const Shortfall& f : problems) md << "- " << f.item << ": " << f.reason << "\n";
     md << "\n";
   }
   md << "## Parameters\n\n| column | varies | values |\n|---|---|---|\n";
@@ -230,12 +230,12 @@ Collected gather(const fs::path& dir) {
   return c;
 }
 
-std::vector<std::string> problem_lines(const Collected& c) {
-  std::vector<std::string> out;
+Shortfalls task_problems(const Collected& c) {
+  Shortfalls out;
   for (const PlannedTask& t : c.plan.tasks) {
     const TaskStatus& s = c.status[t.index];
     if (s.state == TaskState::kDone) continue;
-    out.push_back("task " + task_id(t.index) + " " + to_string(s.state) + " (" + values_text(c.plan, t) + "): " + s.reason);
+    out.push_back({"task " + task_id(t.index), std::string(to_string(s.state)) + " (" + values_text(c.plan, t) + "): " + s.reason});
   }
   return out;
 }

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "io/shortfall.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/sobol.hpp"
 #include "sweep/task.hpp"
@@ -56,7 +57,8 @@ bool matches(const std::string& pattern, const std::string& name);
 // Gathers and writes sweep.csv, sweep.md and (unless !figure) the figure.
 Collected collect(const std::filesystem::path& dir, bool figure = true);
 
-// The lines listing every task that is not done, with its reason ("task 00007 missing: ...").
-std::vector<std::string> problem_lines(const Collected& c);
+// Every task that is not done, as a shortfall: item "task 00007", reason
+// "missing (fascia_area_m2 = 7e-05): no result.json".
+Shortfalls task_problems(const Collected& c);
 
 }  // namespace footbench::sweep

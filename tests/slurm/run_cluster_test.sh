@@ -156,8 +156,8 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 3 ] || { cat "$WORK/collect2.txt"; fail "collect after the cancel exited $rc, not 3"; }
-grep -q "task 00007 missing" "$WORK/collect2.txt" || fail "collect does not name task 00007 missing: $(cat "$WORK/collect2.txt")"
-[ "$(grep -c '^  task ' "$WORK/collect2.txt")" -eq 1 ] || fail "collect lists more than the cancelled task"
+grep -q "^  - task 00007: missing" "$WORK/collect2.txt" || fail "collect does not name task 00007 missing: $(cat "$WORK/collect2.txt")"
+[ "$(grep -c '^  - task ' "$WORK/collect2.txt")" -eq 1 ] || fail "collect lists more than the cancelled task: $(cat "$WORK/collect2.txt")"
 "$FOOTBENCH" sweep resume "$WORK/cancel" > "$WORK/resume.txt"
 grep -q "resuming 1 tasks: 7" "$WORK/resume.txt" || fail "resume: $(cat "$WORK/resume.txt")"
 JOB3=$(job_of "$WORK/resume.txt")

@@ -136,8 +136,10 @@ TEST(SweepRoundTrip, PlanRunCollectGivesTheResultsOfFootbenchRun) {
   write(task_dir(dir, 1) / "out.tmp-elsewhere-4242" / "report.json", "{");
   const Collected partial = gather(dir);
   EXPECT_EQ(partial.missing, 1u);
-  ASSERT_EQ(problem_lines(partial).size(), 1u);
-  EXPECT_THAT(problem_lines(partial)[0], HasSubstr("task 00001 missing (fascia_area_m2 = 7e-05)"));
+  const Shortfalls problems = task_problems(partial);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].item, "task 00001");
+  EXPECT_THAT(problems[0].reason, HasSubstr("missing (fascia_area_m2 = 7e-05)"));
   ASSERT_EQ(unfinished(dir), (std::vector<std::size_t>{1}));
   const LocalRunSummary resumed = run_tasks(dir, unfinished(dir), FOOTBENCH_CLI, 2, 0, progress);
   ASSERT_EQ(resumed.finished.size(), 1u);
@@ -153,7 +155,7 @@ TEST(SweepRoundTrip, AFailingTaskIsReportedWithItsReasonAndTheExitStatusIs3) {
   const fs::path dir = tmp.path() / "sweep";
   write_plan(make_plan(study), study.text, dir, false);
   EXPECT_EQ(run_cli("sweep collect " + dir.string() + " --no-figure", tmp.path() / "c0.log"), 3);
-  EXPECT_THAT(slurp(tmp.path() / "c0.log"), HasSubstr("task 00000 missing (fascia_area_m2 = 5e-05): not run"));
+  EXPECT_THAT(slurp(tmp.path() / "c0.log"), HasSubstr("\n  - task 00000: missing (fascia_area_m2 = 5e-05): not run"));
   fs::remove(tmp.path() / "ker_small.toml");  // every task's command now fails on its input
   EXPECT_EQ(run_cli("sweep task " + dir.string() + " --index 1", tmp.path() / "t.log"), 3);
   const TaskStatus s = read_task_status(dir, 1);
@@ -162,8 +164,8 @@ TEST(SweepRoundTrip, AFailingTaskIsReportedWithItsReasonAndTheExitStatusIs3) {
   EXPECT_THAT(s.reason, HasSubstr("ker_small.toml"));
   EXPECT_FALSE(fs::exists(task_dir(dir, 1) / "out"));
   EXPECT_EQ(run_cli("sweep collect " + dir.string() + " --no-figure", tmp.path() / "c1.log"), 3);
-  EXPECT_THAT(slurp(tmp.path() / "c1.log"), HasSubstr("task 00001 failed (fascia_area_m2 = 7e-05): exit status 2"));
-  EXPECT_THAT(slurp(dir / "sweep.md"), HasSubstr("- task 00001 failed"));
+  EXPECT_THAT(slurp(tmp.path() / "c1.log"), HasSubstr("  - task 00001: failed (fascia_area_m2 = 7e-05): exit status 2"));
+  EXPECT_THAT(slurp(dir / "sweep.md"), HasSubstr("- task 00001: failed"));
   EXPECT_EQ(run_cli("sweep task " + dir.string() + " --index 3", tmp.path() / "t3.log"), 2);
   EXPECT_THAT(slurp(tmp.path() / "t3.log"), HasSubstr("--index = 3: must be a task index from 0 to 2"));
   // Put the input back: resume reruns the failed and the missing tasks, and collect is clean.
