@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "io/input_error.hpp"
 #include "io/osim_import.hpp"
+#include "model/law_defaults.hpp"
 #include "model/load_model.hpp"
 
 namespace footbench::cli {
@@ -24,6 +25,7 @@ namespace fs = std::filesystem;
 struct ImportArgs {
   std::string osim;
   OsimImportOptions options;
+  ImportArgs() { options.law_defaults = default_law_parameters; }
 };
 
 // True when `a` and `b` name the same file (existing files by identity, else by normalised path).

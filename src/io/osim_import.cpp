@@ -1689,6 +1689,34 @@ void apply_muscle_rules(toml::table& doc, const toml::array& rules, const std::s
 
 }  // namespace
 
+namespace {
+
+// Every element with a law lists every numeric parameter of it (docs/model-format.md): those the
+// .osim and the settings do not give are the law's published values, written out.
+void complete_law_parameters(toml::table& doc, const LawDefaults& defaults) {
+  for (const char* section : {"plantar_fascia", "ligaments", "contact_spheres", "coordinate_moments"}) {
+    toml::node* node = doc.get(section);
+    if (!node) continue;
+    auto complete = [&](toml::table& element) {
+      const std::optional<std::string> law = element["law"].value<std::string>();
+      if (!law) return;
+      const auto parameters = defaults(section, *law);
+      if (parameters.empty()) return;
+      if (!element.contains("parameters")) element.insert("parameters", toml::table{});
+      toml::table* given = element["parameters"].as_table();
+      if (!given) return;  // the validator names a parameters key that is not a table
+      for (const auto& [name, value] : parameters)
+        if (!given->contains(name)) given->insert(name, value);
+    };
+    if (toml::table* t = node->as_table()) complete(*t);
+    if (toml::array* a = node->as_array())
+      for (toml::node& entry : *a)
+        if (toml::table* t = entry.as_table()) complete(*t);
+  }
+}
+
+}  // namespace
+
 ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& options) {
   if (options.side != "r" && options.side != "l")
     throw InputError("", "--side", dq(options.side), "must be r or l");
@@ -1716,6 +1744,7 @@ ImportResult import_osim(const std::string& osim_path, const OsimImportOptions& 
     settings.erase("import");
     apply_settings(r.document, settings, options.settings_path);
   }
+  if (options.law_defaults) complete_law_parameters(r.document, options.law_defaults);
 
   // Header: how the file was made, from what, and the import report.
   auto shown = [](const std::string& p) {

@@ -21,19 +21,31 @@
 // max_contraction_velocity (in l_opt/s, OpenSim default 10 when absent) -> m/s.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
 
 namespace footbench {
 
+// The published numeric parameters of a law chosen by name, for a model section
+// (model/law_defaults.hpp's default_law_parameters: io/ knows no laws, so the caller passes it).
+using LawDefaults = std::function<std::vector<std::pair<std::string, double>>(const std::string& section,
+                                                                              const std::string& law)>;
+
 struct OsimImportOptions {
   std::string side = "r";      // "r" or "l": suffix of the subsystem's names (tibia-foot only)
   std::string root;            // root body; empty: "tibia_<side>" (tibia-foot only)
   std::string settings_path;   // settings overlay (TOML); empty: none
   std::string out_path;        // where the result goes (for the header's command line only)
+  // After the settings, every element with a law (fascia, ligaments, contact spheres, coordinate
+  // moments) is completed with the parameters of its law that neither the .osim nor the settings
+  // give, so that the model file lists them all. Empty: not completed (the document then does
+  // not validate; for tests of the import's other parts).
+  LawDefaults law_defaults;
 };
 
 // What the import did, for stderr and the output file's header comment.

@@ -43,15 +43,15 @@ struct SmoothHuntCrossleyContact {
   static constexpr const char* kName = "SmoothHuntCrossleyContact";
   static constexpr const char* kSummary = "smooth Hunt-Crossley sphere-plane contact (Simbody)";
   static constexpr ParamSpec kParams[] = {
-      {"stiffness", 1.0e7, "N/m^2", 0.0, HUGE_VAL, true},
-      {"dissipation", 2.0, "s/m", 0.0, HUGE_VAL, true},
-      {"static_friction", 0.8, "1", 0.0},
-      {"dynamic_friction", 0.8, "1", 0.0},
-      {"viscous_friction", 0.5, "s/m", 0.0},
-      {"transition_velocity", 0.2, "m/s", 0.0, HUGE_VAL, true},
-      {"constant_contact_force", 1.0e-5, "m^2 (and m^2/s^2)", 0.0, HUGE_VAL, true},
-      {"hertz_smoothing", 300.0, "1/m", 0.0, HUGE_VAL, true},
-      {"hunt_crossley_smoothing", 50.0, "s/m", 0.0, HUGE_VAL, true},
+      {"stiffness", 1.0e7, "N/m^2", 1e10, 0.0, HUGE_VAL, true},
+      {"dissipation", 2.0, "s/m", 100.0, 0.0, HUGE_VAL, true},
+      {"static_friction", 0.8, "1", 10.0, 0.0},
+      {"dynamic_friction", 0.8, "1", 10.0, 0.0},
+      {"viscous_friction", 0.5, "s/m", 100.0, 0.0},
+      {"transition_velocity", 0.2, "m/s", 10.0, 0.0, HUGE_VAL, true},
+      {"constant_contact_force", 1.0e-5, "m^2 (and m^2/s^2)", 1.0, 0.0, HUGE_VAL, true},
+      {"hertz_smoothing", 300.0, "1/m", 1e6, 0.0, HUGE_VAL, true},
+      {"hunt_crossley_smoothing", 50.0, "s/m", 1e6, 0.0, HUGE_VAL, true},
   };
   static constexpr TextParamSpec kTextParams[] = {
       {"friction_saturation", "simbody_source",

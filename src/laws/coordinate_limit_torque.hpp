@@ -13,8 +13,8 @@ struct CoordinateLimitTorque {
   static constexpr const char* kName = "CoordinateLimitTorque";
   static constexpr const char* kSummary = "two-exponential coordinate limit torque (3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"K1", -2.03, "N m"},  {"K2", 38.11, "1/rad"},  {"K3", 0.18, "N m"},
-      {"K4", -12.12, "1/rad"}, {"theta1", -0.74, "rad"}, {"theta2", 0.52, "rad"},
+      {"K1", -2.03, "N m", 1e4},  {"K2", 38.11, "1/rad", 1e3},  {"K3", 0.18, "N m", 1e4},
+      {"K4", -12.12, "1/rad", 1e3}, {"theta1", -0.74, "rad", kTwoTurns}, {"theta2", 0.52, "rad", kTwoTurns},
   };
 
   double K1, K2, K3, K4, theta1, theta2;
@@ -34,8 +34,8 @@ struct LinearRotationalSpring {
   static constexpr const char* kName = "LinearRotationalSpring";
   static constexpr const char* kSummary = "linear rotational spring tau = -k (q - q0)";
   static constexpr ParamSpec kParams[] = {
-      {"stiffness", 1.0, "N m/rad", 0.0},
-      {"rest_angle", 0.0, "rad"},
+      {"stiffness", 1.0, "N m/rad", 1e5, 0.0},
+      {"rest_angle", 0.0, "rad", kTwoTurns},
   };
 
   double stiffness, rest_angle;

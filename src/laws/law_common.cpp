@@ -37,6 +37,10 @@ ParamValues resolve_parameters(std::span<const ParamSpec> specs,
       throw InputError(file, k, to_text(v),
                        std::string("must be ") + (s.min_open ? "> " : ">= ") + to_text(s.min));
     if (!(v <= s.max)) throw InputError(file, k, to_text(v), "must be <= " + to_text(s.max));
+    if (!(std::abs(v) <= s.magnitude))
+      throw InputError(file, k, to_text(v),
+                       "outside the plausible range [-" + shortest_text(s.magnitude) + ", " + shortest_text(s.magnitude) + "] " +
+                           s.unit + " (parameter of law " + law_name + "; a unit slip?)");
     values.push_back(v);
   }
   return values;

@@ -13,16 +13,23 @@
 
 namespace footbench {
 
-// One named parameter of a law: its default, its unit and its source.
+// One named parameter of a law: its default, its unit, its plausible magnitude and its
+// admissible range. The magnitude bounds |value|: beyond it a value is refused as implausible
+// (a unit slip, 1e308), even where the law could evaluate it; it is declared for every parameter
+// (tests/laws/registry_test.cpp checks that it is finite and holds the default).
 struct ParamSpec {
   const char* name;
   double default_value;
   const char* unit;
+  double magnitude;
   // Admissible range (inclusive unless the flags say open).
   double min = -HUGE_VAL;
   double max = HUGE_VAL;
   bool min_open = false;  // true: value must be > min (not >=)
 };
+
+// The magnitude of an angle parameter: two turns.
+inline constexpr double kTwoTurns = 4 * 3.141592653589793;
 
 // Parameter values of one law instance, in the order of the law's kParams.
 using ParamValues = std::vector<double>;

@@ -22,9 +22,9 @@ struct LigamentGefen2002Exponential {
   static constexpr const char* kSummary =
       "Gefen 2002 exponential ligament fit, force clamped >= 0 (PredSim)";
   static constexpr ParamSpec kParams[] = {
-      {"c1", 7.9884e6, "Pa", 0.0},
-      {"c2", 8.2061, "1", 0.0, HUGE_VAL, true},
-      {"c3", 1.0018, "1", 0.0, HUGE_VAL, true},
+      {"c1", 7.9884e6, "Pa", 1e10, 0.0},
+      {"c2", 8.2061, "1", 1e3, 0.0, HUGE_VAL, true},
+      {"c3", 1.0018, "1", 1e3, 0.0, HUGE_VAL, true},
   };
 
   double c1, c2, c3;

@@ -25,10 +25,10 @@ struct LigamentGefen2002ExponentialLinear {
   static constexpr const char* kSummary =
       "Gefen 2002 exponential fit, 0 below slack, linear above lambda_lin (3dpredictsim tables)";
   static constexpr ParamSpec kParams[] = {
-      {"c1", 7.9884e6, "Pa", 0.0},
-      {"c2", 8.2061, "1", 0.0, HUGE_VAL, true},
-      {"c3", 1.0018, "1", 0.0, HUGE_VAL, true},
-      {"lambda_lin", 1.2, "1", 1.0, HUGE_VAL, true},
+      {"c1", 7.9884e6, "Pa", 1e10, 0.0},
+      {"c2", 8.2061, "1", 1e3, 0.0, HUGE_VAL, true},
+      {"c3", 1.0018, "1", 1e3, 0.0, HUGE_VAL, true},
+      {"lambda_lin", 1.2, "1", 10.0, 1.0, HUGE_VAL, true},
   };
 
   double c1, c2, c3, lambda_lin;

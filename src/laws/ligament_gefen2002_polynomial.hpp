@@ -24,8 +24,8 @@ struct LigamentGefen2002Polynomial {
   static constexpr const char* kSummary =
       "Gefen 2002 raw ligament stress polynomial, 0 below slack (3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"b1", -412640.5e6, "Pa"}, {"b2", 2235967.7e6, "Pa"},  {"b3", -4841544.8e6, "Pa"},
-      {"b4", 5236972.7e6, "Pa"}, {"b5", -2829945.7e6, "Pa"}, {"b6", 611190.6e6, "Pa"},
+      {"b1", -412640.5e6, "Pa", 1e14}, {"b2", 2235967.7e6, "Pa", 1e14},  {"b3", -4841544.8e6, "Pa", 1e14},
+      {"b4", 5236972.7e6, "Pa", 1e14}, {"b5", -2829945.7e6, "Pa", 1e14}, {"b6", 611190.6e6, "Pa", 1e14},
   };
 
   double b[6];        // b1..b6, coefficients of lambda^5..lambda^0 [Pa]

@@ -13,7 +13,7 @@ struct LinearRotationalDamper {
   static constexpr const char* kName = "LinearRotationalDamper";
   static constexpr const char* kSummary = "linear rotational damper tau = -d qdot";
   static constexpr ParamSpec kParams[] = {
-      {"damping", 0.1, "N m s/rad", 0.0},
+      {"damping", 0.1, "N m s/rad", 1e4, 0.0},
   };
 
   double damping;

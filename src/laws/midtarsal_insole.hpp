@@ -31,7 +31,7 @@ struct MidtarsalInsoleStep {
   static constexpr const char* kSummary =
       "arch-restricting insole, smoothed step moment tau = -M S(q) (the paper's code)";
   static constexpr ParamSpec kParams[] = {
-      {"amplitude", 50.0, "N m", 0.0},
+      {"amplitude", 50.0, "N m", 1e4, 0.0},
   };
 
   double amplitude;
@@ -49,7 +49,7 @@ struct MidtarsalInsoleSpring {
   static constexpr const char* kSummary =
       "arch-restricting insole, one-sided spring tau = -k q S(q) (the paper's text)";
   static constexpr ParamSpec kParams[] = {
-      {"stiffness", 50.0, "N m/rad", 0.0},
+      {"stiffness", 50.0, "N m/rad", 1e5, 0.0},
   };
 
   double stiffness;

@@ -20,10 +20,10 @@ struct PlantarFasciaCheng2008 {
   static constexpr const char* kName = "PlantarFasciaCheng2008";
   static constexpr const char* kSummary = "Cheng 2008 Mooney-Rivlin fascia, engineering stress (3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"c10", -222.1e6, "Pa"},   {"c01", 290.97e6, "Pa"}, {"c20", -1.1257e6, "Pa"},
-      {"c11", 4.7267e6, "Pa"},   {"c02", 79.602e6, "Pa"},
-      {"step_gain", 5000.0, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.0, "1"},
+      {"c10", -222.1e6, "Pa", 1e11},   {"c01", 290.97e6, "Pa", 1e11}, {"c20", -1.1257e6, "Pa", 1e11},
+      {"c11", 4.7267e6, "Pa", 1e11},   {"c02", 79.602e6, "Pa", 1e11},
+      {"step_gain", 5000.0, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.0, "1", 10.0},
   };
 
   double c10, c01, c20, c11, c02, step_gain, step_offset;

@@ -24,16 +24,16 @@ struct PlantarFasciaGefen2002 {
   static constexpr const char* kName = "PlantarFasciaGefen2002";
   static constexpr const char* kSummary = "Gefen 2002 fascia stress polynomial (PredSim, 3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"a1", -488737.9e6, "Pa"},
-      {"a2", 2648898.5e6, "Pa"},
-      {"a3", -5736967.6e6, "Pa"},
-      {"a4", 6206986.7e6, "Pa"},
-      {"a5", -3354935.1e6, "Pa"},
-      {"a6", 724755.5e6, "Pa"},
-      {"stress_offset", 0.1e6, "Pa"},
-      {"poisson_ratio", 0.4, "1", 0.0, 0.5},
-      {"step_gain", 3000.0, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.0, "1"},
+      {"a1", -488737.9e6, "Pa", 1e14},
+      {"a2", 2648898.5e6, "Pa", 1e14},
+      {"a3", -5736967.6e6, "Pa", 1e14},
+      {"a4", 6206986.7e6, "Pa", 1e14},
+      {"a5", -3354935.1e6, "Pa", 1e14},
+      {"a6", 724755.5e6, "Pa", 1e14},
+      {"stress_offset", 0.1e6, "Pa", 1e9},
+      {"poisson_ratio", 0.4, "1", 0.5, 0.0, 0.5},
+      {"step_gain", 3000.0, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.0, "1", 10.0},
   };
 
   double a[6];        // a1..a6, coefficients of lambda^5..lambda^0 [Pa]

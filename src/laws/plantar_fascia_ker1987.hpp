@@ -20,11 +20,11 @@ struct PlantarFasciaKer1987 {
   static constexpr const char* kName = "PlantarFasciaKer1987";
   static constexpr const char* kSummary = "Ker 1987 fascia force polynomial in lambda (3dpredictsim); ignores area";
   static constexpr ParamSpec kParams[] = {
-      {"k0", 1190429209.9, "N"},   {"k1", -6723339025.14, "N"}, {"k2", 15825461895.6, "N"},
-      {"k3", -19872782816.5, "N"}, {"k4", 14042641491.4, "N"},  {"k5", -5294662348.84, "N"},
-      {"k6", 832251593.622, "N"},
-      {"step_gain", 1.0e4, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.0, "1"},
+      {"k0", 1190429209.9, "N", 1e12},   {"k1", -6723339025.14, "N", 1e12}, {"k2", 15825461895.6, "N", 1e12},
+      {"k3", -19872782816.5, "N", 1e12}, {"k4", 14042641491.4, "N", 1e12},  {"k5", -5294662348.84, "N", 1e12},
+      {"k6", 832251593.622, "N", 1e12},
+      {"step_gain", 1.0e4, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.0, "1", 10.0},
   };
 
   double c[7];        // highest power first: k6 ... k0 [N]

@@ -15,9 +15,9 @@ struct PlantarFasciaLinear {
   static constexpr const char* kName = "PlantarFasciaLinear";
   static constexpr const char* kSummary = "linear elastic fascia F = E A0/l_s dl (3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"youngs_modulus", 350.0e6, "Pa", 0.0},
-      {"step_gain", 5000.0, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.2, "1"},
+      {"youngs_modulus", 350.0e6, "Pa", 1e11, 0.0},
+      {"step_gain", 5000.0, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.2, "1", 10.0},
   };
 
   double youngs_modulus, step_gain, step_offset;

@@ -14,12 +14,12 @@ struct PlantarFasciaNatali2010 {
   static constexpr const char* kName = "PlantarFasciaNatali2010";
   static constexpr const char* kSummary = "Natali 2010 hyperelastic plantar fascia (PredSim)";
   static constexpr ParamSpec kParams[] = {
-      {"mu", 14.449e6, "Pa", 0.0},
-      {"k", 254.02e6, "Pa", 0.0},
-      {"alpha", 10.397, "1", 0.0, HUGE_VAL, true},
-      {"poisson_ratio", 0.4, "1", 0.0, 0.5},
-      {"step_gain", 4000.0, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.1, "1"},
+      {"mu", 14.449e6, "Pa", 1e10, 0.0},
+      {"k", 254.02e6, "Pa", 1e11, 0.0},
+      {"alpha", 10.397, "1", 1e3, 0.0, HUGE_VAL, true},
+      {"poisson_ratio", 0.4, "1", 0.5, 0.0, 0.5},
+      {"step_gain", 4000.0, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.1, "1", 10.0},
   };
 
   double mu, k, alpha, poisson_ratio, step_gain, step_offset;

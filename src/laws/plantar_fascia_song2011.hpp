@@ -16,9 +16,9 @@ struct PlantarFasciaSong2011 {
   static constexpr const char* kName = "PlantarFasciaSong2011";
   static constexpr const char* kSummary = "Song 2011 quadratic fascia force (3dpredictsim); ignores area";
   static constexpr ParamSpec kParams[] = {
-      {"stiffness", 5.0e6, "N/m^2", 0.0},
-      {"step_gain", 1.0e4, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 1.0, "1"},
+      {"stiffness", 5.0e6, "N/m^2", 1e10, 0.0},
+      {"step_gain", 1.0e4, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 1.0, "1", 10.0},
   };
 
   double stiffness, step_gain, step_offset;

@@ -16,10 +16,10 @@ struct PlantarFasciaTanh {
   static constexpr const char* kName = "PlantarFasciaTanh";
   static constexpr const char* kSummary = "linear fascia with tanh toe-in (3dpredictsim)";
   static constexpr ParamSpec kParams[] = {
-      {"youngs_modulus", 350.0e6, "Pa", 0.0},
-      {"toe_in_fraction", 0.01, "1", 0.0, HUGE_VAL, true},
-      {"step_gain", 1.0e4, "1/m", 0.0, HUGE_VAL, true},
-      {"step_offset", 0.0, "1"},
+      {"youngs_modulus", 350.0e6, "Pa", 1e11, 0.0},
+      {"toe_in_fraction", 0.01, "1", 1.0, 0.0, HUGE_VAL, true},
+      {"step_gain", 1.0e4, "1/m", 1e7, 0.0, HUGE_VAL, true},
+      {"step_offset", 0.0, "1", 10.0},
   };
 
   double youngs_modulus, toe_in_fraction, step_gain, step_offset;

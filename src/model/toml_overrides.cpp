@@ -1,9 +1,11 @@
 #include "model/toml_overrides.hpp"
 
 #include <cctype>
+#include <optional>
 
 #include "io/input_error.hpp"
 #include "io/model_writer.hpp"
+#include "model/law_defaults.hpp"
 
 namespace footbench {
 namespace {
@@ -94,6 +96,21 @@ void assign(toml::array& a, std::size_t index, const toml::node& value) {
   });
 }
 
+// `--set ELEMENT.law=NEW` in a model document: when NEW differs from the element's law, the old
+// law's parameters mean nothing to it, so they are replaced by NEW's published ones, written out
+// (later edits of ELEMENT.parameters.NAME then change them).
+void switch_law(toml::table& element, const std::string& section, const toml::node& value) {
+  const std::optional<std::string> old = element["law"].value<std::string>();
+  const std::optional<std::string> law = value.value<std::string>();
+  if (!old || !law || *old == *law) return;
+  element.erase("parameters");
+  const auto defaults = default_law_parameters(section, *law);
+  if (defaults.empty()) return;
+  toml::table parameters;
+  for (const auto& [name, v] : defaults) parameters.insert(name, v);
+  element.insert("parameters", std::move(parameters));
+}
+
 }  // namespace
 
 void apply_override(toml::table& root, std::string_view assignment, const std::string& file) {
@@ -143,6 +160,9 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
     }
     where += (where.empty() ? "" : ".") + seg.name;
     if (last && seg.selectors.empty()) {
+      const bool model_document =
+          root.get("format") && root["format"].value_or(std::string()) == "footbench-model-1";
+      if (model_document && seg.name == "law" && i > 0) switch_law(*t, segs[0].name, value);
       assign(*t, seg.name, value);
       return;
     }

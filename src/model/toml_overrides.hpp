@@ -12,6 +12,9 @@
 // parameters, which the law checks when the document is read; that table is created if absent)
 // and, in a model document (format "footbench-model-1"), an optional key of the model format in
 // a section entry (`muscles[soleus_r].activation_time`, `joints[ankle_r].orientation_in_parent`).
+// In a model document, `ELEMENT.law=NAME` that changes the element's law also replaces its
+// `parameters` by the new law's published ones, written out (model/law_defaults.hpp); edits of
+// ELEMENT.parameters.NAME after it then change them.
 // Errors: InputError(file, KEY, VALUE, rule).
 #pragma once
 

@@ -1,7 +1,8 @@
 // The one place where the rules of docs/model-format.md are checked and the Model is built.
 // Order of the checks: bodies and frames, coordinates, joints (and the tree they form), stations,
 // wrap cylinders, contact spheres, path elements, muscles, coordinate moments, actuators, static
-// test, gait; the first broken rule throws InputError(file, key, value, rule).
+// test, gait; the first broken rule throws InputError(file, key, value, rule). Every number is
+// also held to its plausible range (model/plausible_ranges.hpp).
 #include "model/validate_model.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 #include "io/toml_reader.hpp"
+#include "model/plausible_ranges.hpp"
 
 namespace footbench {
 namespace {
@@ -33,13 +35,16 @@ class Validator {
   Model run() {
     model_.name = doc_.name;
     model_.file = doc_.file;
+    plausible("gravity", doc_.gravity, plausible::kGravity);
     model_.gravity = doc_.gravity;
     check_bodies();
     check_coordinates();
     check_joints();
+    check_rotational_coordinates();
     build_tree();
     check_stations();
     check_cylinders();
+    if (doc_.floor_height) plausible("floor.height", *doc_.floor_height, plausible::kFloorHeight);
     model_.floor.height = doc_.floor_height.value_or(0.0);
     check_contact_spheres();
     check_path_elements();
@@ -101,6 +106,18 @@ class Validator {
   void non_negative(const std::string& key, double v) const {
     if (!(v >= 0)) fail(key, number_text(v), "must be >= 0");
   }
+  // A value (or each component of a vector) within its plausible range.
+  static std::string plausible_rule(const PlausibleRange& r) {
+    return "outside the plausible range [" + short_number(r.min) + ", " + short_number(r.max) + "] " + r.unit +
+           " (" + r.quantity + "; a unit slip?)";
+  }
+  void plausible(const std::string& key, double v, const PlausibleRange& r) const {
+    if (!(v >= r.min && v <= r.max)) fail(key, number_text(v), plausible_rule(r));
+  }
+  void plausible(const std::string& key, const Vec3& v, const PlausibleRange& r) const {
+    for (int i = 0; i < 3; ++i)
+      if (!(v[i] >= r.min && v[i] <= r.max)) fail(key, vec3_text(v), plausible_rule(r));
+  }
   void ordered_range(const std::string& key, double lo, double hi) const {
     const double v[2] = {lo, hi};
     if (!(lo <= hi)) fail(key, numbers_text(v, 2), "min must be <= max");
@@ -125,9 +142,18 @@ class Validator {
         .toRotationMatrix();
   }
 
-  // A function as read -> ScalarFunction (a spline's knots checked here).
-  ScalarFunction make_function(const DocFunction& f) const {
+  // A function as read -> ScalarFunction (a spline's knots checked here). Its values are of the
+  // kind `output` (an angle, a location); its argument is a coordinate value.
+  ScalarFunction make_function(const DocFunction& f, const PlausibleRange& output) const {
     const double scale = f.scale.value_or(1.0);
+    if (f.scale) plausible(f.key + ".scale", scale, plausible::kFunctionScale);
+    if (f.type == "constant") plausible(f.key + ".value", f.value, output);
+    if (f.type == "linear") {
+      plausible(f.key + ".slope", f.slope, plausible::kFunctionSlope);
+      plausible(f.key + ".intercept", f.intercept, output);
+    }
+    for (std::size_t i = 0; i < f.x.size(); ++i) plausible(index_key(f.key + ".x", i), f.x[i], plausible::kCoordinateValue);
+    for (std::size_t i = 0; i < f.y.size(); ++i) plausible(index_key(f.key + ".y", i), f.y[i], output);
     if (f.type == "constant") return ScalarFunction::constant(f.value, scale);
     if (f.type == "linear") return ScalarFunction::linear(f.slope, f.intercept, scale);
     try {
@@ -166,6 +192,11 @@ class Validator {
       check_name(b.key, b.name, names);
       if (b.is_frame) continue;
       positive(b.key + ".mass", b.mass);
+      plausible(b.key + ".mass", b.mass, plausible::kMass);
+      plausible(b.key + ".com", b.com, plausible::kLocation);
+      for (std::size_t i = 0; i < b.inertia.size(); ++i)
+        if (!(b.inertia[i] >= plausible::kInertia.min && b.inertia[i] <= plausible::kInertia.max))
+          fail(b.key + ".inertia", numbers_text(b.inertia.data(), 6), plausible_rule(plausible::kInertia));
       check_inertia(b);
     }
   }
@@ -176,6 +207,9 @@ class Validator {
     std::map<std::string, std::string> names;
     for (const DocCoordinate& c : doc_.coordinates) {
       check_name(c.key, c.name, names);
+      plausible(c.key + ".default", c.default_value, plausible::kCoordinateValue);
+      plausible(c.key + ".range", c.range_min, plausible::kCoordinateValue);
+      plausible(c.key + ".range", c.range_max, plausible::kCoordinateValue);
       ordered_range(c.key + ".range", c.range_min, c.range_max);
       Coordinate out;
       out.name = c.name;
@@ -187,6 +221,17 @@ class Validator {
       model_.coordinates.push_back(out);
     }
     joint_of_coordinate_.assign(model_.coordinates.size(), -1);
+  }
+
+  // Once the joints say which coordinates rotate: their values are angles.
+  void check_rotational_coordinates() const {
+    for (std::size_t i = 0; i < doc_.coordinates.size(); ++i) {
+      const DocCoordinate& c = doc_.coordinates[i];
+      const PlausibleRange& r = model_.coordinates[i].is_translation ? plausible::kTranslation : plausible::kAngle;
+      plausible(c.key + ".default", c.default_value, r);
+      plausible(c.key + ".range", c.range_min, r);
+      plausible(c.key + ".range", c.range_max, r);
+    }
   }
 
   static std::string strings_text(const std::vector<std::string>& v) {
@@ -235,7 +280,7 @@ class Validator {
       if (a.function.type == "simm_spline")
         fail(a.function.key + ".type", quote(a.function.type),
              "a simm_spline is not supported in a joint transform (supported: constant, linear)");
-      t.function = make_function(a.function);
+      t.function = make_function(a.function, t.is_rotation ? plausible::kAngle : plausible::kLocation);
       if (a.function.type == "constant") {
         if (a.coordinate)
           fail(a.key + ".coordinate", quote(*a.coordinate),
@@ -295,10 +340,18 @@ class Validator {
         fail(j.key + ".child", quote(j.child),
              "is already the child of " + doc_.joints[parent_joint_of_doc_[child]].key);
       parent_joint_of_doc_[child] = static_cast<int>(ji);
+      plausible(j.key + ".location_in_parent", j.location_in_parent, plausible::kLocation);
+      plausible(j.key + ".location_in_child", j.location_in_child, plausible::kLocation);
       out.location_in_parent = j.location_in_parent;
       out.location_in_child = j.location_in_child;
-      if (j.orientation_in_parent) out.R_parent_F = body_fixed_xyz(*j.orientation_in_parent);
-      if (j.orientation_in_child) out.R_child_B = body_fixed_xyz(*j.orientation_in_child);
+      if (j.orientation_in_parent) {
+        plausible(j.key + ".orientation_in_parent", *j.orientation_in_parent, plausible::kAngle);
+        out.R_parent_F = body_fixed_xyz(*j.orientation_in_parent);
+      }
+      if (j.orientation_in_child) {
+        plausible(j.key + ".orientation_in_child", *j.orientation_in_child, plausible::kAngle);
+        out.R_child_B = body_fixed_xyz(*j.orientation_in_child);
+      }
       // Axis: pin only, non-zero, normalised.
       if (out.type == JointType::kPin) {
         if (!j.axis) fail(j.key + ".axis", "", "missing key (a pin joint needs an axis)");
@@ -437,6 +490,7 @@ class Validator {
       Station out;
       out.name = s.name;
       out.body = body_or_frame(s.key + ".body", s.body);
+      plausible(s.key + ".location", s.location, plausible::kLocation);
       out.location_B = s.location;
       out.description = s.description;
       model_.stations.push_back(out);
@@ -450,6 +504,8 @@ class Validator {
       WrapCylinder out;
       out.name = c.name;
       out.body = body_or_frame(c.key + ".body", c.body);
+      plausible(c.key + ".translation", c.translation, plausible::kLocation);
+      plausible(c.key + ".rotation", c.rotation, plausible::kAngle);
       out.translation_B = c.translation;
       // OpenSim xyz_body_rotation: body-fixed X, then Y, then Z.
       out.R_B_C = (Eigen::AngleAxisd(c.rotation.x(), Vec3::UnitX()) *
@@ -458,6 +514,8 @@ class Validator {
                       .toRotationMatrix();
       positive(c.key + ".radius", c.radius);
       positive(c.key + ".length", c.length);
+      plausible(c.key + ".radius", c.radius, plausible::kElementLength);
+      plausible(c.key + ".length", c.length, plausible::kElementLength);
       if (c.quadrant == "all") {
         out.quadrant = {-1, 0};
       } else if (c.quadrant.size() == 2 && (c.quadrant[0] == '+' || c.quadrant[0] == '-') &&
@@ -488,6 +546,12 @@ class Validator {
     for (std::size_t i = 0; i < specs.size(); ++i) spec.parameters[specs[i].name] = values[i];
     spec.text_parameters =
         resolve_text_parameters(text_specs, law.text_parameters, law.name, file_, pkey);
+    // The file is complete: every numeric parameter of the law is given (no silent default).
+    for (const ParamSpec& s : specs)
+      if (!law.parameters.count(s.name))
+        fail(pkey + "." + s.name, "",
+             "missing key (a model file gives every parameter of law " + law.name + "; its published value is " +
+                 shortest_text(s.default_value) + " " + s.unit + ")");
     return Kind::make(law.name, spec.parameters, spec.text_parameters, file_, key);
   }
 
@@ -550,6 +614,8 @@ class Validator {
       if (doc_.bodies[d].is_frame)
         fail(s.key + ".body", quote(s.body), "is a massless frame; a contact sphere needs a body");
       positive(s.key + ".radius", s.radius);
+      plausible(s.key + ".radius", s.radius, plausible::kElementLength);
+      plausible(s.key + ".center", s.center, plausible::kLocation);
       LawSpec spec;
       ContactLaw law = resolve_law<ContactKind>(s.key, s.law, spec);
       // (The law variants have no default constructor: the element is built in one piece.)
@@ -573,12 +639,13 @@ class Validator {
     for (const DocPathPoint& d : p.points) {
       PathPoint point;
       point.body = body_or_frame(d.key + ".body", d.body);
+      plausible(d.key + ".location", d.location, plausible::kLocation);
       point.location_B = d.location;
       if (d.is_moving) {
         // Each component a function of the coordinate; a constant one is a fixed component.
         const int c = coordinate(d.moving_key + ".coordinate", d.moving_coordinate);
         for (int i = 0; i < 3; ++i) {
-          const ScalarFunction f = make_function(d.moving[i]);
+          const ScalarFunction f = make_function(d.moving[i], plausible::kLocation);
           if (d.moving[i].type == "constant") {
             point.location_B[i] = f(0.0);
           } else {
@@ -591,6 +658,8 @@ class Validator {
       if (d.has_condition) {
         point.condition_coordinate = coordinate(d.key + ".condition.coordinate",
                                                 d.condition_coordinate);
+        plausible(d.key + ".condition.range", d.condition_min, plausible::kCoordinateValue);
+        plausible(d.key + ".condition.range", d.condition_max, plausible::kCoordinateValue);
         ordered_range(d.key + ".condition.range", d.condition_min, d.condition_max);
         point.condition_min = d.condition_min;
         point.condition_max = d.condition_max;
@@ -624,7 +693,9 @@ class Validator {
            is_fascia ? "must be \"plantar_fascia\""
                      : "must be \"long_plantar\", \"short_plantar\", \"spring\" or \"other\"");
     positive(f.key + ".slack_length", f.slack_length);
+    plausible(f.key + ".slack_length", f.slack_length, plausible::kElementLength);
     non_negative(f.key + ".area", f.area);
+    plausible(f.key + ".area", f.area, plausible::kArea);
     LawSpec spec;
     PathForceLaw law = resolve_law<PathForceKind>(f.key, f.law, spec);
     PathForceElement out{.name = f.name,
@@ -657,12 +728,25 @@ class Validator {
       positive(m.key + ".passive_shift", h.passive_shift);
       positive(m.key + ".passive_scale", h.passive_scale);
       non_negative(m.key + ".strength", h.strength);
+      plausible(m.key + ".max_isometric_force", h.max_isometric_force, plausible::kMuscleForce);
+      plausible(m.key + ".optimal_fiber_length", h.optimal_fiber_length, plausible::kElementLength);
+      plausible(m.key + ".tendon_slack_length", h.tendon_slack_length, plausible::kElementLength);
+      plausible(m.key + ".max_contraction_velocity", h.max_contraction_velocity, plausible::kContractionVelocity);
+      plausible(m.key + ".tendon_stiffness", h.tendon_stiffness, plausible::kTendonStiffness);
+      plausible(m.key + ".passive_shift", h.passive_shift, plausible::kPassiveFactor);
+      plausible(m.key + ".passive_scale", h.passive_scale, plausible::kPassiveFactor);
+      plausible(m.key + ".strength", h.strength, plausible::kStrength);
       Muscle out;
       out.name = m.name;
       out.hill = h;
       if (m.activation_time) positive(m.key + ".activation_time", *m.activation_time);
       if (m.deactivation_time) positive(m.key + ".deactivation_time", *m.deactivation_time);
+      if (m.activation_time) plausible(m.key + ".activation_time", *m.activation_time, plausible::kTimeConstant);
+      if (m.deactivation_time)
+        plausible(m.key + ".deactivation_time", *m.deactivation_time, plausible::kTimeConstant);
       if (m.specific_tension) positive(m.key + ".specific_tension", *m.specific_tension);
+      if (m.specific_tension)
+        plausible(m.key + ".specific_tension", *m.specific_tension, plausible::kSpecificTension);
       if (m.slow_twitch_ratio && !(*m.slow_twitch_ratio >= 0 && *m.slow_twitch_ratio <= 1))
         fail(m.key + ".slow_twitch_ratio", number_text(*m.slow_twitch_ratio), "must be in [0, 1]");
       out.activation.activation = m.activation_time.value_or(out.activation.activation);
@@ -704,6 +788,10 @@ class Validator {
       out.coordinate = coordinate(a.key + ".coordinate", a.coordinate);
       positive(a.key + ".optimal_force", a.optimal_force);
       positive(a.key + ".activation_time", a.activation_time);
+      plausible(a.key + ".optimal_force", a.optimal_force, plausible::kActuatorForce);
+      plausible(a.key + ".activation_time", a.activation_time, plausible::kTimeConstant);
+      plausible(a.key + ".min_control", a.min_control, plausible::kControl);
+      plausible(a.key + ".max_control", a.max_control, plausible::kControl);
       const double controls[2] = {a.min_control, a.max_control};
       if (!(a.min_control < a.max_control))
         fail(a.key + ".min_control", numbers_text(controls, 2),
@@ -734,6 +822,7 @@ class Validator {
            "must be \"individual\" or \"table\"");
     out.midtarsal_ligaments = g.midtarsal_ligaments;
     non_negative(g.key + ".conditional_point_blend_width", g.conditional_point_blend_width);
+    plausible(g.key + ".conditional_point_blend_width", g.conditional_point_blend_width, plausible::kBlendWidth);
     out.conditional_point_blend_width = g.conditional_point_blend_width;
   }
 
@@ -746,6 +835,10 @@ class Validator {
     out.mtp_coupling = s.mtp_coupling;
     positive("static_test.body_mass", s.body_mass);
     positive("static_test.body_weight_gravity", s.body_weight_gravity);
+    plausible("static_test.knee_angle", s.knee_angle, plausible::kAngle);
+    plausible("static_test.mtp_coupling", s.mtp_coupling, plausible::kCoupling);
+    plausible("static_test.body_mass", s.body_mass, plausible::kSubjectMass);
+    plausible("static_test.body_weight_gravity", s.body_weight_gravity, plausible::kGravityMagnitude);
     out.body_mass = s.body_mass;
     out.body_weight_gravity = s.body_weight_gravity;
     if (s.midtarsal_ligaments != "individual" && s.midtarsal_ligaments != "table")
@@ -757,6 +850,9 @@ class Validator {
       const double v[2] = {b.min, b.max};
       const int c = model_.coordinate_index(b.coordinate);
       if (c < 0) fail(b.key, numbers_text(v, 2), "no coordinate named " + quote(b.coordinate));
+      const PlausibleRange& r = model_.coordinates[c].is_translation ? plausible::kTranslation : plausible::kAngle;
+      plausible(b.key, b.min, r);
+      plausible(b.key, b.max, r);
       ordered_range(b.key, b.min, b.max);
       out.bounds[c] = {b.min, b.max};
     }

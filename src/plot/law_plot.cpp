@@ -16,12 +16,12 @@ constexpr const char* kTendonName = "TendonDeGroote2016";
 
 // Parameters of the two Hill pseudo-laws (defaults: spec foot-model.md §7.2).
 constexpr ParamSpec kMuscleParams[] = {
-    {"activation", 1.0, "1", 0.0, 1.0},
-    {"passive_shift", 0.9, "1"},
-    {"passive_scale", 1.0, "1", 0.0, HUGE_VAL, true},
+    {"activation", 1.0, "1", 1.0, 0.0, 1.0},
+    {"passive_shift", 0.9, "1", 10.0},
+    {"passive_scale", 1.0, "1", 10.0, 0.0, HUGE_VAL, true},
 };
 constexpr ParamSpec kTendonParams[] = {
-    {"tendon_stiffness", 35.0, "1", 0.0, HUGE_VAL, true},
+    {"tendon_stiffness", 35.0, "1", 1e3, 0.0, HUGE_VAL, true},
 };
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {

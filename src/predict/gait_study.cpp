@@ -6,6 +6,7 @@
 
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
+#include "model/law_defaults.hpp"
 #include "model/toml_overrides.hpp"
 #include "model/validate_model.hpp"
 
@@ -285,9 +286,24 @@ std::filesystem::path gait_study_path(const std::string& study) {
   return std::filesystem::path(FOOTBENCH_SOURCE_DIR) / "experiments" / (study + ".toml");
 }
 
+namespace {
+
+GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::path& path);
+
+}  // namespace
+
 GaitStudy read_gait_study(const std::filesystem::path& path) {
+  return gait_study_from_table(parse_toml_file(path, path.string()), path);
+}
+
+GaitStudy parse_gait_study(std::string_view text, const std::filesystem::path& path) {
+  return gait_study_from_table(parse_toml(text, path.string()), path);
+}
+
+namespace {
+
+GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::path& path) {
   const std::string file = path.string();
-  const toml::table root = parse_toml_file(path, file);
   const TableReader r(root, file, "", {"format", "name", "description", "source", "defaults", "cases"});
   if (r.get_string("format") != kFormat) r.fail("format", std::string("must be \"") + kFormat + "\"");
   GaitStudy study;
@@ -348,6 +364,8 @@ GaitStudy read_gait_study(const std::filesystem::path& path) {
   return study;
 }
 
+}  // namespace
+
 GaitCase find_gait_case(const std::string& text) {
   const auto slash = text.rfind('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 == text.size())
@@ -395,11 +413,12 @@ Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_o
       t.insert("name", coordinate + "_insole");
       t.insert("coordinate", coordinate);
       t.insert("law", c.insole->law);
-      if (!c.insole->parameters.empty()) {
-        toml::table params;
-        for (const auto& [k, v] : c.insole->parameters) params.insert(k, v);
-        t.insert("parameters", params);
-      }
+      // The study gives what differs from the law's published parameters; the element lists all.
+      toml::table params;
+      for (const auto& [k, v] : c.insole->parameters) params.insert(k, v);
+      for (const auto& [k, v] : default_law_parameters("coordinate_moments", c.insole->law))
+        if (!params.contains(k)) params.insert(k, v);
+      t.insert("parameters", params);
       t.insert("in_static_tests", false);
       t.insert("in_gait", true);
       t.insert("source", "study case " + c.label() + ": insole");

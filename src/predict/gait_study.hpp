@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,6 +69,8 @@ struct GaitStudy {
 // the source tree.
 std::filesystem::path gait_study_path(const std::string& study);
 GaitStudy read_gait_study(const std::filesystem::path& file);
+// The same from the file's text; relative paths in it are taken from `file`'s folder.
+GaitStudy parse_gait_study(std::string_view text, const std::filesystem::path& file);
 // "<study>/<case>" -> the case (InputError("command line", "case", text, ...) if malformed).
 GaitCase find_gait_case(const std::string& study_slash_case);
 

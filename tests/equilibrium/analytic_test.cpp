@@ -148,7 +148,7 @@ center = [0.004, 0.0, -0.003]
 radius = 0.032
 in_static_tests = true
 law = "SmoothHuntCrossleyContact"
-parameters = {stiffness = 1.0e7, dissipation = 2.0}
+parameters = {stiffness = 1.0e7, dissipation = 2.0, static_friction = 0.8, dynamic_friction = 0.8, viscous_friction = 0.5, transition_velocity = 0.2, constant_contact_force = 1.0e-5, hertz_smoothing = 300.0, hunt_crossley_smoothing = 50.0}
 )" + kStaticTest;
 }
 

@@ -21,7 +21,9 @@
 #include "io/storage.hpp"
 #include "laws/law_table.hpp"
 #include "laws/tabulated_law.hpp"
+#include "model/law_defaults.hpp"
 #include "model/load_model.hpp"
+#include "predict/gait_study.hpp"
 #include "sweep/study.hpp"
 
 namespace footbench::fuzz {
@@ -120,6 +122,7 @@ void storage(std::string_view bytes) {
 void osim(std::string_view bytes) {
   const auto [mode, text] = split_first_line(bytes);
   OsimImportOptions options;
+  options.law_defaults = default_law_parameters;
   bool whole_body = false;
   if (mode == "tibia_foot r") options.side = "r";
   else if (mode == "tibia_foot l") options.side = "l";
@@ -149,13 +152,20 @@ void study(std::string_view bytes) {
   (void)s.task_count();
 }
 
+// A gait study (experiments/gait2024.toml's format): read, every case merged with its bases and
+// checked. The cases' model files are not loaded (the model reader has its own target).
+void gait_study(std::string_view bytes) {
+  const GaitStudy s = parse_gait_study(bytes, fs::path(FOOTBENCH_SOURCE_DIR) / "experiments" / "fuzz_gait.toml");
+  for (const std::string& name : s.case_names) (void)s.at(name).label();
+}
+
 }  // namespace
 
 const std::vector<NamedTarget>& targets() {
   static const std::vector<NamedTarget> all = {
       {"model", model},         {"experiment", experiment}, {"reference", reference},
       {"law_table", law_table}, {"osim", osim},             {"storage", storage},
-      {"study", study},
+      {"study", study},         {"gait_study", gait_study},
   };
   return all;
 }

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "io/osim_import.hpp"
+#include "model/law_defaults.hpp"
 
 namespace footbench::test {
 
@@ -39,6 +40,7 @@ inline void expect_file_is_importer_output(const std::string& osim, const std::s
   OsimImportOptions opt;
   opt.settings_path = settings;
   opt.out_path = model_file;
+  opt.law_defaults = default_law_parameters;
   const std::string text = import_osim_to_text(osim, opt);
   const std::string committed = read_text(model_file);
   if (text == committed) return;

@@ -158,6 +158,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 ImportResult import_whole(const std::string& name, const std::string& osim,
                           const std::string& settings = kWholeBody) {
   OsimImportOptions opt;
+  opt.law_defaults = default_law_parameters;
   opt.settings_path = write_temp(name + ".settings.toml", settings);
   return import_osim(write_temp(name + ".osim", osim), opt);
 }
@@ -256,6 +257,7 @@ TEST(OsimWholeBody, ForcesMovingPointsActuatorsAndContact) {
   EXPECT_TRUE(contains(r.report.unsupported, "unsupported OpenSim element <CoordinateLimitForce name=\"limit\">"));
   // The document is a valid model.
   OsimImportOptions opt;
+  opt.law_defaults = default_law_parameters;
   opt.settings_path = write_temp("forces_valid.settings.toml", kWholeBody);
   const std::string text = import_osim_to_text(write_temp("forces_valid.osim", Tiny{}.text()), opt);
   const Model model = load_model_from_string(text, "tiny_whole.toml");

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -78,6 +79,38 @@ TEST(LawRegistry, OutOfRangeParametersAreInputErrors) {
                      "m.toml: pf.parameters.youngs_modulus = nan: must be a finite number");
   expect_input_error([] { make_path_force_law("PlantarFasciaSong2011", {{"step_gain", 0.0}}, "m.toml", "pf"); },
                      "m.toml: pf.parameters.step_gain = 0: must be > 0");
+}
+
+// A value the law could evaluate but no foot has: refused with the plausible range (issue 12).
+TEST(LawRegistry, ImplausibleMagnitudesAreInputErrors) {
+  expect_input_error(
+      [] { make_contact_law("SmoothHuntCrossleyContact", {{"stiffness", 5e10}}, "m.toml", "contact_spheres[heel_r]"); },
+      "m.toml: contact_spheres[heel_r].parameters.stiffness = 50000000000: outside the plausible range [-1e+10, 1e+10] "
+      "N/m^2 (parameter of law SmoothHuntCrossleyContact; a unit slip?)");
+  expect_input_error(
+      [] { make_path_force_law("PlantarFasciaNatali2010", {{"alpha", 2e3}}, "m.toml", "pf"); },
+      "m.toml: pf.parameters.alpha = 2000: outside the plausible range [-1000, 1000] 1 (parameter of law "
+      "PlantarFasciaNatali2010; a unit slip?)");
+  // At the magnitude itself the value is accepted.
+  EXPECT_NO_THROW(make_path_force_law("PlantarFasciaNatali2010", {{"alpha", 1e3}}, "m.toml", "pf"));
+}
+
+// Every parameter of every law declares a finite magnitude that holds its default and does not
+// contradict its admissible range.
+TEST(LawRegistry, EveryParameterDeclaresAPlausibleMagnitude) {
+  std::vector<LawInfo> all = path_force_laws();
+  for (const LawInfo& i : contact_laws()) all.push_back(i);
+  for (const LawInfo& i : coordinate_moment_laws()) all.push_back(i);
+  std::size_t checked = 0;
+  for (const LawInfo& i : all)
+    for (const ParamSpec& p : i.parameters) {
+      ++checked;
+      EXPECT_TRUE(std::isfinite(p.magnitude) && p.magnitude > 0) << i.name << "." << p.name;
+      EXPECT_LE(std::abs(p.default_value), p.magnitude) << i.name << "." << p.name;
+      EXPECT_LT(-p.magnitude, p.max) << i.name << "." << p.name;
+      EXPECT_GT(p.magnitude, p.min) << i.name << "." << p.name;
+    }
+  EXPECT_GE(checked, 60u);
 }
 
 // Overrides take effect: doubling E doubles the linear fascia force.

@@ -108,7 +108,7 @@ TEST(ModelReading, NonFiniteNumbers) {
             "test.toml: bodies[foot].mass = nan: must be a finite number");
   EXPECT_EQ(edit_error("com = [0.05, -0.02, 0]", "com = [0.05, -inf, 0]"),
             "test.toml: bodies[foot].com[1] = -inf: must be a finite number");
-  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5}", "parameters = {dissipation = nan}"),
+  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5,", "parameters = {dissipation = nan,"),
             "test.toml: contact_spheres[heel].parameters.dissipation = nan: must be a finite number");
 }
 
@@ -304,7 +304,7 @@ TEST(ModelContact, RadiusMustBePositive) {
 
 TEST(ModelContact, DissipationMustBePositive) {
   // The smooth Hunt-Crossley law divides by the dissipation (style.md); its ParamSpec rejects 0.
-  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5}", "parameters = {dissipation = 0}"),
+  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5,", "parameters = {dissipation = 0,"),
             "test.toml: contact_spheres[heel].parameters.dissipation = 0: must be > 0");
 }
 
@@ -312,7 +312,7 @@ TEST(ModelContact, UnknownLawParameter) {
   std::string names;
   for (const ParamSpec& p : contact_law_parameters("SmoothHuntCrossleyContact"))
     names += (names.empty() ? "" : ", ") + std::string(p.name);
-  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5}", "parameters = {stifness = 2}"),
+  EXPECT_EQ(edit_error("parameters = {dissipation = 1.5,", "parameters = {stifness = 2,"),
             "test.toml: contact_spheres[heel].parameters.stifness = 2: law "
             "SmoothHuntCrossleyContact has no parameter 'stifness' (it has: " +
                 names + ")");
@@ -396,17 +396,17 @@ TEST(ModelPaths, FasciaGroupIsPlantarFascia) {
 }
 
 TEST(ModelPaths, UnknownPathForceLaw) {
-  EXPECT_EQ(edit_error("law = \"PlantarFasciaNatali2010\"\nparameters", "law = \"Hooke\"\nparameters"),
+  EXPECT_EQ(edit_error("area = 2.0e-5\nlaw = \"PlantarFasciaNatali2010\"", "area = 2.0e-5\nlaw = \"Hooke\""),
             "test.toml: ligaments[LP1].law = \"Hooke\": unknown path-force law (known: " +
                 joined(path_force_law_names()) + ")");
 }
 
 TEST(ModelPaths, LawParameterOfWrongType) {
-  EXPECT_EQ(edit_error("parameters = {mu = 1.0e6}", "parameters = {mu = true}"),
+  EXPECT_EQ(edit_error("parameters = {mu = 1.0e6,", "parameters = {mu = true,"),
             "test.toml: ligaments[LP1].parameters.mu = true: must be a number (or a string, for a "
             "text parameter of a table law)");
   // A string is a text parameter, which only table-based laws have.
-  EXPECT_EQ(edit_error("parameters = {mu = 1.0e6}", "parameters = {mu = \"big\"}"),
+  EXPECT_EQ(edit_error("parameters = {mu = 1.0e6,", "parameters = {mu = \"big\","),
             "test.toml: ligaments[LP1].parameters.mu = \"big\": law PlantarFasciaNatali2010 has "
             "no text parameter 'mu' (it has: none)");
 }
@@ -466,6 +466,53 @@ TEST(ModelStaticTest, UnknownMidtarsalLigamentMode) {
 TEST(ModelStaticTest, BodyMassMustBePositive) {
   EXPECT_EQ(edit_error("body_mass = 62.0", "body_mass = 0"),
             "test.toml: static_test.body_mass = 0: must be > 0");
+}
+
+// ---- plausible magnitudes (model/plausible_ranges.hpp) and complete law parameters ---------------
+
+// A unit slip in each kind of value: millimetres for metres, grams for kilograms, degrees for
+// radians, an inertia in g cm^2, an absurd gravity. The message names the key, value and range.
+TEST(ModelPlausibleRanges, UnitSlipsAreRefusedWithTheRange) {
+  EXPECT_EQ(edit_error("radius = 0.035", "radius = 35"),
+            "test.toml: contact_spheres[heel].radius = 35: outside the plausible range [1e-05, 5] m (element "
+            "length; a unit slip?)");
+  EXPECT_EQ(edit_error("mass = 3\n", "mass = 3000\n"),
+            "test.toml: bodies[tibia].mass = 3000: outside the plausible range [1e-06, 500] kg (body mass; a unit "
+            "slip?)");
+  EXPECT_EQ(edit_error("location_in_parent = [0, -0.4, 0]", "location_in_parent = [0, -400, 0]"),
+            "test.toml: joints[ankle].location_in_parent = [0, -400, 0]: outside the plausible range [-5, 5] m "
+            "(location component; a unit slip?)");
+  EXPECT_EQ(edit_error("gravity = [0, -9.80665, 0]", "gravity = [0, -980.665, 0]"),
+            "test.toml: gravity = [0, -980.665, 0]: outside the plausible range [-100, 100] m/s^2 (gravity "
+            "component; a unit slip?)");
+  EXPECT_EQ(edit_error("body_mass = 62.0", "body_mass = 62000"),
+            "test.toml: static_test.body_mass = 62000: outside the plausible range [1, 500] kg (subject body "
+            "mass; a unit slip?)");
+  EXPECT_EQ(edit_error("knee_angle = -1.5707963267948966", "knee_angle = -90"),
+            "test.toml: static_test.knee_angle = -90: outside the plausible range [-12.5664, 12.5664] rad (angle; "
+            "a unit slip?)");
+  EXPECT_EQ(edit_error("max_isometric_force = 1558.0", "max_isometric_force = 1558e6"),
+            "test.toml: muscles[gastroc].max_isometric_force = 1.558e+09: outside the plausible range [0.001, "
+            "100000] N (maximal isometric force; a unit slip?)");
+  EXPECT_EQ(edit_error("area = 7.0e-5", "area = 70"),
+            "test.toml: plantar_fascia.area = 70: outside the plausible range [0, 0.01] m^2 (cross-sectional "
+            "area; a unit slip?)");
+}
+
+// The edges of a range are inside it.
+TEST(ModelPlausibleRanges, TheRangeIsInclusive) {
+  EXPECT_NO_THROW(load_model_from_string(edited_model("radius = 0.035", "radius = 5"), "test.toml"));
+  EXPECT_NO_THROW(load_model_from_string(edited_model("mass = 3\n", "mass = 500\n"), "test.toml"));
+}
+
+// A law parameter left out of a model file is an error naming the published value, not a default.
+TEST(ModelLaws, AMissingLawParameterIsAnError) {
+  EXPECT_EQ(edit_error(", hertz_smoothing = 300.0", ""),
+            "test.toml: contact_spheres[heel].parameters.hertz_smoothing: missing key (a model file gives every "
+            "parameter of law SmoothHuntCrossleyContact; its published value is 300 1/m)");
+  EXPECT_EQ(edit_error("{K1 = -2.03, ", "{"),
+            "test.toml: coordinate_moments[ankle_limit].parameters.K1: missing key (a model file gives every "
+            "parameter of law CoordinateLimitTorque; its published value is -2.03 N m)");
 }
 
 }  // namespace

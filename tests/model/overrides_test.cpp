@@ -50,8 +50,21 @@ TEST(ModelOverrides, LockACoordinate) {
   EXPECT_FALSE(load_with({}).coordinates[m.coordinate_index("ankle_angle")].locked);
 }
 
+// A law switched by --set starts from the new law's published parameters, written out; edits of
+// its parameters after the switch apply; the old law's edited values do not follow it.
+TEST(ModelOverrides, ASwitchedLawGetsItsPublishedParameters) {
+  const Model m = load_with({"ligaments[LP1].parameters.mu=2e6", "ligaments[LP1].law=LigamentGefen2002Exponential",
+                             "ligaments[LP1].parameters.c2=9.0"});
+  const PathForceElement& lp1 = m.ligaments[0];
+  EXPECT_EQ(lp1.law_spec.name, "LigamentGefen2002Exponential");
+  EXPECT_EQ(lp1.law_spec.parameters, (std::map<std::string, double>{{"c1", 7.9884e6}, {"c2", 9.0}, {"c3", 1.0018}}));
+  // Setting the law an element already has keeps its parameters (LP1's mu is 1e6 in the file).
+  const Model same = load_with({"ligaments[LP1].law=PlantarFasciaNatali2010"});
+  EXPECT_EQ(same.ligaments[0].law_spec.parameters.at("mu"), 1.0e6);
+}
+
 TEST(ModelOverrides, AddALawParameterWithoutParametersTable) {
-  // The fascia has no `parameters` table in the file: it is created.
+  // The fascia's `parameters` table is edited in place (it is created when an element has none).
   const Model m = load_with({"plantar_fascia.parameters.mu=2e6"});
   EXPECT_EQ(m.plantar_fascia()->law_spec.parameters.at("mu"), 2e6);
   EXPECT_EQ(std::get<PlantarFasciaNatali2010>(m.plantar_fascia()->law).mu, 2e6);

@@ -144,7 +144,7 @@ center = [0.01, -0.02, 0]
 radius = 0.035
 in_static_tests = true
 law = "SmoothHuntCrossleyContact"
-parameters = {dissipation = 1.5}
+parameters = {dissipation = 1.5, stiffness = 1.0e7, static_friction = 0.8, dynamic_friction = 0.8, viscous_friction = 0.5, transition_velocity = 0.2, constant_contact_force = 1.0e-5, hertz_smoothing = 300.0, hunt_crossley_smoothing = 50.0}
 
 [plantar_fascia]
 name = "PlantarFascia"
@@ -152,6 +152,7 @@ group = "plantar_fascia"
 slack_length = 0.146
 area = 7.0e-5
 law = "PlantarFasciaNatali2010"
+parameters = {mu = 14.449e6, k = 254.02e6, alpha = 10.397, poisson_ratio = 0.4, step_gain = 4000.0, step_offset = 1.1}
 path = [
   {body = "foot", location = [0.0, -0.03, 0.0]},
   {body = "foot", location = [0.12, -0.03, 0.0]},
@@ -163,7 +164,7 @@ group = "long_plantar"
 slack_length = 0.05
 area = 2.0e-5
 law = "PlantarFasciaNatali2010"
-parameters = {mu = 1.0e6}
+parameters = {mu = 1.0e6, k = 254.02e6, alpha = 10.397, poisson_ratio = 0.4, step_gain = 4000.0, step_offset = 1.1}
 path = [
   {body = "tibia", location = [0.0, -0.42, 0.0]},
   {body = "foot", location = [0.08, -0.02, 0.0]},
@@ -191,6 +192,7 @@ path = [
 name = "ankle_limit"
 coordinate = "ankle_angle"
 law = "CoordinateLimitTorque"
+parameters = {K1 = -2.03, K2 = 38.11, K3 = 0.18, K4 = -12.12, theta1 = -0.74, theta2 = 0.52}
 in_static_tests = true
 in_gait = true
 

@@ -171,6 +171,7 @@ center = [0.01, -0.02, 0]
 radius = 0.035
 in_static_tests = true
 law = "SmoothHuntCrossleyContact"
+parameters = {stiffness = 1.0e7, dissipation = 2.0, static_friction = 0.8, dynamic_friction = 0.8, viscous_friction = 0.5, transition_velocity = 0.2, constant_contact_force = 1.0e-5, hertz_smoothing = 300.0, hunt_crossley_smoothing = 50.0}
 
 [floor]
 height = 0.0
@@ -181,6 +182,7 @@ group = "plantar_fascia"
 slack_length = 0.146
 area = 7.0e-5
 law = "PlantarFasciaNatali2010"
+parameters = {mu = 14.449e6, k = 254.02e6, alpha = 10.397, poisson_ratio = 0.4, step_gain = 4000.0, step_offset = 1.1}
 path = [
   {body = "foot", location = [0.0, -0.03, 0.0]},
   {body = "foot", location = [0.12, -0.03, 0.0]},
@@ -192,6 +194,7 @@ group = "plantar_fascia"
 slack_length = 0.146
 area = 7.0e-5
 law = "PlantarFasciaNatali2010"
+parameters = {mu = 14.449e6, k = 254.02e6, alpha = 10.397, poisson_ratio = 0.4, step_gain = 4000.0, step_offset = 1.1}
 path = [
   {body = "foot", location = [0.0, -0.03, 0.01]},
   {body = "foot", location = [0.12, -0.03, 0.01]},
