@@ -24,6 +24,7 @@
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
 #include "io/toml_reader.hpp"
+#include "ocp/ipopt_solver.hpp"
 #include "ocp/progress.hpp"
 #include "plot/gait_plot.hpp"
 #include "report/gait_prediction_report.hpp"
@@ -148,6 +149,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   o.tolerance = r.tolerance;
   o.max_iterations = r.max_iterations;
   o.max_wall_time_s = r.max_time_s;
+  o.ordering = r.ordering;
   o.guess = r.guess;
   o.guess_hold_missing = r.guess_hold_missing;
   o.out_root = r.out_root;
@@ -206,6 +208,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--tol", r->tolerance, "IPOPT tolerance (the case's otherwise)")->check(positive_number());
   cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit");
   cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(positive_number());
+  cmd->add_option("--ordering", r->ordering,
+                  "MUMPS ordering: amf (the default: reproducible), metis or scotch (faster, differ from run to run), "
+                  "amd, pord, qamd, auto")
+      ->check(CLI::IsMember(ocp::mumps_orderings()));
   add_threads_option(cmd, r->threads)
       ->description("collocation points evaluated in parallel: N >= 1 or all (default: all cores)");
   cmd->add_option("--compare", r->compare, "a .mot of coordinates overlaid in gait.png");

@@ -41,6 +41,7 @@ struct GaitPredictRequest {
   bool guess_hold_missing = false;
   std::optional<int> mesh, max_iterations;
   std::optional<double> tolerance, max_time_s;
+  std::optional<std::string> ordering;
   int threads = 0;
   std::string compare;  // --compare FILE.mot (labelled by its file name)
   std::vector<ComparedGait> compare_gaits;  // drawn too (validate --gait: the nominal gait)

@@ -15,7 +15,7 @@ namespace footbench {
 struct LigamentQuadratic {
   static constexpr const char* kName = "LigamentQuadratic";
   static constexpr const char* kSummary = "quadratic ligament (worked example of a user law)";
-  static constexpr ParamSpec kParams[] = {{"k", 1.0e8, "Pa", 1e12, 0.0}};  // name, default, unit, min
+  static constexpr ParamSpec kParams[] = {{"k", 1.0e8, "Pa", 1e12, 0.0}};  // name, default, unit, magnitude, min
 
   double k;
 

@@ -40,6 +40,12 @@ struct IpoptOptions {
   HessianMode hessian = HessianMode::kLimitedMemory;
   std::string mu_strategy = "adaptive";
   std::string linear_solver = "mumps";
+  // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order), one of mumps_orderings(). "amf"
+  // (approximate minimum fill) is deterministic: the same problem gives the same iterates in
+  // every process. "metis" and "scotch" (IPOPT's automatic choice) give 1.3-2x faster factorisations
+  // of the gait problems but are randomised in Debian's builds: runs then differ from process to
+  // process after a few iterations (1e-6 relative at iteration 2 of gait1018, measured 2026-12-21).
+  std::string ordering = "amf";
   double tol = 1e-4;              // IPOPT tol (scaled overall optimality error)
   double constr_viol_tol = 1e-6;  // IPOPT constr_viol_tol (unscaled)
   int max_iter = 10000;
@@ -61,6 +67,11 @@ struct IpoptOptions {
   // Any other IPOPT option by name (applied last, so it overrides the fields above).
   std::vector<std::pair<std::string, std::variant<std::string, int, double>>> extra;
 };
+
+// The orderings `IpoptOptions::ordering` takes, in IPOPT's mumps_pivot_order numbering (0 amd,
+// 2 amf, 3 scotch, 4 pord, 5 metis, 6 qamd, 7 auto) and the deterministic ones.
+const std::vector<std::string>& mumps_orderings();     // amd, amf, scotch, pord, metis, qamd, auto
+bool mumps_ordering_is_deterministic(const std::string& ordering);  // amd, amf, pord, qamd
 
 // Calls to one kind of Nlp evaluation and the wall time spent in them.
 struct EvaluationCount {
@@ -86,6 +97,7 @@ struct SolveResult {
   // Multipliers of the constraints and of the lower and upper variable bounds (final iterate only;
   // empty otherwise).
   std::vector<double> lambda, z_lower, z_upper;
+  std::string ordering;              // MUMPS ordering used (IpoptOptions::ordering)
   double objective = 0;              // f(x)
   double constraint_violation = 0;   // max over rows and bounds of the distance outside, unscaled
   int iterations = 0;

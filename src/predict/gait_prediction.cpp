@@ -308,6 +308,7 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
     throw InputError(c.label(), "hessian", "\"exact\"",
                      "the gait problem has no exact Hessian yet; use \"limited_memory\" (L-BFGS, "
                      "as PredSim)");
+  opt.ordering = o.ordering.value_or(c.ordering);
   opt.progress = o.progress;
   if (!o.iterate_file.empty()) {
     const std::filesystem::path file = o.iterate_file;

@@ -34,6 +34,7 @@ struct GaitPredictionOptions {
   std::optional<int> max_iterations;
   std::optional<double> max_wall_time_s;
   std::optional<bool> exact_hessian;
+  std::optional<std::string> ordering;  // MUMPS ordering (the case's otherwise)
   // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate.
   std::filesystem::path guess;
   // A trajectory guess without a column for a free coordinate: an error (false), or the

@@ -6,6 +6,7 @@
 
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
+#include "ocp/ipopt_solver.hpp"
 #include "model/law_defaults.hpp"
 #include "model/toml_overrides.hpp"
 #include "model/validate_model.hpp"
@@ -17,7 +18,7 @@ constexpr const char* kFormat = "footbench-gait-study-1";
 
 // One table of settings (defaults or a case) as read, every key optional.
 struct CasePatch {
-  std::optional<std::string> description, base, model, guess, hessian;
+  std::optional<std::string> description, base, model, guess, hessian, ordering;
   std::vector<std::string> set, remove_muscles, fixed_activation;
   std::vector<std::pair<std::string, double>> lock;
   std::optional<AddedCoordinateMoment> insole;
@@ -39,7 +40,7 @@ struct CasePatch {
 const std::vector<std::string> kCaseKeys = {
     "description", "base", "model", "set", "lock", "remove_muscles", "insole",
     "fixed_activation", "mesh_intervals", "speed", "final_time", "tolerance", "max_iterations",
-    "max_wall_time", "hessian", "guess", "metabolic_smoothing", "tendon_force_upper",
+    "max_wall_time", "hessian", "ordering", "guess", "metabolic_smoothing", "tendon_force_upper",
     "activation_lower", "bounds", "distances", "weights"};
 
 double positive(const TableReader& r, std::string_view k) {
@@ -105,6 +106,15 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
     p.hessian = r.get_string("hessian");
     if (*p.hessian != "limited_memory" && *p.hessian != "exact")
       r.fail("hessian", "must be \"limited_memory\" or \"exact\"");
+  }
+  if (r.has("ordering")) {
+    p.ordering = r.get_string("ordering");
+    const auto& known = ocp::mumps_orderings();
+    if (std::find(known.begin(), known.end(), *p.ordering) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + quote(k);
+      r.fail("ordering", "must be one of " + list + " (MUMPS orderings; amf is reproducible)");
+    }
   }
   if (r.has("guess")) {
     p.guess = r.get_string("guess");
@@ -179,6 +189,7 @@ CasePatch overlay(CasePatch base, const CasePatch& over) {
   take(base.model, over.model);
   take(base.guess, over.guess);
   take(base.hessian, over.hessian);
+  take(base.ordering, over.ordering);
   base.set.insert(base.set.end(), over.set.begin(), over.set.end());
   base.remove_muscles.insert(base.remove_muscles.end(), over.remove_muscles.begin(),
                              over.remove_muscles.end());
@@ -245,6 +256,7 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
   if (p.max_iterations) c.max_iterations = *p.max_iterations;
   if (p.max_wall_time) c.max_wall_time_s = *p.max_wall_time;
   c.exact_hessian = p.hessian && *p.hessian == "exact";
+  if (p.ordering) c.ordering = *p.ordering;
   const std::string g = p.guess.value_or("quasi_random");
   if (g == "antiphase") {
     c.guess.kind = GuessKind::kAntiphase;

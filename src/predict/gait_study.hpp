@@ -54,6 +54,7 @@ struct GaitCase {
   int max_iterations = 10000;
   double max_wall_time_s = 0;  // 0: none
   bool exact_hessian = false;
+  std::string ordering = "amf";  // MUMPS ordering (ocp/ipopt_solver.hpp: amf is reproducible)
   GaitGuess guess;
   std::string label() const { return study + "/" + name; }
 };

@@ -107,6 +107,8 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
         {"constraints_s", s.evaluations.constraints.seconds},
         {"jacobian_s", s.evaluations.jacobian.seconds}}},
       {"hessian", s.hessian == ocp::HessianMode::kExact ? "exact" : "limited-memory (L-BFGS)"},
+      {"linear_solver_ordering", s.ordering},
+      {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
       {"guess", p.guess_description},
       {"mesh_intervals", p.half.N},
@@ -161,7 +163,9 @@ std::string gait_prediction_markdown(const json& r) {
   s << (r["converged"].get<bool>() ? "**Converged**" : "**NOT converged**") << ": IPOPT "
     << r["ipopt_status"].get<std::string>() << ", " << r["iterations"].get<int>() << " iterations, "
     << num("solve_time_s", 1) << " s (evaluations " << num("evaluation_time_s", 1) << " s, IPOPT "
-    << num("ipopt_time_s", 1) << " s); " << r["hessian"].get<std::string>() << "; guess: "
+    << num("ipopt_time_s", 1) << " s); " << r["hessian"].get<std::string>() << "; MUMPS ordering "
+    << r.value("linear_solver_ordering", std::string("?"))
+    << (r.value("reproducible", false) ? " (reproducible)" : " (not reproducible from run to run)") << "; guess: "
     << r["guess"].get<std::string>() << ".\n\n";
   s << "| quantity | value |\n|---|---|\n";
   const std::vector<std::pair<const char*, int>> rows = {

@@ -157,6 +157,30 @@ TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
   fs::remove_all(out);
 }
 
+// The same command twice, in two processes, gives the same iterates to the last bit (the default
+// MUMPS ordering, amf, is deterministic; metis and scotch are not in Debian's builds and made
+// gait1018 runs differ at 1e-6 from iteration 2 on): the last iterate files are byte-identical.
+TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
+  std::string iterate[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = fs::temp_directory_path() / ("footbench_gait_predict_repro_" + std::to_string(k));
+    fs::remove_all(out);
+    const fs::path log = out.string() + ".log";
+    const int rc = run("gait predict gait2024/gait1018 --mesh 8 --tol 1e-3 --max-iter 40 --threads 2 --out " +
+                           out.string(),
+                       log);
+    ASSERT_TRUE(rc == 0 || rc == 3) << text(log);
+    const fs::path dir = out / "gait2024" / "gait1018";
+    const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+    EXPECT_EQ(r["linear_solver_ordering"].get<std::string>(), "amf");
+    EXPECT_TRUE(r["reproducible"].get<bool>());
+    iterate[k] = text(dir / "solution.iterate");
+    ASSERT_FALSE(iterate[k].empty());
+    fs::remove_all(out);
+  }
+  EXPECT_TRUE(iterate[0] == iterate[1]) << "the two runs' iterates differ";
+}
+
 TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_bad.log";
   EXPECT_EQ(run("gait predict gait2024/nope", log), 2);
@@ -169,6 +193,8 @@ TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   EXPECT_NE(text(log).find("--guess"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --law plantar_fascia=PlantarFasciaGefen2002", log), 2);
   EXPECT_NE(text(log).find("plantar_fascia"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --ordering nested", log), 2);
+  EXPECT_NE(text(log).find("--ordering"), std::string::npos) << text(log);
 }
 
 }  // namespace
