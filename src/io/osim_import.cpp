@@ -1687,10 +1687,6 @@ void apply_muscle_rules(toml::table& doc, const toml::array& rules, const std::s
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Every element with a law lists every numeric parameter of it (docs/model-format.md): those the
 // .osim and the settings do not give are the law's published values, written out.
 void complete_law_parameters(toml::table& doc, const LawDefaults& defaults) {

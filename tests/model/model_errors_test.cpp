@@ -471,32 +471,28 @@ TEST(ModelStaticTest, BodyMassMustBePositive) {
 // ---- plausible magnitudes (model/plausible_ranges.hpp) and complete law parameters ---------------
 
 // A unit slip in each kind of value: millimetres for metres, grams for kilograms, degrees for
-// radians, an inertia in g cm^2, an absurd gravity. The message names the key, value and range.
+// radians, a force off by 1e6, mm^2 for m^2, an absurd gravity. The message names the key, value and range.
 TEST(ModelPlausibleRanges, UnitSlipsAreRefusedWithTheRange) {
-  EXPECT_EQ(edit_error("radius = 0.035", "radius = 35"),
-            "test.toml: contact_spheres[heel].radius = 35: outside the plausible range [1e-05, 5] m (element "
-            "length; a unit slip?)");
-  EXPECT_EQ(edit_error("mass = 3\n", "mass = 3000\n"),
-            "test.toml: bodies[tibia].mass = 3000: outside the plausible range [1e-06, 500] kg (body mass; a unit "
-            "slip?)");
-  EXPECT_EQ(edit_error("location_in_parent = [0, -0.4, 0]", "location_in_parent = [0, -400, 0]"),
-            "test.toml: joints[ankle].location_in_parent = [0, -400, 0]: outside the plausible range [-5, 5] m "
-            "(location component; a unit slip?)");
-  EXPECT_EQ(edit_error("gravity = [0, -9.80665, 0]", "gravity = [0, -980.665, 0]"),
-            "test.toml: gravity = [0, -980.665, 0]: outside the plausible range [-100, 100] m/s^2 (gravity "
-            "component; a unit slip?)");
-  EXPECT_EQ(edit_error("body_mass = 62.0", "body_mass = 62000"),
-            "test.toml: static_test.body_mass = 62000: outside the plausible range [1, 500] kg (subject body "
-            "mass; a unit slip?)");
-  EXPECT_EQ(edit_error("knee_angle = -1.5707963267948966", "knee_angle = -90"),
-            "test.toml: static_test.knee_angle = -90: outside the plausible range [-12.5664, 12.5664] rad (angle; "
-            "a unit slip?)");
-  EXPECT_EQ(edit_error("max_isometric_force = 1558.0", "max_isometric_force = 1558e6"),
-            "test.toml: muscles[gastroc].max_isometric_force = 1.558e+09: outside the plausible range [0.001, "
-            "100000] N (maximal isometric force; a unit slip?)");
-  EXPECT_EQ(edit_error("area = 7.0e-5", "area = 70"),
-            "test.toml: plantar_fascia.area = 70: outside the plausible range [0, 0.01] m^2 (cross-sectional "
-            "area; a unit slip?)");
+  struct Slip {
+    const char *from, *to, *key_value, *range;  // the message: "test.toml: KEY = VALUE: outside ... RANGE; ...)"
+  };
+  const Slip slips[] = {
+      {"radius = 0.035", "radius = 35", "contact_spheres[heel].radius = 35", "[1e-05, 5] m (element length"},
+      {"mass = 3\n", "mass = 3000\n", "bodies[tibia].mass = 3000", "[1e-06, 500] kg (body mass"},
+      {"location_in_parent = [0, -0.4, 0]", "location_in_parent = [0, -400, 0]",
+       "joints[ankle].location_in_parent = [0, -400, 0]", "[-5, 5] m (location component"},
+      {"gravity = [0, -9.80665, 0]", "gravity = [0, -980.665, 0]", "gravity = [0, -980.665, 0]",
+       "[-100, 100] m/s^2 (gravity component"},
+      {"body_mass = 62.0", "body_mass = 62000", "static_test.body_mass = 62000", "[1, 500] kg (subject body mass"},
+      {"knee_angle = -1.5707963267948966", "knee_angle = -90", "static_test.knee_angle = -90",
+       "[-12.5664, 12.5664] rad (angle"},
+      {"max_isometric_force = 1558.0", "max_isometric_force = 1558e6", "muscles[gastroc].max_isometric_force = 1.558e+09",
+       "[0.001, 100000] N (maximal isometric force"},
+      {"area = 7.0e-5", "area = 70", "plantar_fascia.area = 70", "[0, 0.01] m^2 (cross-sectional area"},
+  };
+  for (const Slip& s : slips)
+    EXPECT_EQ(edit_error(s.from, s.to), std::string("test.toml: ") + s.key_value + ": outside the plausible range " +
+                                            s.range + "; a unit slip?)");
 }
 
 // The edges of a range are inside it.
