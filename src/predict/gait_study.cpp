@@ -6,10 +6,10 @@
 
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
-#include "ocp/ipopt_solver.hpp"
 #include "model/law_defaults.hpp"
 #include "model/toml_overrides.hpp"
 #include "model/validate_model.hpp"
+#include "ocp/ipopt_solver.hpp"
 
 namespace footbench {
 namespace {

@@ -294,6 +294,7 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nfinal_time = [1.0, 0.5]\n").find("cases.a.final_time"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nbounds = { pelvis_ty = [1.1, 0.5] }\n").find("cases.a.bounds.pelvis_ty"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\ninsole = { law = \"NoSuchLaw\", coordinates = [\"knee_angle_r\"] }\n").find("NoSuchLaw"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nordering = \"nested\"\n").find("cases.a.ordering = \"nested\": must be one of \"amd\", \"amf\""), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
   // An unknown case lists the known ones.
   const std::string unknown = error_of([] { find_gait_case("gait2024/no_such_case"); });
