@@ -123,6 +123,8 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
   const toml::table value_table = parse_value(text, file, key);
   const toml::node& value = *value_table.get("value");
   auto fail = [&](const std::string& rule) { return InputError(file, key, text, "--set: " + rule); };
+  const bool model_document =
+      root.get("format") && root["format"].value_or(std::string()) == "footbench-model-1";
 
   toml::node* cur = &root;
   std::string where;  // key path walked so far, for messages
@@ -140,8 +142,6 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
                                     i + 2 == segs.size() && segs[i + 1].selectors.empty();
       // An optional key of the format that the file leaves out (a muscle's activation_time, a
       // joint's orientation_in_parent, ...) may be added; validation then checks it.
-      const bool model_document =
-          root.get("format") && root["format"].value_or(std::string()) == "footbench-model-1";
       const ModelSectionSpec* section =
           i == 1 && model_document ? find_model_section(segs[0].name) : nullptr;
       const bool format_key =
@@ -160,8 +160,6 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
     }
     where += (where.empty() ? "" : ".") + seg.name;
     if (last && seg.selectors.empty()) {
-      const bool model_document =
-          root.get("format") && root["format"].value_or(std::string()) == "footbench-model-1";
       if (model_document && seg.name == "law" && i > 0) switch_law(*t, segs[0].name, value);
       assign(*t, seg.name, value);
       return;

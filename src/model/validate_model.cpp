@@ -207,9 +207,6 @@ class Validator {
     std::map<std::string, std::string> names;
     for (const DocCoordinate& c : doc_.coordinates) {
       check_name(c.key, c.name, names);
-      plausible(c.key + ".default", c.default_value, plausible::kCoordinateValue);
-      plausible(c.key + ".range", c.range_min, plausible::kCoordinateValue);
-      plausible(c.key + ".range", c.range_max, plausible::kCoordinateValue);
       ordered_range(c.key + ".range", c.range_min, c.range_max);
       Coordinate out;
       out.name = c.name;

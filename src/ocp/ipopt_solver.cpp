@@ -344,26 +344,40 @@ std::string ipopt_status_text(int ipopt_status) {
 
 std::string ipopt_version() { return IPOPT_VERSION; }
 
-const std::vector<std::string>& mumps_orderings() {
-  static const std::vector<std::string> names = {"amd", "amf", "scotch", "pord", "metis", "qamd", "auto"};
-  return names;
-}
-
-bool mumps_ordering_is_deterministic(const std::string& o) {
-  return o == "amd" || o == "amf" || o == "pord" || o == "qamd";
-}
-
 namespace {
 
-int mumps_pivot_order(const std::string& o) {
-  const std::pair<const char*, int> codes[] = {{"amd", 0},   {"amf", 2},  {"scotch", 3}, {"pord", 4},
-                                               {"metis", 5}, {"qamd", 6}, {"auto", 7}};
-  for (const auto& [name, code] : codes)
-    if (o == name) return code;
+// The orderings: name, IPOPT mumps_pivot_order, deterministic in Debian's builds.
+struct MumpsOrdering {
+  const char* name;
+  int code;
+  bool deterministic;
+};
+constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, true},  {"scotch", 3, false},
+                                             {"pord", 4, true},   {"metis", 5, false}, {"qamd", 6, true},
+                                             {"auto", 7, false}};
+
+const MumpsOrdering& mumps_ordering(const std::string& o) {
+  for (const MumpsOrdering& m : kMumpsOrderings)
+    if (o == m.name) return m;
   throw std::invalid_argument("unknown MUMPS ordering \"" + o + "\"");
 }
 
 }  // namespace
+
+const std::vector<std::string>& mumps_orderings() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MumpsOrdering& m : kMumpsOrderings) n.emplace_back(m.name);
+    return n;
+  }();
+  return names;
+}
+
+bool mumps_ordering_is_deterministic(const std::string& o) {
+  for (const MumpsOrdering& m : kMumpsOrderings)
+    if (o == m.name) return m.deterministic;
+  return false;
+}
 
 SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   const Clock::time_point start = Clock::now();
@@ -379,7 +393,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
              std::string(options.hessian == HessianMode::kExact ? "exact" : "limited-memory"));
   set_option(list, "mu_strategy", options.mu_strategy);
   set_option(list, "linear_solver", options.linear_solver);
-  if (options.linear_solver == "mumps") set_option(list, "mumps_pivot_order", mumps_pivot_order(options.ordering));
+  if (options.linear_solver == "mumps") set_option(list, "mumps_pivot_order", mumps_ordering(options.ordering).code);
   set_option(list, "tol", options.tol);
   set_option(list, "constr_viol_tol", options.constr_viol_tol);
   set_option(list, "max_iter", options.max_iter);
