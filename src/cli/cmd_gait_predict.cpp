@@ -227,7 +227,11 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
     r->progress = &std::cout;
     r->command_line = "footbench gait predict " + r->case_path;
     const GaitPredictCommandResult res = run_gait_predict(*r);
-    std::cout << "\n" << ocp::format_summary(res.prediction.solve) << "\n\n"
+    std::cout << "\n" << ocp::format_summary(res.prediction.solve) << "\n";
+    if (!res.prediction.converged() && !res.prediction.solve.largest_dual_infeasibility.empty())
+      std::cout << "largest dual infeasibility at the last iteration (IPOPT's scaled problem):\n"
+                << ocp::format_dual_infeasibility(res.prediction.solve);
+    std::cout << "\n"
               << gait_prediction_markdown(res.report) << "\nwritten: " << res.out_dir.string()
               << "/{gait.mot, grf.mot, activations.sto, tendon_forces.sto, metabolics.sto, id.sto, "
                  "powers.sto, passive.sto, report.md, report.json, manifest.json, gait.png}\n";

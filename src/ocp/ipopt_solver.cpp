@@ -71,6 +71,30 @@ class Adapter : public Ipopt::TNLP {
   }
 
   const std::vector<double>& last_x() const { return last_x_; }
+  // The largest entries of the dual infeasibility at the last accepted iteration, named.
+  std::vector<SolveResult::DualEntry> largest_dual_entries(std::size_t count) const {
+    struct Entry {
+      bool variable;
+      int index;
+      double value;
+    };
+    std::vector<Entry> all;
+    for (std::size_t i = 0; i < grad_lag_x_.size(); ++i)
+      if (grad_lag_x_[i] != 0) all.push_back({true, static_cast<int>(i), grad_lag_x_[i]});
+    for (std::size_t i = 0; i < grad_lag_s_.size(); ++i)
+      if (grad_lag_s_[i] != 0) all.push_back({false, static_cast<int>(i), grad_lag_s_[i]});
+    const std::size_t k = std::min(count, all.size());
+    std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
+                      [](const Entry& a, const Entry& b) { return std::abs(a.value) > std::abs(b.value); });
+    std::vector<SolveResult::DualEntry> out;
+    for (std::size_t i = 0; i < k; ++i) {
+      const Entry& e = all[i];
+      out.push_back({e.variable ? "variable " + nlp_.variable_name(e.index)
+                                : "inequality " + nlp_.constraint_name(e.index),
+                     e.value});
+    }
+    return out;
+  }
   bool have_iterate() const { return have_iterate_; }
   bool finalized() const { return finalized_; }
   int last_iteration() const { return last_iteration_; }
@@ -180,6 +204,13 @@ class Adapter : public Ipopt::TNLP {
     if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
       have_iterate_ = true;
       info.x = last_x_;
+      if (locate_dual_infeasibility(ip_cq)) {
+        const int v = argmax_abs(grad_lag_x_), c = argmax_abs(grad_lag_s_);
+        info.worst_dual_variable = v;
+        info.worst_dual_constraint = c;
+        if (v >= 0) info.worst_dual_variable_value = grad_lag_x_[static_cast<std::size_t>(v)];
+        if (c >= 0) info.worst_dual_constraint_value = grad_lag_s_[static_cast<std::size_t>(c)];
+      }
     }
 
     bool go_on = true;
@@ -274,6 +305,37 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
 
+  // The gradient of the Lagrangian in IPOPT's scaled problem, by variable, and its slack part by
+  // constraint row (inequalities only; 0 for equalities and fixed variables): the entries of
+  // inf_du. IPOPT 3.11 keeps them in its own spaces; the TNLPAdapter maps them back.
+  bool locate_dual_infeasibility(Ipopt::IpoptCalculatedQuantities* ip_cq) {
+    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
+    if (orig == nullptr) return false;
+    auto* adapter = dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp()));
+    if (adapter == nullptr) return false;
+    grad_lag_x_.resize(static_cast<std::size_t>(n_));
+    adapter->ResortX(*ip_cq->curr_grad_lag_x(), grad_lag_x_.data());
+    for (std::size_t i = 0; i < grad_lag_x_.size(); ++i)
+      if (x_lo_[i] == x_hi_[i]) grad_lag_x_[i] = 0;  // fixed: a parameter to IPOPT (ResortX gives its value)
+    Ipopt::SmartPtr<Ipopt::Vector> no_c = ip_cq->curr_c()->MakeNew();
+    no_c->Set(0.0);
+    grad_lag_s_.resize(static_cast<std::size_t>(m_));
+    adapter->ResortG(*no_c, *ip_cq->curr_grad_lag_s(), grad_lag_s_.data());
+    for (std::size_t i = 0; i < grad_lag_s_.size(); ++i)
+      if (g_lo_[i] == g_hi_[i]) grad_lag_s_[i] = 0;  // equalities have no slack
+    return true;
+  }
+  static int argmax_abs(const std::vector<double>& v) {
+    int best = -1;
+    double worst = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (std::abs(v[i]) > worst) {
+        worst = std::abs(v[i]);
+        best = static_cast<int>(i);
+      }
+    return best;
+  }
+
   Nlp& nlp_;
   const IpoptOptions& options_;
   SolveResult& result_;
@@ -282,6 +344,7 @@ class Adapter : public Ipopt::TNLP {
   std::vector<double> x_lo_, x_hi_, g_lo_, g_hi_;
   SparsityPattern jacobian_, hessian_;
   std::vector<double> last_x_;  // the starting point, then the last accepted iterate
+  std::vector<double> grad_lag_x_, grad_lag_s_;  // at the last accepted iterate
   bool have_iterate_ = false;
   bool finalized_ = false;
   int last_iteration_ = -1;
@@ -425,6 +488,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   else
     result.iterations = std::max(0, adapter->last_iteration());
 
+  result.largest_dual_infeasibility = adapter->largest_dual_entries(5);
   if (adapter->finalized()) {
     result.x_source = "final";
   } else {

@@ -97,6 +97,15 @@ struct SolveResult {
   // Multipliers of the constraints and of the lower and upper variable bounds (final iterate only;
   // empty otherwise).
   std::vector<double> lambda, z_lower, z_upper;
+  // Where the dual infeasibility (IPOPT's inf_du) was largest at the last accepted iteration,
+  // largest first: a variable's Lagrangian gradient or an inequality row's slack term, named by
+  // Nlp::variable_name / constraint_name, in IPOPT's scaled problem (the diagnosis of a solve
+  // that stalls with inf_du above its tolerance).
+  struct DualEntry {
+    std::string where;
+    double value = 0;
+  };
+  std::vector<DualEntry> largest_dual_infeasibility;
   std::string ordering;              // MUMPS ordering used (IpoptOptions::ordering)
   double objective = 0;              // f(x)
   double constraint_violation = 0;   // max over rows and bounds of the distance outside, unscaled

@@ -63,6 +63,10 @@ struct IterationInfo {
   bool restoration = false;   // in IPOPT's restoration phase
   double elapsed_s = 0;       // wall time since the solve started
   double evaluation_s = 0;    // of which spent in the problem's evaluations
+  // Where the dual infeasibility is largest at this iterate (in IPOPT's scaled problem): a
+  // variable's Lagrangian gradient, or an inequality row's slack term (-1 / 0 if unknown).
+  int worst_dual_variable = -1, worst_dual_constraint = -1;
+  double worst_dual_variable_value = 0, worst_dual_constraint_value = 0;
   // The current iterate in the problem's variables (n values); empty in the restoration phase,
   // where IPOPT 3.11 keeps it in its restoration problem. Valid only during the call.
   std::span<const double> x;
@@ -111,6 +115,22 @@ class Nlp {
     return {{"constraints", 0, num_constraints()}};
   }
   virtual std::vector<Block> variable_blocks() const { return {{"x", 0, num_variables()}}; }
+  // The name of one variable or constraint row, for a diagnosis ("q[ankle_angle_r] at mesh
+  // point 12"); by default its block and the offset in it ("x[12]").
+  virtual std::string variable_name(int i) const { return block_entry_name(variable_blocks(), i); }
+  virtual std::string constraint_name(int row) const {
+    return block_entry_name(constraint_blocks(), row);
+  }
+
+ protected:
+  static std::string block_entry_name(const std::vector<Block>& blocks, int i) {
+    for (const Block& b : blocks)
+      if (i >= b.first && i < b.first + b.count)
+        return b.name + "[" + std::to_string(i - b.first) + "]";
+    std::string name = "#";  // (not "#" + to_string: GCC 12's bogus -Wrestrict on it)
+    name += std::to_string(i);
+    return name;
+  }
 };
 
 }  // namespace footbench::ocp

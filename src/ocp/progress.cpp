@@ -31,4 +31,14 @@ std::string format_summary(const SolveResult& r) {
   return line;
 }
 
+std::string format_dual_infeasibility(const SolveResult& r) {
+  std::string text;
+  for (const SolveResult::DualEntry& e : r.largest_dual_infeasibility) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%10.3e  ", e.value);
+    text += "  " + std::string(value) + e.where + "\n";
+  }
+  return text;
+}
+
 }  // namespace footbench::ocp

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <numbers>
 #include <atomic>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <stdexcept>
 #include <thread>
 
@@ -797,6 +799,98 @@ std::vector<ocp::Block> GaitOcp::variable_blocks() const {
           {"qdot", off_qd_, off_aa_ - off_qd_}, {"a_act", off_aa_, off_va_ - off_aa_},
           {"v_A", off_va_, off_ea_ - off_va_}, {"e_act", off_ea_, off_df_ - off_ea_},
           {"dfT", off_df_, off_qdd_ - off_df_}, {"qddot", off_qdd_, n_vars_ - off_qdd_}};
+}
+
+namespace {
+std::string at_mesh(int k) { return " at mesh point " + std::to_string(k); }
+std::string at_interval(int k) { return " in interval " + std::to_string(k); }
+std::string at_point(int k, int j) {
+  return " at collocation point " + std::to_string(j) + " of interval " + std::to_string(k);
+}
+}  // namespace
+
+std::string GaitOcp::variable_name(int i) const {
+  auto coordinate = [&](int c) { return model_.coordinates[static_cast<std::size_t>(free_[c])].name; };
+  auto muscle = [&](int m) { return model_.muscles[static_cast<std::size_t>(m)].name; };
+  auto actuator = [&](int a) { return model_.actuators[static_cast<std::size_t>(actuators_[a])].name; };
+  // A block of per-row entries: its offset, entries per row, what a row is, the entry names.
+  enum class Rows { kMesh, kPoints, kIntervals };
+  struct Layout {
+    int offset, width;
+    Rows rows;
+    const char* label;
+    std::function<std::string(int)> entry;
+  };
+  const Layout layout[] = {
+      {off_a_, nm_, Rows::kMesh, "a", muscle},           {off_ac_, nm_, Rows::kPoints, "a", muscle},
+      {off_f_, nm_, Rows::kMesh, "fT", muscle},          {off_fc_, nm_, Rows::kPoints, "fT", muscle},
+      {off_q_, nq_, Rows::kMesh, "q", coordinate},       {off_qc_, nq_, Rows::kPoints, "q", coordinate},
+      {off_qd_, nq_, Rows::kMesh, "qdot", coordinate},   {off_qdc_, nq_, Rows::kPoints, "qdot", coordinate},
+      {off_aa_, na_, Rows::kMesh, "a_act", actuator},    {off_aac_, na_, Rows::kPoints, "a_act", actuator},
+      {off_va_, nm_, Rows::kIntervals, "v_A", muscle},   {off_ea_, na_, Rows::kIntervals, "e_act", actuator},
+      {off_df_, nm_, Rows::kPoints, "dfT", muscle},      {off_qdd_, nq_, Rows::kPoints, "qddot", coordinate}};
+  if (i == i_tf()) return "final time";
+  for (const Layout& b : layout) {
+    const int rows = b.rows == Rows::kMesh ? N_ + 1 : b.rows == Rows::kPoints ? 3 * N_ : N_;
+    if (b.width == 0 || i < b.offset || i >= b.offset + rows * b.width) continue;
+    const int row = (i - b.offset) / b.width, e = (i - b.offset) % b.width;
+    const std::string where = b.rows == Rows::kMesh      ? at_mesh(row)
+                              : b.rows == Rows::kPoints ? at_point(row / 3, row % 3 + 1)
+                                                        : at_interval(row);
+    return std::string(b.label) + "[" + b.entry(e) + "]" + where;
+  }
+  return ocp::Nlp::variable_name(i);
+}
+
+std::string GaitOcp::constraint_name(int row) const {
+  auto coordinate = [&](int c) { return model_.coordinates[static_cast<std::size_t>(free_[c])].name; };
+  auto muscle = [&](int m) { return model_.muscles[static_cast<std::size_t>(m)].name; };
+  auto actuator = [&](int a) { return model_.actuators[static_cast<std::size_t>(actuators_[a])].name; };
+  auto distance = [&](int d) {
+    const DistanceConstraint& dc = settings_.distances[static_cast<std::size_t>(d)];
+    return dc.body1 + "-" + dc.body2;
+  };
+  struct Part {
+    int count;
+    const char* label;
+    std::function<std::string(int)> entry;
+  };
+  auto find = [](const std::vector<Part>& parts, int r, std::string& out) {
+    for (const Part& p : parts) {
+      if (r < p.count) {
+        out = std::string(p.label) + "[" + p.entry(r) + "]";
+        return true;
+      }
+      r -= p.count;
+    }
+    return false;
+  };
+  if (row >= 0 && row < off_sym_) {
+    const int k = row / rows_per_interval_, r = row % rows_per_interval_;
+    std::string name;
+    if (r < 3 * rows_per_point_) {
+      const std::vector<Part> point = {{nm_, "activation collocation", muscle},
+                                       {nm_, "tendon force collocation", muscle},
+                                       {nq_, "position collocation", coordinate},
+                                       {nq_, "velocity collocation", coordinate},
+                                       {na_, "actuator collocation", actuator},
+                                       {nq_, "dynamics", coordinate},
+                                       {nm_, "Hill residual", muscle},
+                                       {nm_, "deactivation rate", muscle},
+                                       {nm_, "activation rate", muscle},
+                                       {nd_, "distance", distance}};
+      if (find(point, r % rows_per_point_, name)) return name + at_point(k, r / rows_per_point_ + 1);
+    } else {
+      const std::vector<Part> continuity = {{nm_, "continuity of a", muscle},
+                                            {nm_, "continuity of fT", muscle},
+                                            {nq_, "continuity of q", coordinate},
+                                            {nq_, "continuity of qdot", coordinate},
+                                            {na_, "continuity of a_act", actuator}};
+      if (find(continuity, r - 3 * rows_per_point_, name)) return name + at_mesh(k + 1);
+    }
+  }
+  if (row == row_speed_) return "average speed";
+  return ocp::Nlp::constraint_name(row);
 }
 
 // ---- decoding --------------------------------------------------------------------------------

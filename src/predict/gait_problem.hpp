@@ -102,6 +102,8 @@ class GaitOcp : public ocp::Nlp {
   void jacobian_values(std::span<const double> x, std::span<double> values) override;
   std::vector<ocp::Block> constraint_blocks() const override;
   std::vector<ocp::Block> variable_blocks() const override;
+  std::string variable_name(int i) const override;      // "q[ankle_angle_r] at mesh point 12"
+  std::string constraint_name(int row) const override;  // "Hill residual[soleus_r] at collocation point 2 of interval 7"
 
   // Starting points (scaled variables).
   std::vector<double> quasi_random_guess() const;               // spec §4.8.1

@@ -41,6 +41,13 @@ double max_of(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : 0.0; 
 
 json nullable(int c, double v) { return c < 0 ? json(nullptr) : json(v); }
 
+json dual_entries(const ocp::SolveResult& s) {
+  json list = json::array();
+  for (const ocp::SolveResult::DualEntry& e : s.largest_dual_infeasibility)
+    list.push_back({{"where", e.where}, {"value", e.value}});
+  return list;
+}
+
 std::string now_utc() {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -107,6 +114,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
         {"constraints_s", s.evaluations.constraints.seconds},
         {"jacobian_s", s.evaluations.jacobian.seconds}}},
       {"hessian", s.hessian == ocp::HessianMode::kExact ? "exact" : "limited-memory (L-BFGS)"},
+      {"largest_dual_infeasibility", dual_entries(s)},
       {"linear_solver_ordering", s.ordering},
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
@@ -182,6 +190,14 @@ std::string gait_prediction_markdown(const json& r) {
     line << std::setprecision(6) << v.get<double>() << " | " << std::fixed << std::setprecision(1)
          << r["objective_terms_percent"][k].get<double>();
     s << "| " << k << " | " << line.str() << " |\n";
+  }
+  if (!r["converged"].get<bool>() && r.contains("largest_dual_infeasibility") &&
+      !r["largest_dual_infeasibility"].empty()) {
+    s << "\n## Largest dual infeasibility at the last iteration (IPOPT's scaled problem)\n\n"
+         "| value | where |\n|---|---|\n";
+    for (const json& e : r["largest_dual_infeasibility"])
+      s << "| " << std::setprecision(4) << e["value"].get<double>() << " | " << e["where"].get<std::string>()
+        << " |\n";
   }
   s << "\nNLP: " << r["variables"].get<int>() << " variables, " << r["equalities"].get<int>()
     << " equalities, " << r["inequalities"].get<int>() << " inequalities, "

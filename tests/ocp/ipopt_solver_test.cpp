@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -117,6 +119,49 @@ TEST(IpoptSolver, ExactHessianNeedsFewerIterationsThanLbfgs) {
     std::cout << "brachistochrone iterations: L-BFGS " << lbfgs.iterations << ", exact "
               << exact.iterations << "\n";
   }
+}
+
+// The diagnosis of a solve that stops before convergence: the largest entries of the dual
+// infeasibility, named by the problem. f = (x0 - 1)^2 + 100 (x1 - 2)^2, unbounded, unconstrained,
+// from (0, 0): the Lagrangian gradient is grad f = (-2, -400); IPOPT's gradient-based scaling
+// (largest gradient to 100) multiplies both by 1/4, so after iteration 0 the entries are -100 at
+// x1 and -0.5 at x0.
+class TwoParabolas : public Nlp {
+ public:
+  int num_variables() const override { return 2; }
+  int num_constraints() const override { return 0; }
+  void variable_bounds(std::span<double> lo, std::span<double> hi) const override {
+    std::fill(lo.begin(), lo.end(), -1e20);
+    std::fill(hi.begin(), hi.end(), 1e20);
+  }
+  void constraint_bounds(std::span<double>, std::span<double>) const override {}
+  void starting_point(std::span<double> x) const override { x[0] = x[1] = 0; }
+  double objective(std::span<const double> x) override {
+    return (x[0] - 1) * (x[0] - 1) + 100 * (x[1] - 2) * (x[1] - 2);
+  }
+  void objective_gradient(std::span<const double> x, std::span<double> g) override {
+    g[0] = 2 * (x[0] - 1);
+    g[1] = 200 * (x[1] - 2);
+  }
+  void constraints(std::span<const double>, std::span<double>) override {}
+  SparsityPattern jacobian_pattern() const override { return {}; }
+  void jacobian_values(std::span<const double>, std::span<double>) override {}
+  std::string variable_name(int i) const override { return i == 0 ? "alpha" : "beta"; }
+};
+
+TEST(IpoptSolver, AnUnconvergedSolveNamesWhereTheDualInfeasibilityIsLargest) {
+  TwoParabolas problem;
+  IpoptOptions o;
+  o.max_iter = 0;
+  const SolveResult r = solve_with_ipopt(problem, o);
+  ASSERT_FALSE(r.converged);
+  ASSERT_EQ(r.largest_dual_infeasibility.size(), 2u);
+  EXPECT_EQ(r.largest_dual_infeasibility[0].where, "variable beta");
+  EXPECT_EQ(r.largest_dual_infeasibility[1].where, "variable alpha");
+  EXPECT_NEAR(r.largest_dual_infeasibility[0].value, -100.0, 1e-9);
+  EXPECT_NEAR(r.largest_dual_infeasibility[1].value, -0.5, 1e-12);
+  const std::string text = format_dual_infeasibility(r);
+  EXPECT_NE(text.find("-1.000e+02  variable beta\n"), std::string::npos) << text;
 }
 
 }  // namespace

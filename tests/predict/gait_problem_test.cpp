@@ -21,6 +21,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -247,6 +248,28 @@ TEST(GaitOcpEvaluation, EveryEntryIsWrittenAndDependsOnXAlone) {
     ASSERT_TRUE(std::isfinite(first[i])) << "entry " << i;
     ASSERT_EQ(first[i], again[i]) << "entry " << i;
   }
+}
+
+// Every variable and constraint row has its own name (the diagnosis of a stalled solve names
+// them), and the names say what the index accessors say.
+TEST(GaitOcpNames, EveryVariableAndRowHasItsOwnName) {
+  Problem p = make_problem("gait1018", 3);
+  const GaitOcp& ocp = *p.ocp;
+  std::set<std::string> variables, rows;
+  for (int i = 0; i < ocp.num_variables(); ++i) variables.insert(ocp.variable_name(i));
+  for (int r = 0; r < ocp.num_constraints(); ++r) rows.insert(ocp.constraint_name(r));
+  EXPECT_EQ(variables.size(), static_cast<std::size_t>(ocp.num_variables()));
+  EXPECT_EQ(rows.size(), static_cast<std::size_t>(ocp.num_constraints()));
+  const Model& m = ocp.model();
+  const int knee = m.coordinate_index("knee_angle_r");
+  const int c = static_cast<int>(std::find(ocp.free_coordinates().begin(), ocp.free_coordinates().end(), knee) -
+                                 ocp.free_coordinates().begin());
+  EXPECT_EQ(ocp.variable_name(ocp.i_tf()), "final time");
+  EXPECT_EQ(ocp.variable_name(ocp.i_q(c, 2)), "q[knee_angle_r] at mesh point 2");
+  EXPECT_EQ(ocp.variable_name(ocp.i_qdd(c, 1, 3)), "qddot[knee_angle_r] at collocation point 3 of interval 1");
+  EXPECT_EQ(ocp.variable_name(ocp.i_va(0, 2)), "v_A[" + m.muscles[0].name + "] in interval 2");
+  EXPECT_EQ(ocp.constraint_name(ocp.num_constraints() - 1), "average speed");
+  EXPECT_EQ(ocp.constraint_name(0), "activation collocation[" + m.muscles[0].name + "] at collocation point 1 of interval 0");
 }
 
 // spec §5.5: PredSim's iteration 0 of the nominal 4-segment problem (N = 100) has objective
