@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli/option_checks.hpp"
+#include "cli/stop_signal.hpp"
 #include "fit/law_edits.hpp"
 #include "gait/trajectory.hpp"
 #include "io/input_error.hpp"
@@ -165,7 +166,11 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (r.progress)
     *r.progress << "gait predict " << c.label() << ": " << c.description << "\n";
   GaitPredictCommandResult result;
-  result.prediction = predict_gait(c, o);
+  {
+    const StopOnSignal on_signal;  // Ctrl-C / SIGTERM: stop at the next iteration, write it all
+    o.stop = on_signal.flag();
+    result.prediction = predict_gait(c, o);
+  }
   GaitPrediction& p = result.prediction;
   GaitPredictionRun run;
   run.command_line = r.command_line;

@@ -310,6 +310,7 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
                      "as PredSim)");
   opt.ordering = o.ordering.value_or(c.ordering);
   opt.progress = o.progress;
+  opt.stop = o.stop;
   if (!o.iterate_file.empty()) {
     const std::filesystem::path file = o.iterate_file;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());

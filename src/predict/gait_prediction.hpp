@@ -9,6 +9,7 @@
 // killed run leaves its state there (a warm start can read it back with --guess).
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -44,6 +45,7 @@ struct GaitPredictionOptions {
   std::filesystem::path out_dir;               // if given, exactly here instead
   int threads = 0;                             // 0: every core
   std::ostream* progress = nullptr;            // per-iteration lines
+  const std::atomic<bool>* stop = nullptr;     // set to stop at the next iteration (not converged)
   // Where the last iterate is kept during the solve (empty: not kept).
   std::filesystem::path iterate_file;
 };

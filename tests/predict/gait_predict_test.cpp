@@ -16,15 +16,23 @@
 // walks.)
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "io/storage.hpp"
+
+extern char** environ;
 
 namespace footbench {
 namespace {
@@ -179,6 +187,41 @@ TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
     fs::remove_all(out);
   }
   EXPECT_TRUE(iterate[0] == iterate[1]) << "the two runs' iterates differ";
+}
+
+// SIGTERM (scancel, a job's time limit) or Ctrl-C during a solve: the run stops at the next
+// iteration and still writes its report and last iterate, marked as not converged, exit status 3
+// (the default action would kill it with nothing written).
+TEST(GaitPredict, ASignalStopsTheSolveAndTheLastIterateIsWritten) {
+  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_signal";
+  fs::remove_all(out);
+  const fs::path log = out.string() + ".log";
+  const std::string cmd = std::string("exec ") + FOOTBENCH_CLI +
+                          " gait predict gait2024/gait1018 --mesh 10 --max-iter 100000 --threads 1 --out " +
+                          out.string() + " > " + log.string() + " 2>&1";
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ), 0);
+  bool started = false;  // iteration 5 printed
+  for (int i = 0; i < 1200 && !started; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    started = text(log).find("\n   5  ") != std::string::npos;
+  }
+  ASSERT_TRUE(started) << text(log);
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n"
+                                 << text(log);
+  EXPECT_EQ(WEXITSTATUS(status), 3) << text(log);
+  const fs::path dir = out / "gait2024" / "gait1018";
+  const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+  EXPECT_FALSE(r["converged"].get<bool>());
+  EXPECT_EQ(r["ipopt_status"].get<std::string>(), "Stopped by the user.");
+  EXPECT_GE(r["iterations"].get<int>(), 5);
+  EXPECT_TRUE(fs::exists(dir / "solution.iterate"));
+  EXPECT_NE(text(dir / "report.md").find("NOT converged"), std::string::npos);
+  fs::remove_all(out);
 }
 
 TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
