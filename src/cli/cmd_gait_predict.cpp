@@ -7,7 +7,10 @@
 // iterate is still written, marked as not converged), 2 for bad input.
 #include "cli/cmd_gait_predict.hpp"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <filesystem>
@@ -43,6 +46,21 @@ std::vector<double> percent_of(const Eigen::VectorXd& time, double period) {
 }
 
 }  // namespace
+
+std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_option(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("command line", "--ipopt", quote(text), "must be NAME=VALUE");
+  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  char* end = nullptr;
+  errno = 0;
+  const long i = std::strtol(value.c_str(), &end, 10);
+  if (*end == '\0' && errno == 0 && i >= INT_MIN && i <= INT_MAX) return {name, static_cast<int>(i)};
+  errno = 0;
+  const double d = std::strtod(value.c_str(), &end);
+  if (*end == '\0' && errno == 0 && std::isfinite(d)) return {name, d};
+  return {name, value};
+}
 
 void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGait>& compare,
                           const std::filesystem::path& file, const std::string& command) {
@@ -151,6 +169,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   o.max_iterations = r.max_iterations;
   o.max_wall_time_s = r.max_time_s;
   o.ordering = r.ordering;
+  for (const std::string& option : r.ipopt_options) o.ipopt_options.push_back(parse_ipopt_option(option));
   o.guess = r.guess;
   o.guess_hold_missing = r.guess_hold_missing;
   o.out_root = r.out_root;
@@ -217,6 +236,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "MUMPS ordering: amf (the default: reproducible), metis or scotch (faster, differ from run to run), "
                   "amd, pord, qamd, auto")
       ->check(CLI::IsMember(ocp::mumps_orderings()));
+  cmd->add_option("--ipopt", r->ipopt_options,
+                  "an IPOPT option NAME=VALUE after the case's (e.g. limited_memory_max_history=20); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   add_threads_option(cmd, r->threads)
       ->description("collocation points evaluated in parallel: N >= 1 or all (default: all cores)");
   cmd->add_option("--compare", r->compare, "a .mot of coordinates overlaid in gait.png");
@@ -235,7 +258,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
     std::cout << "\n" << ocp::format_summary(res.prediction.solve) << "\n";
     if (!res.prediction.converged() && !res.prediction.solve.largest_dual_infeasibility.empty())
       std::cout << "largest dual infeasibility at the last iteration (IPOPT's scaled problem):\n"
-                << ocp::format_dual_infeasibility(res.prediction.solve);
+                << ocp::format_named_values(res.prediction.solve.largest_dual_infeasibility);
+    if (!res.prediction.converged() && !res.prediction.solve.largest_constraint_violation.empty())
+      std::cout << "largest constraint violations (unscaled):\n"
+                << ocp::format_named_values(res.prediction.solve.largest_constraint_violation);
     std::cout << "\n"
               << gait_prediction_markdown(res.report) << "\nwritten: " << res.out_dir.string()
               << "/{gait.mot, grf.mot, activations.sto, tendon_forces.sto, metabolics.sto, id.sto, "

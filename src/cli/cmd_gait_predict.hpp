@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -42,6 +43,7 @@ struct GaitPredictRequest {
   std::optional<int> mesh, max_iterations;
   std::optional<double> tolerance, max_time_s;
   std::optional<std::string> ordering;
+  std::vector<std::string> ipopt_options;  // --ipopt NAME=VALUE
   int threads = 0;
   std::string compare;  // --compare FILE.mot (labelled by its file name)
   std::vector<ComparedGait> compare_gaits;  // drawn too (validate --gait: the nominal gait)
@@ -58,6 +60,9 @@ struct GaitPredictCommandResult {
 };
 
 GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r);
+
+// "--ipopt NAME=VALUE": an integer, else a number, else a string (InputError without "=").
+std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_option(const std::string& text);
 
 ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_ptr<const Model> model,
                                 const std::string& label);

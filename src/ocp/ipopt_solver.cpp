@@ -41,6 +41,39 @@ double bound_violation(std::span<const double> v, std::span<const double> lo,
   return worst;
 }
 
+// The `count` largest distances outside the bounds (rows, then variables), named by the problem.
+std::vector<SolveResult::NamedValue> largest_violations(const Nlp& nlp, std::span<const double> g,
+                                                       std::span<const double> g_lo,
+                                                       std::span<const double> g_hi,
+                                                       std::span<const double> x,
+                                                       std::span<const double> x_lo,
+                                                       std::span<const double> x_hi, std::size_t count) {
+  struct Entry {
+    bool row;
+    int index;
+    double value;
+  };
+  std::vector<Entry> all;
+  auto collect = [&](bool row, std::span<const double> v, std::span<const double> lo, std::span<const double> hi) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double below = lo[i] - v[i], above = v[i] - hi[i];
+      if (below > 0) all.push_back({row, static_cast<int>(i), -below});
+      else if (above > 0) all.push_back({row, static_cast<int>(i), above});
+    }
+  };
+  collect(true, g, g_lo, g_hi);
+  collect(false, x, x_lo, x_hi);
+  const std::size_t k = std::min(count, all.size());
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
+                    [](const Entry& a, const Entry& b) { return std::abs(a.value) > std::abs(b.value); });
+  std::vector<SolveResult::NamedValue> out;
+  for (std::size_t i = 0; i < k; ++i)
+    out.push_back({all[i].row ? "constraint " + nlp.constraint_name(all[i].index)
+                              : "bound of variable " + nlp.variable_name(all[i].index),
+                   all[i].value});
+  return out;
+}
+
 // The TNLP over an Nlp: times every call, remembers the last accepted iterate, runs the hooks
 // and the progress output, and turns the stop conditions into a false from the callback.
 class Adapter : public Ipopt::TNLP {
@@ -72,7 +105,7 @@ class Adapter : public Ipopt::TNLP {
 
   const std::vector<double>& last_x() const { return last_x_; }
   // The largest entries of the dual infeasibility at the last accepted iteration, named.
-  std::vector<SolveResult::DualEntry> largest_dual_entries(std::size_t count) const {
+  std::vector<SolveResult::NamedValue> largest_dual_entries(std::size_t count) const {
     struct Entry {
       bool variable;
       int index;
@@ -86,7 +119,7 @@ class Adapter : public Ipopt::TNLP {
     const std::size_t k = std::min(count, all.size());
     std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
                       [](const Entry& a, const Entry& b) { return std::abs(a.value) > std::abs(b.value); });
-    std::vector<SolveResult::DualEntry> out;
+    std::vector<SolveResult::NamedValue> out;
     for (std::size_t i = 0; i < k; ++i) {
       const Entry& e = all[i];
       out.push_back({e.variable ? "variable " + nlp_.variable_name(e.index)
@@ -259,6 +292,9 @@ class Adapter : public Ipopt::TNLP {
     result_.objective = obj;
     double violation = bound_violation(result_.x, x_lo_, x_hi_);
     if (g) violation = std::max(violation, bound_violation({g, m}, g_lo_, g_hi_));
+    if (g)
+      result_.largest_constraint_violation =
+          largest_violations(nlp_, {g, m}, g_lo_, g_hi_, result_.x, x_lo_, x_hi_, 5);
     result_.constraint_violation = violation;
     finalized_ = true;
   }
@@ -407,6 +443,16 @@ std::string ipopt_status_text(int ipopt_status) {
 
 std::string ipopt_version() { return IPOPT_VERSION; }
 
+std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  try {
+    set_option(*app->Options(), name, value);
+  } catch (const std::invalid_argument&) {
+    return "IPOPT does not take it (an unknown option, a value of the wrong type or out of range)";
+  }
+  return "";
+}
+
 namespace {
 
 // The orderings: name, IPOPT mumps_pivot_order, deterministic in Debian's builds.
@@ -503,6 +549,9 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
       result.constraint_violation =
           std::max(bound_violation(result.x, adapter->x_lower(), adapter->x_upper()),
                    bound_violation(g, adapter->g_lower(), adapter->g_upper()));
+      result.largest_constraint_violation =
+          largest_violations(nlp, g, adapter->g_lower(), adapter->g_upper(), result.x,
+                             adapter->x_lower(), adapter->x_upper(), 5);
     } catch (const EvaluationError& e) {
       result.objective = result.constraint_violation = std::numeric_limits<double>::quiet_NaN();
       result.status += std::string(" (the iterate cannot be evaluated: ") + e.what() + ")";

@@ -101,11 +101,14 @@ struct SolveResult {
   // largest first: a variable's Lagrangian gradient or an inequality row's slack term, named by
   // Nlp::variable_name / constraint_name, in IPOPT's scaled problem (the diagnosis of a solve
   // that stalls with inf_du above its tolerance).
-  struct DualEntry {
+  struct NamedValue {
     std::string where;
     double value = 0;
   };
-  std::vector<DualEntry> largest_dual_infeasibility;
+  std::vector<NamedValue> largest_dual_infeasibility;
+  // The largest violations of the returned iterate (unscaled distance outside the row's or the
+  // variable's bounds, signed: below the lower bound negative), largest first.
+  std::vector<NamedValue> largest_constraint_violation;
   std::string ordering;              // MUMPS ordering used (IpoptOptions::ordering)
   double objective = 0;              // f(x)
   double constraint_violation = 0;   // max over rows and bounds of the distance outside, unscaled
@@ -117,6 +120,9 @@ struct SolveResult {
   double ipopt_time_s = 0;       // the rest: IPOPT's own work (linear algebra, line search, ...)
   EvaluationStatistics evaluations;
 };
+
+// Whether IPOPT takes an option (its name, type and range): empty if it does, else why not.
+std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value);
 
 // IPOPT's text for a return status (its ApplicationReturnStatus codes).
 std::string ipopt_status_text(int ipopt_status);

@@ -31,9 +31,9 @@ std::string format_summary(const SolveResult& r) {
   return line;
 }
 
-std::string format_dual_infeasibility(const SolveResult& r) {
+std::string format_named_values(const std::vector<SolveResult::NamedValue>& entries) {
   std::string text;
-  for (const SolveResult::DualEntry& e : r.largest_dual_infeasibility) {
+  for (const SolveResult::NamedValue& e : entries) {
     char value[32];
     std::snprintf(value, sizeof value, "%10.3e  ", e.value);
     text += "  " + std::string(value) + e.where + "\n";

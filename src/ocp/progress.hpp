@@ -3,12 +3,14 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "ocp/ipopt_solver.hpp"
 
 #include "ocp/nlp.hpp"
 
 namespace footbench::ocp {
 
-struct SolveResult;
 
 // "iter   objective        inf_pr    inf_du    lg(mu)  alpha_pr  elapsed_s"
 std::string progress_header();
@@ -18,8 +20,8 @@ std::string format_progress_line(const IterationInfo& info);
 // "IPOPT: Optimal Solution Found. converged, 25 iterations, objective 12, constraint violation
 // 1e-09; 1.23 s = evaluations 0.40 s + IPOPT 0.80 s + hooks 0.03 s"
 std::string format_summary(const SolveResult& result);
-// The largest entries of the dual infeasibility at the last iteration, one line each:
-// "   1.234e+01  variable qddot[ankle_angle_r] at collocation point 2 of interval 7\n".
-std::string format_dual_infeasibility(const SolveResult& result);
+// Named values (SolveResult::largest_dual_infeasibility, largest_constraint_violation), one line
+// each: "   1.234e+01  variable qddot[ankle_angle_r] at collocation point 2 of interval 7\n".
+std::string format_named_values(const std::vector<SolveResult::NamedValue>& values);
 
 }  // namespace footbench::ocp

@@ -309,6 +309,20 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
                      "the gait problem has no exact Hessian yet; use \"limited_memory\" (L-BFGS, "
                      "as PredSim)");
   opt.ordering = o.ordering.value_or(c.ordering);
+  const auto option_text = [](const std::variant<std::string, int, double>& v) {
+    if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);
+    if (const auto* i = std::get_if<int>(&v)) return std::to_string(*i);
+    return number_text(std::get<double>(v));
+  };
+  for (const auto& [name, value] : c.ipopt_options)
+    if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
+      throw InputError(c.label(), "ipopt." + name, option_text(value), why);
+  for (const auto& [name, value] : o.ipopt_options)
+    if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
+      throw InputError("command line", "--ipopt", name + "=" + option_text(value), why);
+  opt.extra = c.ipopt_options;
+  opt.extra.insert(opt.extra.end(), o.ipopt_options.begin(), o.ipopt_options.end());
+  p.gait_case.ipopt_options = opt.extra;  // as run (reported)
   opt.progress = o.progress;
   opt.stop = o.stop;
   if (!o.iterate_file.empty()) {

@@ -16,6 +16,7 @@
 #include <span>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,6 +37,8 @@ struct GaitPredictionOptions {
   std::optional<double> max_wall_time_s;
   std::optional<bool> exact_hessian;
   std::optional<std::string> ordering;  // MUMPS ordering (the case's otherwise)
+  // IPOPT options by name, after the case's (--ipopt NAME=VALUE).
+  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;
   // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate.
   std::filesystem::path guess;
   // A trajectory guess without a column for a free coordinate: an error (false), or the

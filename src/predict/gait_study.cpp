@@ -26,6 +26,7 @@ struct CasePatch {
   std::optional<double> speed, tolerance, metabolic_smoothing, tendon_force_upper,
       activation_lower, max_wall_time;
   std::optional<std::pair<double, double>> final_time;
+  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt;
   std::optional<std::vector<DistanceConstraint>> distances;
   std::optional<GaitWeights> weights;
   // [bounds] is taken as a whole: a case that gives it gives every rule it wants.
@@ -40,7 +41,7 @@ struct CasePatch {
 const std::vector<std::string> kCaseKeys = {
     "description", "base", "model", "set", "lock", "remove_muscles", "insole",
     "fixed_activation", "mesh_intervals", "speed", "final_time", "tolerance", "max_iterations",
-    "max_wall_time", "hessian", "ordering", "guess", "metabolic_smoothing", "tendon_force_upper",
+    "max_wall_time", "hessian", "ordering", "ipopt", "guess", "metabolic_smoothing", "tendon_force_upper",
     "activation_lower", "bounds", "distances", "weights"};
 
 double positive(const TableReader& r, std::string_view k) {
@@ -114,6 +115,21 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + quote(k);
       r.fail("ordering", "must be one of " + list + " (MUMPS orderings; amf is reproducible)");
+    }
+  }
+  if (r.has("ipopt")) {
+    // IPOPT options by name; footbench's own settings have their own keys.
+    static const std::set<std::string> own = {"tol", "max_iter", "hessian_approximation", "mumps_pivot_order",
+                                              "linear_solver", "max_cpu_time", "print_level", "output_file"};
+    for (const auto& [name, value] : r.get_table("ipopt")) {
+      const std::string n(name.str());
+      const std::string key = r.key("ipopt") + "." + n;
+      if (own.count(n))
+        throw InputError(r.file(), key, "", "is set by footbench's own keys (tolerance, max_iterations, hessian, ordering, ...)");
+      if (const auto* v = value.as_string()) p.ipopt.emplace_back(n, v->get());
+      else if (const auto* i = value.as_integer()) p.ipopt.emplace_back(n, static_cast<int>(i->get()));
+      else if (const auto* f = value.as_floating_point()) p.ipopt.emplace_back(n, f->get());
+      else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
     }
   }
   if (r.has("guess")) {
@@ -190,6 +206,11 @@ CasePatch overlay(CasePatch base, const CasePatch& over) {
   take(base.guess, over.guess);
   take(base.hessian, over.hessian);
   take(base.ordering, over.ordering);
+  for (const auto& o : over.ipopt) {  // by name: the case's value replaces its base's
+    auto it = std::find_if(base.ipopt.begin(), base.ipopt.end(), [&](const auto& b) { return b.first == o.first; });
+    if (it == base.ipopt.end()) base.ipopt.push_back(o);
+    else it->second = o.second;
+  }
   base.set.insert(base.set.end(), over.set.begin(), over.set.end());
   base.remove_muscles.insert(base.remove_muscles.end(), over.remove_muscles.begin(),
                              over.remove_muscles.end());
@@ -257,6 +278,7 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
   if (p.max_wall_time) c.max_wall_time_s = *p.max_wall_time;
   c.exact_hessian = p.hessian && *p.hessian == "exact";
   if (p.ordering) c.ordering = *p.ordering;
+  c.ipopt_options = p.ipopt;
   const std::string g = p.guess.value_or("quasi_random");
   if (g == "antiphase") {
     c.guess.kind = GuessKind::kAntiphase;

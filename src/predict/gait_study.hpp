@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "model/model.hpp"
@@ -55,6 +56,9 @@ struct GaitCase {
   double max_wall_time_s = 0;  // 0: none
   bool exact_hessian = false;
   std::string ordering = "amf";  // MUMPS ordering (ocp/ipopt_solver.hpp: amf is reproducible)
+  // Further IPOPT options by name (study key `ipopt`), applied after footbench's own; IPOPT
+  // checks names, types and ranges when the solve starts.
+  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;
   GaitGuess guess;
   std::string label() const { return study + "/" + name; }
 };

@@ -41,9 +41,15 @@ double max_of(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : 0.0; 
 
 json nullable(int c, double v) { return c < 0 ? json(nullptr) : json(v); }
 
-json dual_entries(const ocp::SolveResult& s) {
+json ipopt_options_json(const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& options) {
+  json j = json::object();
+  for (const auto& [name, value] : options) std::visit([&, &n = name](const auto& v) { j[n] = v; }, value);
+  return j;
+}
+
+json named_values(const std::vector<ocp::SolveResult::NamedValue>& values) {
   json list = json::array();
-  for (const ocp::SolveResult::DualEntry& e : s.largest_dual_infeasibility)
+  for (const ocp::SolveResult::NamedValue& e : values)
     list.push_back({{"where", e.where}, {"value", e.value}});
   return list;
 }
@@ -114,8 +120,10 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
         {"constraints_s", s.evaluations.constraints.seconds},
         {"jacobian_s", s.evaluations.jacobian.seconds}}},
       {"hessian", s.hessian == ocp::HessianMode::kExact ? "exact" : "limited-memory (L-BFGS)"},
-      {"largest_dual_infeasibility", dual_entries(s)},
+      {"largest_dual_infeasibility", named_values(s.largest_dual_infeasibility)},
+      {"largest_constraint_violation", named_values(s.largest_constraint_violation)},
       {"linear_solver_ordering", s.ordering},
+      {"ipopt_options", ipopt_options_json(p.gait_case.ipopt_options)},
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
       {"guess", p.guess_description},
@@ -175,6 +183,8 @@ std::string gait_prediction_markdown(const json& r) {
     << r.value("linear_solver_ordering", std::string("?"))
     << (r.value("reproducible", false) ? " (reproducible)" : " (not reproducible from run to run)") << "; guess: "
     << r["guess"].get<std::string>() << ".\n\n";
+  if (r.contains("ipopt_options") && !r["ipopt_options"].empty())
+    s << "IPOPT options beyond footbench's: `" << r["ipopt_options"].dump() << "`.\n\n";
   s << "| quantity | value |\n|---|---|\n";
   const std::vector<std::pair<const char*, int>> rows = {
       {"objective", 4}, {"constraint_violation", 10}, {"stride_time_s", 4}, {"stride_length_m", 4},
@@ -191,14 +201,15 @@ std::string gait_prediction_markdown(const json& r) {
          << r["objective_terms_percent"][k].get<double>();
     s << "| " << k << " | " << line.str() << " |\n";
   }
-  if (!r["converged"].get<bool>() && r.contains("largest_dual_infeasibility") &&
-      !r["largest_dual_infeasibility"].empty()) {
-    s << "\n## Largest dual infeasibility at the last iteration (IPOPT's scaled problem)\n\n"
-         "| value | where |\n|---|---|\n";
-    for (const json& e : r["largest_dual_infeasibility"])
+  const auto named = [&](const char* key, const char* title) {
+    if (r["converged"].get<bool>() || !r.contains(key) || r[key].empty()) return;
+    s << "\n## " << title << "\n\n| value | where |\n|---|---|\n";
+    for (const json& e : r[key])
       s << "| " << std::setprecision(4) << e["value"].get<double>() << " | " << e["where"].get<std::string>()
         << " |\n";
-  }
+  };
+  named("largest_dual_infeasibility", "Largest dual infeasibility at the last iteration (IPOPT's scaled problem)");
+  named("largest_constraint_violation", "Largest constraint violations (unscaled)");
   s << "\nNLP: " << r["variables"].get<int>() << " variables, " << r["equalities"].get<int>()
     << " equalities, " << r["inequalities"].get<int>() << " inequalities, "
     << r["mesh_intervals"].get<int>() << " mesh intervals (Radau IIA, degree 3).\n";

@@ -160,7 +160,7 @@ TEST(IpoptSolver, AnUnconvergedSolveNamesWhereTheDualInfeasibilityIsLargest) {
   EXPECT_EQ(r.largest_dual_infeasibility[1].where, "variable alpha");
   EXPECT_NEAR(r.largest_dual_infeasibility[0].value, -100.0, 1e-9);
   EXPECT_NEAR(r.largest_dual_infeasibility[1].value, -0.5, 1e-12);
-  const std::string text = format_dual_infeasibility(r);
+  const std::string text = format_named_values(r.largest_dual_infeasibility);
   EXPECT_NE(text.find("-1.000e+02  variable beta\n"), std::string::npos) << text;
 }
 

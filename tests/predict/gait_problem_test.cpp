@@ -300,6 +300,19 @@ std::string error_of(const std::function<void()>& f) {
   return "";
 }
 
+// IPOPT options of a study: by type, and a case's value replaces its base's of the same name.
+TEST(GaitStudy, IpoptOptionsAreReadByTypeAndOverlaidByName) {
+  const std::string text = "format = \"footbench-gait-study-1\"\nname = \"s\"\ndescription = \"d\"\n"
+                           "[defaults]\ndescription = \"x\"\nmodel = \"m.toml\"\n"
+                           "ipopt = { limited_memory_max_history = 6, mu_strategy = \"monotone\" }\n"
+                           "[cases.a]\ndescription = \"a\"\nipopt = { limited_memory_max_history = 20, mu_init = 0.01 }\n";
+  const GaitStudy s = parse_gait_study(text, fs::temp_directory_path() / "s.toml");
+  using Value = std::variant<std::string, int, double>;
+  const std::vector<std::pair<std::string, Value>> expected = {
+      {"limited_memory_max_history", Value(20)}, {"mu_strategy", Value(std::string("monotone"))}, {"mu_init", Value(0.01)}};
+  EXPECT_EQ(s.at("a").ipopt_options, expected);
+}
+
 TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   const fs::path dir = fs::temp_directory_path() / "footbench_gait_study_test";
   fs::create_directories(dir);
@@ -318,6 +331,8 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nbounds = { pelvis_ty = [1.1, 0.5] }\n").find("cases.a.bounds.pelvis_ty"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\ninsole = { law = \"NoSuchLaw\", coordinates = [\"knee_angle_r\"] }\n").find("NoSuchLaw"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nordering = \"nested\"\n").find("cases.a.ordering = \"nested\": must be one of \"amd\", \"amf\""), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { tol = 1e-3 }\n").find("cases.a.ipopt.tol: is set by footbench's own keys"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { mu_init = [1] }\n").find("cases.a.ipopt.mu_init: must be a string, an integer or a number"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
   // An unknown case lists the known ones.
   const std::string unknown = error_of([] { find_gait_case("gait2024/no_such_case"); });
