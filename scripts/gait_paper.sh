@@ -6,21 +6,37 @@
 # gait.png are copied to docs/gait-paper/<case>_N<mesh>/. Peak memory from /usr/bin/time when
 # present. A killed run keeps its last iterate in results/gait_paper/<mesh>/gait2024/<case>.last_iterate;
 # rerun with RESUME=1 to start from it.
+# GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
+# §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
+# results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
 #   scripts/gait_paper.sh                 # all three
 #   scripts/gait_paper.sh sagittal_4seg:50
+#   GUESS=ik scripts/gait_paper.sh nominal_4seg:50
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh >/dev/null
 runs=("$@")
 [ ${#runs[@]} -gt 0 ] || runs=(sagittal_4seg:50 nominal_4seg:50 nominal_4seg:100)
+suffix=
+guess_file=
+case "${GUESS:-}" in
+  "") ;;
+  ik) guess_file=../shared/reference_data/gait/IK_Guess_Full_GC.mot; suffix=_ik ;;
+  *) guess_file=$GUESS; suffix=_$(basename "${GUESS%.*}") ;;
+esac
+if [ -n "$guess_file" ] && [ ! -f "$guess_file" ]; then
+  echo "gait_paper: GUESS=$GUESS: no file $guess_file" >&2
+  exit 2
+fi
 status=0
 for run in "${runs[@]}"; do
   case_name=${run%%:*}
   mesh=${run##*:}
-  root=results/gait_paper/$mesh
+  root=results/gait_paper/$mesh$suffix
   mkdir -p "$root"
   guess=()
+  [ -n "$guess_file" ] && guess=(--guess "$guess_file" --guess-missing default)
   if [ "${RESUME:-0}" = 1 ] && [ -f "$root/gait2024/$case_name.last_iterate" ]; then
     guess=(--guess "$root/gait2024/$case_name.last_iterate")
   fi
@@ -35,7 +51,7 @@ for run in "${runs[@]}"; do
   set -e
   grep -E "IPOPT:|Maximum resident" "$log" || true
   if [ -f "$root/gait2024/$case_name/report.json" ]; then
-    dest=docs/gait-paper/${case_name}_N$mesh
+    dest=docs/gait-paper/${case_name}_N$mesh$suffix
     mkdir -p "$dest"
     cp "$root/gait2024/$case_name/report.json" "$root/gait2024/$case_name/report.md" \
        "$root/gait2024/$case_name/gait.png" "$dest/"

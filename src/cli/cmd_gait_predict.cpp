@@ -182,8 +182,13 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (!r.compare.empty()) inputs.push_back(r.compare);
   OutputDir out(target, inputs);  // a bad --out is refused before the solve
   o.iterate_file = target.string() + ".last_iterate";
-  if (r.progress)
-    *r.progress << "gait predict " << c.label() << ": " << c.description << "\n";
+  if (r.progress) {
+    // The case's description names its own mesh; a --mesh run says what it uses.
+    const int mesh = o.mesh_intervals.value_or(c.ocp.mesh_intervals);
+    *r.progress << "gait predict " << c.label() << ": " << c.description
+                << (mesh != c.ocp.mesh_intervals ? " [this run: " + std::to_string(mesh) + " mesh intervals]" : "")
+                << "\n";
+  }
   GaitPredictCommandResult result;
   {
     const StopOnSignal on_signal;  // Ctrl-C / SIGTERM: stop at the next iteration, write it all
