@@ -41,37 +41,45 @@ double bound_violation(std::span<const double> v, std::span<const double> lo,
   return worst;
 }
 
-// The `count` largest distances outside the bounds (rows, then variables), named by the problem.
-std::vector<SolveResult::NamedValue> largest_violations(const Nlp& nlp, std::span<const double> g,
-                                                       std::span<const double> g_lo,
-                                                       std::span<const double> g_hi,
-                                                       std::span<const double> x,
-                                                       std::span<const double> x_lo,
-                                                       std::span<const double> x_hi, std::size_t count) {
-  struct Entry {
-    bool row;
-    int index;
-    double value;
-  };
-  std::vector<Entry> all;
-  auto collect = [&](bool row, std::span<const double> v, std::span<const double> lo, std::span<const double> hi) {
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const double below = lo[i] - v[i], above = v[i] - hi[i];
-      if (below > 0) all.push_back({row, static_cast<int>(i), -below});
-      else if (above > 0) all.push_back({row, static_cast<int>(i), above});
-    }
-  };
-  collect(true, g, g_lo, g_hi);
-  collect(false, x, x_lo, x_hi);
+// An entry of a vector of the solve (a variable's or a row's), by index.
+struct IndexedValue {
+  bool variable;
+  int index;
+  double value;
+};
+
+// The `count` entries of largest magnitude, largest first, named by `name`.
+template <typename Name>
+std::vector<SolveResult::NamedValue> largest_named(std::vector<IndexedValue> all, std::size_t count,
+                                                   const Name& name) {
   const std::size_t k = std::min(count, all.size());
   std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
-                    [](const Entry& a, const Entry& b) { return std::abs(a.value) > std::abs(b.value); });
+                    [](const IndexedValue& a, const IndexedValue& b) { return std::abs(a.value) > std::abs(b.value); });
   std::vector<SolveResult::NamedValue> out;
-  for (std::size_t i = 0; i < k; ++i)
-    out.push_back({all[i].row ? "constraint " + nlp.constraint_name(all[i].index)
-                              : "bound of variable " + nlp.variable_name(all[i].index),
-                   all[i].value});
+  for (std::size_t i = 0; i < k; ++i) out.push_back({name(all[i]), all[i].value});
   return out;
+}
+
+// The largest distances outside the bounds (rows and variables; below the lower bound negative).
+std::vector<SolveResult::NamedValue> largest_violations(const Nlp& nlp, std::span<const double> g,
+                                                        std::span<const double> g_lo,
+                                                        std::span<const double> g_hi,
+                                                        std::span<const double> x,
+                                                        std::span<const double> x_lo,
+                                                        std::span<const double> x_hi, std::size_t count) {
+  std::vector<IndexedValue> all;
+  auto collect = [&](bool variable, std::span<const double> v, std::span<const double> lo, std::span<const double> hi) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double below = lo[i] - v[i], above = v[i] - hi[i];
+      if (below > 0) all.push_back({variable, static_cast<int>(i), -below});
+      else if (above > 0) all.push_back({variable, static_cast<int>(i), above});
+    }
+  };
+  collect(false, g, g_lo, g_hi);
+  collect(true, x, x_lo, x_hi);
+  return largest_named(std::move(all), count, [&](const IndexedValue& e) {
+    return e.variable ? "bound of variable " + nlp.variable_name(e.index) : "constraint " + nlp.constraint_name(e.index);
+  });
 }
 
 // The TNLP over an Nlp: times every call, remembers the last accepted iterate, runs the hooks
@@ -106,27 +114,14 @@ class Adapter : public Ipopt::TNLP {
   const std::vector<double>& last_x() const { return last_x_; }
   // The largest entries of the dual infeasibility at the last accepted iteration, named.
   std::vector<SolveResult::NamedValue> largest_dual_entries(std::size_t count) const {
-    struct Entry {
-      bool variable;
-      int index;
-      double value;
-    };
-    std::vector<Entry> all;
+    std::vector<IndexedValue> all;
     for (std::size_t i = 0; i < grad_lag_x_.size(); ++i)
       if (grad_lag_x_[i] != 0) all.push_back({true, static_cast<int>(i), grad_lag_x_[i]});
     for (std::size_t i = 0; i < grad_lag_s_.size(); ++i)
       if (grad_lag_s_[i] != 0) all.push_back({false, static_cast<int>(i), grad_lag_s_[i]});
-    const std::size_t k = std::min(count, all.size());
-    std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end(),
-                      [](const Entry& a, const Entry& b) { return std::abs(a.value) > std::abs(b.value); });
-    std::vector<SolveResult::NamedValue> out;
-    for (std::size_t i = 0; i < k; ++i) {
-      const Entry& e = all[i];
-      out.push_back({e.variable ? "variable " + nlp_.variable_name(e.index)
-                                : "inequality " + nlp_.constraint_name(e.index),
-                     e.value});
-    }
-    return out;
+    return largest_named(std::move(all), count, [&](const IndexedValue& e) {
+      return e.variable ? "variable " + nlp_.variable_name(e.index) : "inequality " + nlp_.constraint_name(e.index);
+    });
   }
   bool have_iterate() const { return have_iterate_; }
   bool finalized() const { return finalized_; }
@@ -237,12 +232,9 @@ class Adapter : public Ipopt::TNLP {
     if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
       have_iterate_ = true;
       info.x = last_x_;
-      if (locate_dual_infeasibility(ip_cq)) {
-        const int v = argmax_abs(grad_lag_x_), c = argmax_abs(grad_lag_s_);
-        info.worst_dual_variable = v;
-        info.worst_dual_constraint = c;
-        if (v >= 0) info.worst_dual_variable_value = grad_lag_x_[static_cast<std::size_t>(v)];
-        if (c >= 0) info.worst_dual_constraint_value = grad_lag_s_[static_cast<std::size_t>(c)];
+      if (!locate_dual_infeasibility(ip_cq)) {  // not known at this iterate
+        grad_lag_x_.clear();
+        grad_lag_s_.clear();
       }
     }
 
@@ -361,17 +353,6 @@ class Adapter : public Ipopt::TNLP {
       if (g_lo_[i] == g_hi_[i]) grad_lag_s_[i] = 0;  // equalities have no slack
     return true;
   }
-  static int argmax_abs(const std::vector<double>& v) {
-    int best = -1;
-    double worst = 0;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (std::abs(v[i]) > worst) {
-        worst = std::abs(v[i]);
-        best = static_cast<int>(i);
-      }
-    return best;
-  }
-
   Nlp& nlp_;
   const IpoptOptions& options_;
   SolveResult& result_;

@@ -63,10 +63,6 @@ struct IterationInfo {
   bool restoration = false;   // in IPOPT's restoration phase
   double elapsed_s = 0;       // wall time since the solve started
   double evaluation_s = 0;    // of which spent in the problem's evaluations
-  // Where the dual infeasibility is largest at this iterate (in IPOPT's scaled problem): a
-  // variable's Lagrangian gradient, or an inequality row's slack term (-1 / 0 if unknown).
-  int worst_dual_variable = -1, worst_dual_constraint = -1;
-  double worst_dual_variable_value = 0, worst_dual_constraint_value = 0;
   // The current iterate in the problem's variables (n values); empty in the restoration phase,
   // where IPOPT 3.11 keeps it in its restoration problem. Valid only during the call.
   std::span<const double> x;
