@@ -7,6 +7,7 @@
 // iterate is still written, marked as not converged), 2 for bad input.
 #include "cli/cmd_gait_predict.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -52,6 +53,10 @@ std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_optio
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw InputError("command line", "--ipopt", quote(text), "must be NAME=VALUE");
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  const std::vector<std::string>& own = ocp::ipopt_options_set_by_fields();
+  if (std::find(own.begin(), own.end(), name) != own.end())
+    throw InputError("command line", "--ipopt", quote(text),
+                     "is set by footbench's own options (--tol, --max-iter, --ordering, ...)");
   char* end = nullptr;
   errno = 0;
   const long i = std::strtol(value.c_str(), &end, 10);

@@ -424,6 +424,14 @@ std::string ipopt_status_text(int ipopt_status) {
 
 std::string ipopt_version() { return IPOPT_VERSION; }
 
+const std::vector<std::string>& ipopt_options_set_by_fields() {
+  // Those with a footbench setting of their own (a study key or a command-line option), and the
+  // linear solver: the build has MUMPS.
+  static const std::vector<std::string> names = {"tol", "max_iter", "hessian_approximation",
+                                                 "mumps_pivot_order", "linear_solver", "sb"};
+  return names;
+}
+
 std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   try {

@@ -121,6 +121,11 @@ struct SolveResult {
   EvaluationStatistics evaluations;
 };
 
+// The IPOPT options that footbench sets from settings of its own (tol, max_iter,
+// hessian_approximation, mumps_pivot_order) or fixes (linear_solver mumps, sb): a study's or the
+// command line's further options must not name them.
+const std::vector<std::string>& ipopt_options_set_by_fields();
+
 // Whether IPOPT takes an option (its name, type and range): empty if it does, else why not.
 std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value);
 

@@ -119,12 +119,11 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
   }
   if (r.has("ipopt")) {
     // IPOPT options by name; footbench's own settings have their own keys.
-    static const std::set<std::string> own = {"tol", "max_iter", "hessian_approximation", "mumps_pivot_order",
-                                              "linear_solver", "max_cpu_time", "print_level", "output_file"};
+    const std::vector<std::string>& own = ocp::ipopt_options_set_by_fields();
     for (const auto& [name, value] : r.get_table("ipopt")) {
       const std::string n(name.str());
       const std::string key = r.key("ipopt") + "." + n;
-      if (own.count(n))
+      if (std::find(own.begin(), own.end(), n) != own.end())
         throw InputError(r.file(), key, "", "is set by footbench's own keys (tolerance, max_iterations, hessian, ordering, ...)");
       if (const auto* v = value.as_string()) p.ipopt.emplace_back(n, v->get());
       else if (const auto* i = value.as_integer()) p.ipopt.emplace_back(n, static_cast<int>(i->get()));

@@ -242,6 +242,8 @@ TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   EXPECT_NE(text(log).find("--ipopt = no_such_option=3: IPOPT does not take it"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --ipopt limited_memory_max_history=many", log), 2);
   EXPECT_NE(text(log).find("limited_memory_max_history=\"many\""), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --ipopt tol=1e-2", log), 2);
+  EXPECT_NE(text(log).find("is set by footbench's own options"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --ipopt tol", log), 2);
   EXPECT_NE(text(log).find("must be NAME=VALUE"), std::string::npos) << text(log);
 }
