@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "io/toml_reader.hpp"
@@ -126,7 +127,11 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       if (std::find(own.begin(), own.end(), n) != own.end())
         throw InputError(r.file(), key, "", "is set by footbench's own keys (tolerance, max_iterations, hessian, ordering, ...)");
       if (const auto* v = value.as_string()) p.ipopt.emplace_back(n, v->get());
-      else if (const auto* i = value.as_integer()) p.ipopt.emplace_back(n, static_cast<int>(i->get()));
+      else if (const auto* i = value.as_integer()) {
+        if (i->get() < std::numeric_limits<int>::min() || i->get() > std::numeric_limits<int>::max())
+          throw InputError(r.file(), key, std::to_string(i->get()), "must fit in a 32-bit integer (an IPOPT option)");
+        p.ipopt.emplace_back(n, static_cast<int>(i->get()));
+      }
       else if (const auto* f = value.as_floating_point()) p.ipopt.emplace_back(n, f->get());
       else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
     }
