@@ -34,6 +34,7 @@
 // Path forces: ligaments, tables, none.
 #include "laws/ligament_gefen2002_exponential.hpp"
 #include "laws/ligament_gefen2002_exponential_linear.hpp"
+#include "laws/ligament_gefen2002_exponential_smooth.hpp"
 #include "laws/ligament_gefen2002_polynomial.hpp"
 #include "laws/ligament_quadratic.hpp"
 #include "laws/path_force_none.hpp"
@@ -49,6 +50,7 @@ using PathForceLaw =
                  PlantarFasciaLinear, PlantarFasciaTanh, PlantarFasciaCheng2008,
                  PlantarFasciaKer1987, LigamentGefen2002Exponential,
                  LigamentGefen2002ExponentialLinear, LigamentGefen2002Polynomial,
+                 LigamentGefen2002ExponentialSmooth,
                  TabulatedStressStrain, TabulatedForceStrain, PathForceNone, LigamentQuadratic>;
 
 // Sphere-plane contact laws:

@@ -393,7 +393,8 @@ TEST_F(GaitModels, Gait1018PassiveMomentsMatchTheSharedTable) {
   EXPECT_EQ(m.coordinate_moments.size(), 7u + 7u);
 }
 
-// The midtarsal ligaments and the plantar fasciae (spec gait.md §1.8, foot-model.md §5.1, §6.1).
+// The midtarsal ligaments and the plantar fasciae (spec gait.md §1.8, foot-model.md §5.1, §6.1,
+// §6.2).
 TEST_F(GaitModels, FourSegmentFootPassiveElements) {
   const Model& m = get(k4seg);
   for (const PathForceElement& f : m.plantar_fasciae) {
@@ -404,7 +405,8 @@ TEST_F(GaitModels, FourSegmentFootPassiveElements) {
   }
   std::map<std::string, int> groups;
   for (const PathForceElement& l : m.ligaments) {
-    EXPECT_EQ(l.law_spec.name, "LigamentGefen2002Exponential") << l.name;
+    // PredSim's smooth form of the Gefen law (the static model keeps the clamp; docs/gait.md).
+    EXPECT_EQ(l.law_spec.name, "LigamentGefen2002ExponentialSmooth") << l.name;
     groups[l.group]++;
   }
   // Per side: 4 long plantar, 2 short plantar, 3 spring, 3 other (dorsal and bifurcate).

@@ -2,6 +2,8 @@
 // and §6.3, and Jet derivatives in every branch.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "laws/registry.hpp"
 #include "law_test_util.hpp"
 
@@ -104,13 +106,40 @@ TEST(LigamentGefen2002, JetDerivativesMatchFiniteDifferencesInEveryBranch) {
   const double lambdas[] = {0.9, 1.0 - 1e-6, 1.0 + 1e-6, 1.0018 - 1e-6, 1.0018 + 1e-6, 1.05,
                             1.2 - 1e-6, 1.2 + 1e-6, 1.3};
   for (const char* name : {"LigamentGefen2002Polynomial", "LigamentGefen2002Exponential",
-                           "LigamentGefen2002ExponentialLinear"}) {
+                           "LigamentGefen2002ExponentialLinear", "LigamentGefen2002ExponentialSmooth"}) {
     const PathForceLaw l = make_path_force_law(name, {}, "t", "k");
     auto f = [&](auto length) { return path_force(l, length, ls, area); };
     for (double lambda : lambdas)
       expect_derivative_matches_fd(f, ls * lambda, 1e-10, 1e-5, 1e-3,
                                    std::string(name) + " lambda " + std::to_string(lambda));
   }
+}
+
+// PredSim's smooth switch (smoothIf over w = 0.1 MPa, spec foot-model.md §6.2), by hand:
+// S(0) = 1/2 (1 - tanh(pi)) = 1/2 (1 - 0.99627208) = 0.00186396, S(w/2) = 1/2, S(w) = 0.99813604; far
+// above slack the force is the clamped law's to rounding; F and dF/dl are continuous through
+// lambda = c3, where the clamped law's slope jumps from 0 to c1 c2 A / l_s.
+TEST(LigamentGefen2002, SmoothSwitchMatchesPredSimAndHasNoKink) {
+  const auto sm = make<LigamentGefen2002ExponentialSmooth>();
+  const auto ex = make<LigamentGefen2002Exponential>();
+  const double w = 0.1e6, ls = 0.08, area = 55e-6;
+  EXPECT_NEAR(sm.switch_factor(0.0), 0.00186396, 5e-9);
+  EXPECT_NEAR(sm.switch_factor(w / 2), 0.5, 1e-15);
+  EXPECT_NEAR(sm.switch_factor(w), 0.99813604, 5e-9);
+  // sigma = w/2 at lambda = c3 + ln(1 + w / (2 c1)) / c2: F = w/2 A 1/2.
+  const double lambda_half = 1.0018 + std::log(1.0 + w / (2 * 7.9884e6)) / 8.2061;
+  EXPECT_NEAR(sm.force(ls * lambda_half, ls, area), 0.25 * w * area, 1e-9);
+  EXPECT_EQ(sm.force(ls * 1.0018, ls, area), 0.0);  // sigma = 0 there
+  for (double lambda : {1.05, 1.1, 1.2})  // S = 1 to 1e-60
+    EXPECT_NEAR(sm.force(ls * lambda, ls, area), ex.force(ls * lambda, ls, area), 1e-12 * ex.force(ls * lambda, ls, area));
+  // lambda = 1: sigma = -0.117 MPa, S = 1/2 (1 + tanh(-10.49)) = 7.6e-10: F = -4.9e-9 N.
+  EXPECT_NEAR(sm.force(ls * 1.0, ls, area), -4.87e-9, 0.01e-9);
+  auto f_smooth = [&](auto length) { return sm.force(length, ls, area); };
+  auto f_clamp = [&](auto length) { return ex.force(length, ls, area); };
+  const double below = ls * (1.0018 - 1e-6), above = ls * (1.0018 + 1e-6);
+  const double slope_jump = 7.9884e6 * 8.2061 * area / ls;  // 4.5e4 N/m
+  EXPECT_NEAR(test::jet_derivative(f_clamp, above) - test::jet_derivative(f_clamp, below), slope_jump, 0.01 * slope_jump);
+  EXPECT_LT(std::abs(test::jet_derivative(f_smooth, above) - test::jet_derivative(f_smooth, below)), 1e-3 * slope_jump);
 }
 
 }  // namespace

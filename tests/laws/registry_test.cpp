@@ -27,7 +27,7 @@ TEST(LawRegistry, EveryLawIsRegisteredByName) {
                 "PlantarFasciaLinear", "PlantarFasciaTanh", "PlantarFasciaCheng2008",
                 "PlantarFasciaKer1987", "LigamentGefen2002Exponential",
                 "LigamentGefen2002ExponentialLinear", "LigamentGefen2002Polynomial",
-                "TabulatedStressStrain", "TabulatedForceStrain", "PathForceNone", "LigamentQuadratic"}));
+                "LigamentGefen2002ExponentialSmooth", "TabulatedStressStrain", "TabulatedForceStrain", "PathForceNone", "LigamentQuadratic"}));
   EXPECT_EQ(contact_law_names(), (std::vector<std::string>{"SmoothHuntCrossleyContact"}));
   EXPECT_EQ(coordinate_moment_law_names(),
             (std::vector<std::string>{"CoordinateLimitTorque", "LinearRotationalSpring",
@@ -44,7 +44,8 @@ TEST(LawRegistry, UnknownLawNameIsAnInputError) {
       "models/m.toml: plantar_fascia = \"PlantarFasciaNatali2011\": unknown path-force law (known: "
       "PlantarFasciaNatali2010, PlantarFasciaGefen2002, PlantarFasciaSong2011, PlantarFasciaLinear, "
       "PlantarFasciaTanh, PlantarFasciaCheng2008, PlantarFasciaKer1987, LigamentGefen2002Exponential, "
-      "LigamentGefen2002ExponentialLinear, LigamentGefen2002Polynomial, TabulatedStressStrain, "
+      "LigamentGefen2002ExponentialLinear, LigamentGefen2002Polynomial, "
+      "LigamentGefen2002ExponentialSmooth, TabulatedStressStrain, "
       "TabulatedForceStrain, PathForceNone, LigamentQuadratic)");
   expect_input_error([] { make_contact_law("Hertz", {}, "m.toml", "contact_spheres[heel_r]"); },
                      "m.toml: contact_spheres[heel_r] = \"Hertz\": unknown contact law (known: "
