@@ -132,7 +132,10 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
           throw InputError(r.file(), key, std::to_string(i->get()), "must fit in a 32-bit integer (an IPOPT option)");
         p.ipopt.emplace_back(n, static_cast<int>(i->get()));
       }
-      else if (const auto* f = value.as_floating_point()) p.ipopt.emplace_back(n, f->get());
+      else if (const auto* f = value.as_floating_point()) {
+        if (!std::isfinite(f->get())) throw InputError(r.file(), key, number_text(f->get()), "must be a finite number");
+        p.ipopt.emplace_back(n, f->get());
+      }
       else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
     }
   }

@@ -332,6 +332,7 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\ninsole = { law = \"NoSuchLaw\", coordinates = [\"knee_angle_r\"] }\n").find("NoSuchLaw"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nordering = \"nested\"\n").find("cases.a.ordering = \"nested\": must be one of \"amd\", \"amf\""), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { tol = 1e-3 }\n").find("cases.a.ipopt.tol: is set by footbench's own keys"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { mu_init = nan }\n").find("cases.a.ipopt.mu_init = nan: must be a finite number"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { max_soc = 4294967297 }\n").find("cases.a.ipopt.max_soc = 4294967297: must fit in a 32-bit integer"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { mu_init = [1] }\n").find("cases.a.ipopt.mu_init: must be a string, an integer or a number"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
