@@ -1,10 +1,10 @@
 // footbench gait predict STUDY/CASE [--model FILE] [--set KEY=VALUE ...] [--law PART=LAW ...]
-//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--threads N|all]
-//   [--compare FILE.mot] [--out DIR]
+//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O]
+//   [--ipopt NAME=VALUE ...] [--threads N|all] [--compare FILE.mot] [--out DIR]
 // A predictive gait simulation (predict/gait_prediction.hpp) of a case of a gait study
 // (experiments/gait2024.toml), written to DIR/<study>/<case>/ (report/gait_prediction_report.hpp)
 // with its figure gait.png. Exit status 0 when IPOPT converged, 3 when it did not (the last
-// iterate is still written, marked as not converged), 2 for bad input.
+// iterate is still written, marked as not converged; also after Ctrl-C or SIGTERM), 2 for bad input.
 #include "cli/cmd_gait_predict.hpp"
 
 #include <algorithm>
