@@ -319,13 +319,20 @@ class Adapter : public Ipopt::TNLP {
     }
   }
 
+  // IPOPT's view of this problem in the intermediate callback (its scaling, and the adapter that
+  // maps its vectors back to ours); nulls if the callback has none.
+  static std::pair<Ipopt::OrigIpoptNLP*, Ipopt::TNLPAdapter*> ipopt_nlp(Ipopt::IpoptCalculatedQuantities* ip_cq) {
+    if (ip_cq == nullptr) return {nullptr, nullptr};
+    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
+    if (orig == nullptr) return {nullptr, nullptr};
+    return {orig, dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp()))};
+  }
+
   // The current iterate in the problem's variables: IPOPT 3.11 keeps it in its own (scaled,
   // fixed variables removed) space; its TNLPAdapter maps it back.
   bool fetch_current_x(const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) {
-    if (ip_data == nullptr || ip_cq == nullptr || !Ipopt::IsValid(ip_data->curr())) return false;
-    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
-    if (orig == nullptr) return false;
-    auto* adapter = dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp()));
+    if (ip_data == nullptr || !Ipopt::IsValid(ip_data->curr())) return false;
+    const auto [orig, adapter] = ipopt_nlp(ip_cq);
     if (adapter == nullptr) return false;
     Ipopt::SmartPtr<const Ipopt::Vector> x = ip_data->curr()->x();
     x = orig->NLP_scaling()->unapply_vector_scaling_x(x);
@@ -337,9 +344,7 @@ class Adapter : public Ipopt::TNLP {
   // constraint row (inequalities only; 0 for equalities and fixed variables): the entries of
   // inf_du. IPOPT 3.11 keeps them in its own spaces; the TNLPAdapter maps them back.
   bool locate_dual_infeasibility(Ipopt::IpoptCalculatedQuantities* ip_cq) {
-    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
-    if (orig == nullptr) return false;
-    auto* adapter = dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp()));
+    Ipopt::TNLPAdapter* adapter = ipopt_nlp(ip_cq).second;
     if (adapter == nullptr) return false;
     grad_lag_x_.resize(static_cast<std::size_t>(n_));
     adapter->ResortX(*ip_cq->curr_grad_lag_x(), grad_lag_x_.data());
