@@ -1,5 +1,5 @@
 // footbench gait predict STUDY/CASE [--model FILE] [--set KEY=VALUE ...] [--law PART=LAW ...]
-//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O]
+//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O] [--hessian H]
 //   [--ipopt NAME=VALUE ...] [--threads N|all] [--compare FILE.mot] [--out DIR]
 // A predictive gait simulation (predict/gait_prediction.hpp) of a case of a gait study
 // (experiments/gait2024.toml), written to DIR/<study>/<case>/ (report/gait_prediction_report.hpp)
@@ -174,6 +174,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   o.max_iterations = r.max_iterations;
   o.max_wall_time_s = r.max_time_s;
   o.ordering = r.ordering;
+  o.hessian = r.hessian;
   for (const std::string& option : r.ipopt_options) o.ipopt_options.push_back(parse_ipopt_option(option));
   o.guess = r.guess;
   o.guess_hold_missing = r.guess_hold_missing;
@@ -246,6 +247,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "MUMPS ordering: amf (the default: reproducible), metis or scotch (faster, differ from run to run), "
                   "amd, pord, qamd, auto")
       ->check(CLI::IsMember(ocp::mumps_orderings()));
+  cmd->add_option("--hessian", r->hessian,
+                  "limited_memory (L-BFGS, as PredSim) or finite_difference (the exact Jacobian "
+                  "differenced along the problem's structure); the case's otherwise")
+      ->check(CLI::IsMember(gait_hessians()));
   cmd->add_option("--ipopt", r->ipopt_options,
                   "an IPOPT option NAME=VALUE after the case's (e.g. limited_memory_max_history=20); repeatable")
       ->expected(1)

@@ -42,7 +42,7 @@ struct GaitPredictRequest {
   bool guess_hold_missing = false;
   std::optional<int> mesh, max_iterations;
   std::optional<double> tolerance, max_time_s;
-  std::optional<std::string> ordering;
+  std::optional<std::string> ordering, hessian;
   std::vector<std::string> ipopt_options;  // --ipopt NAME=VALUE
   int threads = 0;
   std::string compare;  // --compare FILE.mot (labelled by its file name)

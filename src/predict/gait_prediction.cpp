@@ -290,6 +290,13 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   GaitOcpSettings settings = c.ocp;
   if (o.mesh_intervals) settings.mesh_intervals = *o.mesh_intervals;
   settings.threads = o.threads;
+  const std::string hessian = o.hessian.value_or(c.hessian);
+  if (hessian == "exact")
+    throw InputError(c.label(), "hessian", "\"exact\"",
+                     "the gait problem has no second derivatives by AD; use \"finite_difference\" "
+                     "(its exact Jacobian differenced along the problem's structure) or "
+                     "\"limited_memory\" (L-BFGS, as PredSim)");
+  settings.differenced_hessian = hessian == "finite_difference";
   settings.label = c.label();
   p.gait_case.ocp = settings;
   p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
@@ -302,12 +309,7 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   opt.max_iter = o.max_iterations.value_or(c.max_iterations);
   if (o.max_wall_time_s) opt.max_wall_time_s = *o.max_wall_time_s;
   else if (c.max_wall_time_s > 0) opt.max_wall_time_s = c.max_wall_time_s;
-  opt.hessian = o.exact_hessian.value_or(c.exact_hessian) ? ocp::HessianMode::kExact
-                                                          : ocp::HessianMode::kLimitedMemory;
-  if (opt.hessian == ocp::HessianMode::kExact && !p.ocp->has_hessian())
-    throw InputError(c.label(), "hessian", "\"exact\"",
-                     "the gait problem has no exact Hessian yet; use \"limited_memory\" (L-BFGS, "
-                     "as PredSim)");
+  opt.hessian = p.ocp->has_hessian() ? ocp::HessianMode::kExact : ocp::HessianMode::kLimitedMemory;
   opt.ordering = o.ordering.value_or(c.ordering);
   const auto option_text = [](const std::variant<std::string, int, double>& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);

@@ -35,7 +35,7 @@ struct GaitPredictionOptions {
   std::optional<double> tolerance;
   std::optional<int> max_iterations;
   std::optional<double> max_wall_time_s;
-  std::optional<bool> exact_hessian;
+  std::optional<std::string> hessian;  // as the study key (the case's otherwise)
   std::optional<std::string> ordering;  // MUMPS ordering (the case's otherwise)
   // IPOPT options by name, after the case's (--ipopt NAME=VALUE).
   std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;

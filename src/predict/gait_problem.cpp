@@ -163,6 +163,8 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
   cache_ = std::make_unique<PointCache>();
   cache_->points.resize(3 * N_);
   x0_ = quasi_random_guess();
+  if (settings_.differenced_hessian)
+    hessian_ = std::make_unique<ocp::DifferencedHessian>(*this, hessian_recovery());
 }
 
 GaitOcp::~GaitOcp() = default;
@@ -785,6 +787,104 @@ void GaitOcp::jacobian_values(std::span<const double> x, std::span<double> value
   std::size_t k = 0;
   auto emit = [&](int, int, double v) { values[k++] = v; };
   walk_jacobian(emit, x);
+}
+
+// ---- Hessian ---------------------------------------------------------------------------------
+
+// Which second derivatives are not zero, from the structure of the rows and the objective:
+//   * every nonlinear row belongs to one collocation point (dynamics, Hill, distances) or is an
+//     NLP-level term in t_f (h = t_f / N times the rates in the collocation rows), the speed row
+//     d / t_f, and the objective (h / d) sum B_j L_j, with d from pelvis_tx at mesh points 0, N;
+//   * at a point, the dynamics pair every q, qdot with every q, qdot (mass matrix, velocity
+//     products, contact) and q with every qddot (M(q) qddot); a muscle's Hill and metabolic
+//     terms pair its own a, fT, dfT with each other and with the q, qdot of its span; its tendon
+//     force pairs with those q in the dynamics rows (the moment arms); the objective adds the
+//     squares of qddot, v_A and e_act (diagonal);
+//   * no nonlinear term holds variables of two collocation points, or of two muscles.
+// Directions (each across every collocation point at once, since points do not pair):
+//   q_c and qdot_c for each free coordinate c: read the point's q, qdot, qddot and its muscles'
+//     a, fT, dfT rows (each pairs with only the one perturbed q_c of its point);
+//   all a, all fT, all dfT: read the muscles' own rows (muscles do not pair);
+//   all qddot, all v_A, all e_act: read the diagonal;
+//   t_f, pelvis_tx at mesh 0 and at mesh N, one each: read every row (they pair with anything).
+ocp::HessianRecovery GaitOcp::hessian_recovery() const {
+  ocp::HessianRecoveryBuilder b(n_vars_);
+  const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
+  auto per_point = [&](auto index) {
+    std::vector<int> v;
+    for (int k = 0; k < N_; ++k)
+      for (int j = 1; j <= 3; ++j) index(v, k, j);
+    return v;
+  };
+  std::vector<int> dq(nq_), dqd(nq_);
+  for (int c = 0; c < nq_; ++c) {
+    dq[c] = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qc(c, k, j)); }));
+    dqd[c] = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qdc(c, k, j)); }));
+  }
+  auto all_muscles = [&](auto index) {
+    return per_point([&](std::vector<int>& v, int k, int j) {
+      for (int i = 0; i < nm_; ++i) v.push_back(index(i, k, j));
+    });
+  };
+  const int da = b.add_direction(all_muscles([&](int i, int k, int j) { return i_ac(i, k, j); }));
+  const int df = b.add_direction(all_muscles([&](int i, int k, int j) { return i_fc(i, k, j); }));
+  const int ddf = b.add_direction(all_muscles([&](int i, int k, int j) { return i_df(i, k, j); }));
+  const int dqdd = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) {
+    for (int c = 0; c < nq_; ++c) v.push_back(i_qdd(c, k, j));
+  }));
+  std::vector<int> va, ea;
+  for (int k = 0; k < N_; ++k) {
+    for (int i = 0; i < nm_; ++i) va.push_back(i_va(i, k));
+    for (int a = 0; a < na_; ++a) ea.push_back(i_ea(a, k));
+  }
+  const int dva = b.add_direction(va);
+  const int dea = na_ ? b.add_direction(ea) : -1;
+  const std::vector<int> globals{i_tf(), i_q(tx, 0), i_q(tx, N_)};
+  std::vector<int> dglobal;
+  for (int g : globals) dglobal.push_back(b.add_direction({g}));
+
+  for (int k = 0; k < N_; ++k)
+    for (int j = 1; j <= 3; ++j) {
+      for (int c = 0; c < nq_; ++c) {
+        for (int c2 = 0; c2 < nq_; ++c2) {
+          b.add(i_qc(c2, k, j), i_qc(c, k, j), dq[c]);
+          b.add(i_qdc(c2, k, j), i_qc(c, k, j), dq[c]);
+          b.add(i_qdd(c2, k, j), i_qc(c, k, j), dq[c]);
+          b.add(i_qdc(c2, k, j), i_qdc(c, k, j), dqd[c]);
+        }
+      }
+      for (int i = 0; i < nm_; ++i) {
+        const int a = i_ac(i, k, j), f = i_fc(i, k, j), d = i_df(i, k, j);
+        for (int c : muscle_free_span_[i])
+          for (int u : {a, f, d}) {
+            b.add(u, i_qc(c, k, j), dq[c]);
+            b.add(u, i_qdc(c, k, j), dqd[c]);
+          }
+        b.add(a, a, da);
+        b.add(f, a, da);
+        b.add(d, a, da);
+        b.add(f, f, df);
+        b.add(d, f, df);
+        b.add(d, d, ddf);
+      }
+      for (int c = 0; c < nq_; ++c) b.add(i_qdd(c, k, j), i_qdd(c, k, j), dqdd);
+    }
+  for (int v : va) b.add(v, v, dva);
+  for (int v : ea) b.add(v, v, dea);
+  for (std::size_t g = 0; g < globals.size(); ++g)
+    for (int v = 0; v < n_vars_; ++v) b.add(v, globals[g], dglobal[g]);
+  return b.finish();
+}
+
+ocp::SparsityPattern GaitOcp::hessian_pattern() const {
+  if (!hessian_) throw std::logic_error("GaitOcp::hessian_pattern: the settings ask for no Hessian");
+  return hessian_->pattern();
+}
+
+void GaitOcp::hessian_values(std::span<const double> x, double objective_factor,
+                             std::span<const double> multipliers, std::span<double> values) {
+  if (!hessian_) throw std::logic_error("GaitOcp::hessian_values: the settings ask for no Hessian");
+  hessian_->values(x, objective_factor, multipliers, values);
 }
 
 std::vector<ocp::Block> GaitOcp::constraint_blocks() const {

@@ -25,6 +25,7 @@
 #include "dynamics/gait_point.hpp"
 #include "gait/trajectory.hpp"
 #include "model/model.hpp"
+#include "ocp/differenced_hessian.hpp"
 #include "ocp/nlp.hpp"
 #include "ocp/radau.hpp"
 #include "predict/gait_bounds.hpp"
@@ -57,6 +58,10 @@ struct GaitOcpSettings {
   std::vector<std::string> fixed_activation_muscles;  // nerve block: a = activation_lower, v_A = 0
   bool guess_velocity_quirk = true;  // spec §4.8.1, §9 Q5
   int threads = 0;                   // collocation points in parallel; 0: every core
+  // The Hessian of the Lagrangian by differences of the exact gradient and Jacobian along the
+  // problem's structure (ocp/differenced_hessian.hpp; hessian_recovery() below); false: none
+  // (the solver uses L-BFGS).
+  bool differenced_hessian = false;
   std::string label = "gait study";  // names the settings' source in messages (study/case)
 };
 
@@ -100,6 +105,10 @@ class GaitOcp : public ocp::Nlp {
   void constraints(std::span<const double> x, std::span<double> g) override;
   ocp::SparsityPattern jacobian_pattern() const override;
   void jacobian_values(std::span<const double> x, std::span<double> values) override;
+  bool has_hessian() const override { return hessian_ != nullptr; }
+  ocp::SparsityPattern hessian_pattern() const override;
+  void hessian_values(std::span<const double> x, double objective_factor,
+                      std::span<const double> multipliers, std::span<double> values) override;
   std::vector<ocp::Block> constraint_blocks() const override;
   std::vector<ocp::Block> variable_blocks() const override;
   std::string variable_name(int i) const override;      // "q[ankle_angle_r] at mesh point 12"
@@ -113,6 +122,12 @@ class GaitOcp : public ocp::Nlp {
   void set_starting_point(std::vector<double> x);
   // Quasi-random t_f0 for a speed (PredSim's speed table, §4.8.1).
   static double quasi_random_final_time(double speed);
+
+  // Where every second derivative of the Lagrangian is and how it is read: 2 n_q + 8 directions,
+  // one more with actuators
+  // (see the .cpp). Built whether or not the settings ask for the Hessian (for the tests).
+  ocp::HessianRecovery hessian_recovery() const;
+  int hessian_directions() const { return hessian_ ? hessian_->num_directions() : 0; }
 
   // Decoding.
   GaitTrajectories trajectories(std::span<const double> x) const;
@@ -169,6 +184,7 @@ class GaitOcp : public ocp::Nlp {
   std::unique_ptr<PointCache> cache_;
   std::vector<double> x_cached_;
   bool values_ok_ = false, jacobian_ok_ = false;
+  std::unique_ptr<ocp::DifferencedHessian> hessian_;  // if settings_.differenced_hessian
 
  public:
   // Variable indices (scaled vector). k: mesh 0..N / interval 0..N-1; j: collocation 1..3.

@@ -106,8 +106,9 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
   if (r.has("max_wall_time")) p.max_wall_time = positive(r, "max_wall_time");
   if (r.has("hessian")) {
     p.hessian = r.get_string("hessian");
-    if (*p.hessian != "limited_memory" && *p.hessian != "exact")
-      r.fail("hessian", "must be \"limited_memory\" or \"exact\"");
+    const auto& known = gait_hessians();
+    if (std::find(known.begin(), known.end(), *p.hessian) == known.end())
+      r.fail("hessian", "must be \"limited_memory\", \"finite_difference\" or \"exact\"");
   }
   if (r.has("ordering")) {
     p.ordering = r.get_string("ordering");
@@ -283,7 +284,7 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
   if (p.tolerance) c.tolerance = *p.tolerance;
   if (p.max_iterations) c.max_iterations = *p.max_iterations;
   if (p.max_wall_time) c.max_wall_time_s = *p.max_wall_time;
-  c.exact_hessian = p.hessian && *p.hessian == "exact";
+  if (p.hessian) c.hessian = *p.hessian;
   if (p.ordering) c.ordering = *p.ordering;
   c.ipopt_options = p.ipopt;
   const std::string g = p.guess.value_or("quasi_random");

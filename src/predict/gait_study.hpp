@@ -26,6 +26,12 @@
 
 namespace footbench {
 
+// The values of the study key `hessian` and of --hessian.
+inline const std::vector<std::string>& gait_hessians() {
+  static const std::vector<std::string> names{"limited_memory", "finite_difference", "exact"};
+  return names;
+}
+
 enum class GuessKind { kQuasiRandom, kAntiphase, kTrajectory, kCase };
 
 struct GaitGuess {
@@ -54,7 +60,9 @@ struct GaitCase {
   double tolerance = 1e-4;
   int max_iterations = 10000;
   double max_wall_time_s = 0;  // 0: none
-  bool exact_hessian = false;
+  // "limited_memory" (L-BFGS, as PredSim), "finite_difference" (GaitOcpSettings::
+  // differenced_hessian) or "exact" (second derivatives by AD: not available, refused by name).
+  std::string hessian = "limited_memory";
   std::string ordering = "amf";  // MUMPS ordering (ocp/ipopt_solver.hpp: amf is reproducible)
   // Further IPOPT options by name (study key `ipopt`), applied after footbench's own; IPOPT
   // checks names, types and ranges when the solve starts.

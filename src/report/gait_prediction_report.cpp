@@ -118,8 +118,11 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
         {"constraints", s.evaluations.constraints.calls}, {"jacobian", s.evaluations.jacobian.calls},
         {"objective_s", s.evaluations.objective.seconds}, {"gradient_s", s.evaluations.gradient.seconds},
         {"constraints_s", s.evaluations.constraints.seconds},
-        {"jacobian_s", s.evaluations.jacobian.seconds}}},
-      {"hessian", s.hessian == ocp::HessianMode::kExact ? "exact" : "limited-memory (L-BFGS)"},
+        {"jacobian_s", s.evaluations.jacobian.seconds}, {"hessian", s.evaluations.hessian.calls},
+        {"hessian_s", s.evaluations.hessian.seconds}}},
+      {"hessian", s.hessian == ocp::HessianMode::kExact
+                      ? "finite_difference (exact Jacobian differenced along the structure)"
+                      : "limited-memory (L-BFGS)"},
       {"largest_dual_infeasibility", named_values(s.largest_dual_infeasibility)},
       {"largest_constraint_violation", named_values(s.largest_constraint_violation)},
       {"linear_solver_ordering", s.ordering},

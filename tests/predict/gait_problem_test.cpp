@@ -46,9 +46,10 @@ struct Problem {
   std::unique_ptr<GaitOcp> ocp;
 };
 
-Problem make_problem(const std::string& case_name, int mesh) {
+Problem make_problem(const std::string& case_name, int mesh, bool differenced_hessian = false) {
   GaitCase c = study().at(case_name);
   c.ocp.mesh_intervals = mesh;
+  c.ocp.differenced_hessian = differenced_hessian;
   Problem p;
   p.model = std::make_shared<const Model>(load_case_model(c));
   p.ocp = std::make_unique<GaitOcp>(*p.model, c.ocp);
@@ -216,6 +217,46 @@ TEST(GaitOcpDerivatives, PlanarModelJacobianAndGradientMatchFiniteDifferences) {
 }
 TEST(GaitOcpDerivatives, SagittalFourSegmentSampleMatchesFiniteDifferences) {
   expect_derivatives_agree("sagittal_4seg", 2, 12);
+}
+
+// The Hessian of the Lagrangian by differences of the exact gradient and Jacobian along the
+// problem's structure (GaitOcp::hessian_recovery) against the checker's central differences of
+// the same exact first derivatives, column by column, one constraint block at a time (random
+// multipliers) and the objective: a second derivative the structure misses shows up outside the
+// pattern, a wrong grouping as a wrong value (off by the size of an entry: an error of ~1).
+// Ours are forward differences (h = 1e-7 max(1, |x|)): truncation h |d3 L| / 2 and rounding
+// eps |J^T lambda| / h. Measured worst: 2.3e-4 relative (truncation, a tendon force against a
+// speed in the objective, where the stiff limit torques and contact make d3 L / d2 L ~ 2e3) and
+// 2.3e-3 absolute (rounding, in a Hessian entry whose true value is 0); the checker's central
+// differences are ~h^2 accurate. Hence 1e-2 (floor 1): 4x the rounding seen, 100x below a
+// misread entry. IPOPT needs no more: the gradient is exact, so the Hessian's error slows the
+// Newton steps' convergence slightly and does not move the solution.
+void expect_hessian_agrees(const std::string& case_name, int mesh, int columns_per_block) {
+  Problem p = make_problem(case_name, mesh, true);
+  ASSERT_TRUE(p.ocp->has_hessian());
+  EXPECT_EQ(p.ocp->hessian_directions(), 2 * static_cast<int>(p.ocp->free_coordinates().size()) + 8 +
+                                             (p.ocp->actuators().empty() ? 0 : 1));
+  const std::vector<double> x = random_point(*p.ocp, 5);
+  ocp::DerivativeCheckOptions o;
+  o.tolerance = 1e-2;
+  o.columns_per_block = columns_per_block;
+  const ocp::DerivativeCheck check = ocp::check_derivatives(*p.ocp, x, o);
+  std::cout << case_name << ":\n" << ocp::format_derivative_check(check);
+  int hessian_entries = 0;
+  for (const ocp::BlockCheck& b : check.blocks) {
+    if (b.name.rfind("Hessian", 0) == 0) hessian_entries += b.entries;
+    EXPECT_EQ(b.failures, 0) << b.name << ": worst at " << b.worst_row_name << ", " << b.worst_col_name
+                             << " analytic " << b.worst_analytic << " fd " << b.worst_fd;
+    EXPECT_EQ(b.outside_pattern, 0) << b.name;
+  }
+  EXPECT_GT(hessian_entries, 100);
+}
+
+TEST(GaitOcpHessian, PlanarModelDifferencedHessianMatchesFiniteDifferences) {
+  expect_hessian_agrees("gait1018", 3, 0);
+}
+TEST(GaitOcpHessian, SagittalFourSegmentSampleMatchesFiniteDifferences) {
+  expect_hessian_agrees("sagittal_4seg", 2, 6);
 }
 
 // Every value the solver asks for is written at every call and depends on x alone: the
