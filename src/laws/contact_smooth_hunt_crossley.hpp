@@ -13,7 +13,15 @@
 //   "as_compiled"               s = v_r, no saturation: the function PredSim's generator records
 //                               at all-zero inputs (AD writeCppFile.m), where v_r < 1 picks the
 //                               first branch of the min. With mu_s = mu_d this is
-//                               f_f = f_HC (mu_d / v_t0 + mu_v) v_s.
+//                               f_f = f_HC (mu_d / v_t0 + mu_v) v_s;
+//   "smooth"                    s = v_r + (1 - v_r) S(b (v_r - 1)), S(z) = (1 + tanh z) / 2,
+//                               b = 20: the min with its corner rounded over |v_r - 1| ~ 1/b
+//                               (1 cm/s of slip at v_t0 = 0.2 m/s), as PredSim smooths its
+//                               switches (smoothIf); s(1) = 1 exactly, s >= 0, and it departs
+//                               from min(v_r, 1) by at most 0.011 (at |v_r - 1| ~ 0.03). For
+//                               gradient-based gait optimisation: the min's slope jump at
+//                               heel strike, where the heel lands sliding faster than v_t0,
+//                               stalls IPOPT (docs/gait-paper/README.md).
 // The two agree for v_s <= v_t0. The min is a branch on the scalar part (ad::value), so under a
 // ceres::Jet the law differentiates as its active branch: with mu_s = mu_d, d f_f / d v_s jumps
 // at v_r = 1 from f_HC (mu_d / v_t0 + mu_v) to f_HC mu_v, as in the Simbody source (f_f itself
@@ -37,7 +45,11 @@ namespace footbench {
 enum class FrictionSaturation {
   kSimbodySource,  // min(v_rel, 1): Simbody's source (default)
   kAsCompiled,     // v_rel: no saturation, as PredSim's recorded function
+  kSmooth,         // min(v_rel, 1) with its corner rounded (see the header comment)
 };
+
+// The sharpness b of the "smooth" saturation [1] (per unit v_rel).
+inline constexpr double kFrictionSaturationSharpness = 20.0;
 
 struct SmoothHuntCrossleyContact {
   static constexpr const char* kName = "SmoothHuntCrossleyContact";
@@ -55,8 +67,8 @@ struct SmoothHuntCrossleyContact {
   };
   static constexpr TextParamSpec kTextParams[] = {
       {"friction_saturation", "simbody_source",
-       "\"simbody_source\" (min(v_rel, 1), Simbody) or \"as_compiled\" (no saturation, as "
-       "PredSim evaluates it)"},
+       "\"simbody_source\" (min(v_rel, 1), Simbody), \"as_compiled\" (no saturation, as "
+       "PredSim evaluates it) or \"smooth\" (min(v_rel, 1) with its corner rounded over 0.05 v_rel)"},
   };
 
   double stiffness, dissipation, static_friction, dynamic_friction, viscous_friction,
@@ -76,8 +88,9 @@ struct SmoothHuntCrossleyContact {
     const std::string& s = text.at("friction_saturation");
     if (s == "simbody_source") return SmoothHuntCrossleyContact(p, FrictionSaturation::kSimbodySource);
     if (s == "as_compiled") return SmoothHuntCrossleyContact(p, FrictionSaturation::kAsCompiled);
+    if (s == "smooth") return SmoothHuntCrossleyContact(p, FrictionSaturation::kSmooth);
     throw InputError(file, key + ".friction_saturation", "\"" + s + "\"",
-                     "must be \"simbody_source\" or \"as_compiled\"");
+                     "must be \"simbody_source\", \"as_compiled\" or \"smooth\"");
   }
 
   // Hertz part f_H [N] at indentation d [m] for a sphere of radius R [m].
@@ -115,7 +128,11 @@ struct SmoothHuntCrossleyContact {
     // Saturation: a branch on the scalar part (the active branch's derivative under Jets).
     const bool saturated =
         friction_saturation == FrictionSaturation::kSimbodySource && ad::value(v_rel) >= 1.0;
-    const T s = saturated ? T(1.0) : v_rel;
+    const T s = friction_saturation == FrictionSaturation::kSmooth
+                    ? v_rel + (T(1.0) - v_rel) *
+                                  ad::smooth_step(T(kFrictionSaturationSharpness) * (v_rel - T(1.0)))
+                : saturated ? T(1.0)
+                            : v_rel;
     return f_hc * (s * (T(dynamic_friction) +
                         T(2.0 * (static_friction - dynamic_friction)) / (T(1.0) + v_rel * v_rel)) +
                    T(viscous_friction) * v_slip);

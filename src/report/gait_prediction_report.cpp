@@ -132,6 +132,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"guess", p.guess_description},
       {"mesh_intervals", p.half.N},
       {"variables", p.ocp->num_variables()},
+      {"hessian_directions", p.ocp->hessian_directions()},
       {"constraints", p.ocp->num_constraints()},
       {"equalities", p.ocp->num_equalities()},
       {"inequalities", p.ocp->num_inequalities()},
@@ -215,7 +216,10 @@ std::string gait_prediction_markdown(const json& r) {
   named("largest_constraint_violation", "Largest constraint violations (unscaled)");
   s << "\nNLP: " << r["variables"].get<int>() << " variables, " << r["equalities"].get<int>()
     << " equalities, " << r["inequalities"].get<int>() << " inequalities, "
-    << r["mesh_intervals"].get<int>() << " mesh intervals (Radau IIA, degree 3).\n";
+    << r["mesh_intervals"].get<int>() << " mesh intervals (Radau IIA, degree 3)";
+  if (r.value("hessian_directions", 0) > 0)
+    s << "; Hessian by differences along " << r["hessian_directions"].get<int>() << " directions";
+  s << ".\n";
   s << "The cycle starts at initial contact of the " << r["initial_contact_foot"].get<std::string>()
     << " foot (vertical GRF >= " << num("stance_threshold_N", 1) << " N).\n";
   return s.str();

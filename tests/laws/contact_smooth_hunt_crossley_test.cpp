@@ -171,16 +171,38 @@ TEST(SmoothHuntCrossleyContact, SourceSaturationKinksAtTransitionVelocity) {
   EXPECT_NEAR(f_source(below), f_source(above), 1e-9);
 }
 
+// The smooth saturation s = v_r + (1 - v_r) S(20 (v_r - 1)), f_HC = 100 N, mu_s = mu_d = 0.8,
+// mu_v = 0.5 s/m, v_t0 = 0.2 m/s (hand values, S(z) = (1 + tanh z) / 2):
+//   v_s = 0.05: s = 0.25 + 0.75 S(-15) = 0.25 + 7.02e-14: 22.500000000005613 N;
+//   v_s = 0.2:  s = 1 exactly: 90 N;  v_s = 0.21: s = 1.05 - 0.05 S(1) = 1.0059601461: 90.97681168808846 N;
+//   v_s = 0.5:  s = 2.5 - 1.5 S(30) = 1 to 1e-26: 105 N.
+// Its slope at v_r = 1 is continuous: ds/dv_r = 1/2 there, d f_f / d v_s = 100 (0.8 0.5 / 0.2 +
+// 0.5) = 250 N s/m, d f_f / d|v_t|^2 = 250 / (2 0.2) = 625 N s^2/m^2, the same 1e-12 either side
+// (where the source variant jumps from 1125 to 125).
+TEST(SmoothHuntCrossleyContact, SmoothSaturationMatchesHandValuesAndHasNoKink) {
+  const SmoothHuntCrossleyContact smooth = contact_with({}, "smooth");
+  EXPECT_EQ(smooth.friction_saturation, FrictionSaturation::kSmooth);
+  const double v[4] = {0.05, 0.2, 0.21, 0.5}, f[4] = {22.500000000005613, 90.0, 90.97681168808846, 105.0};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(smooth.friction_force(100.0, tangential_speed_sq(v[i])), f[i], 1e-11) << v[i];
+  using test::jet_derivative;
+  auto f_smooth = [&](auto x) { return smooth.friction_force(decltype(x)(100.0), x); };
+  EXPECT_NEAR(jet_derivative(f_smooth, tangential_speed_sq(0.2 * (1.0 - 1e-12))), 625.0, 1e-6);
+  EXPECT_NEAR(jet_derivative(f_smooth, tangential_speed_sq(0.2 * (1.0 + 1e-12))), 625.0, 1e-6);
+  for (double sq : {0.01, 0.04 - 1e-5, 0.2})
+    expect_derivative_matches_fd(f_smooth, sq, 1e-9, 1e-6, 0.0, "smooth df_f/d|v_t|^2");
+}
+
 // An unknown saturation name is rejected with the exact message.
 TEST(SmoothHuntCrossleyContact, UnknownFrictionSaturationIsRejected) {
   try {
-    make_contact_law("SmoothHuntCrossleyContact", {}, {{"friction_saturation", "smooth"}},
+    make_contact_law("SmoothHuntCrossleyContact", {}, {{"friction_saturation", "smoothed"}},
                      "models/m.toml", "contact_spheres[heel_r]");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "models/m.toml: contact_spheres[heel_r].parameters.friction_saturation = "
-                 "\"smooth\": must be \"simbody_source\" or \"as_compiled\"");
+                 "\"smoothed\": must be \"simbody_source\", \"as_compiled\" or \"smooth\"");
   }
 }
 
