@@ -393,6 +393,21 @@ TEST_F(GaitModels, Gait1018PassiveMomentsMatchTheSharedTable) {
   EXPECT_EQ(m.coordinate_moments.size(), 7u + 7u);
 }
 
+// The gait models' ten contact spheres round the friction saturation's corner
+// (friction_saturation = "smooth", from their settings; docs/gait.md "Models"); the rest of the
+// contact law is the .osim's with OpenSim's defaults.
+TEST_F(GaitModels, ContactFrictionIsTheSmoothSaturation) {
+  for (const GaitModel* g : {&k4seg, &k3seg}) {
+    const Model& m = get(*g);
+    ASSERT_EQ(m.contact_spheres.size(), 10u) << g->osim;
+    for (const ContactSphere& c : m.contact_spheres) {
+      EXPECT_EQ(c.law_spec.name, "SmoothHuntCrossleyContact") << c.name;
+      EXPECT_EQ(c.law_spec.text_parameters.at("friction_saturation"), "smooth") << g->osim << " " << c.name;
+      EXPECT_EQ(c.law_spec.parameters.at("transition_velocity"), 0.2) << c.name;
+    }
+  }
+}
+
 // The midtarsal ligaments and the plantar fasciae (spec gait.md §1.8, foot-model.md §5.1, §6.1,
 // §6.2).
 TEST_F(GaitModels, FourSegmentFootPassiveElements) {
