@@ -377,6 +377,13 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { max_soc = 4294967297 }\n").find("cases.a.ipopt.max_soc = 4294967297: must fit in a 32-bit integer"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { mu_init = [1] }\n").find("cases.a.ipopt.mu_init: must be a string, an integer or a number"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nhessian = \"newton\"\n").find("cases.a.hessian = \"newton\": must be \"limited_memory\", \"finite_difference\" or \"exact\""), std::string::npos);
+  {  // "exact" is read, and refused by the prediction before any work, by name.
+    write(dir / "s.toml", head + "[cases.a]\ndescription = \"a\"\nhessian = \"exact\"\n");
+    const GaitStudy st = read_gait_study(dir / "s.toml");
+    const std::string exact = error_of([&] { predict_gait(st.at("a"), GaitPredictionOptions{}); });
+    EXPECT_NE(exact.find("hessian = \"exact\": the gait problem has no second derivatives by AD; use \"finite_difference\""), std::string::npos) << exact;
+  }
   // An unknown case lists the known ones.
   const std::string unknown = error_of([] { find_gait_case("gait2024/no_such_case"); });
   EXPECT_NE(unknown.find("unknown case"), std::string::npos) << unknown;
