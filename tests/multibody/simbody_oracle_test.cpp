@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "forces/applied_forces.hpp"
 #include "model/load_model.hpp"
@@ -212,11 +214,18 @@ TEST(SimbodyOracle, GaitModelsAgreeInMassMatrixBiasAndInverseDynamics) {
 }
 
 // Inverse dynamics with the ten contact spheres: ours (forces/applied_forces.hpp contact) against
-// Simbody's SmoothSphereHalfSpaceForce, at states with the feet in the floor and moving.
+// Simbody's SmoothSphereHalfSpaceForce, at states with the feet in the floor and moving. Simbody
+// saturates friction with min(v_rel, 1); the gait model rounds that corner ("smooth"), so the
+// comparison sets its spheres back to "simbody_source" (the law the oracle implements).
 TEST(SimbodyOracle, InverseDynamicsWithContactAgrees) {
   const std::filesystem::path file = gait_model("dhondt2024_4seg_gait.toml");
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no 4-segment gait model yet";
-  const Model m = load_model(file);
+  std::vector<std::string> source_friction;
+  for (const ContactSphere& c : load_model(file).contact_spheres)
+    source_friction.push_back("contact_spheres[" + c.name + "].parameters.friction_saturation=simbody_source");
+  const Model m = load_model(file, source_friction);
+  for (const ContactSphere& c : m.contact_spheres)
+    ASSERT_EQ(c.law_spec.text_parameters.at("friction_saturation"), "simbody_source") << c.name;
   oracle::SimbodyOracle sim(oracle_tree(m), /*with_contact=*/true);
   std::mt19937 rng(11);
   const int ty = m.require_coordinate("pelvis_ty");
