@@ -18,7 +18,7 @@
 //                               b = 20: the min with its corner rounded over |v_r - 1| ~ 1/b
 //                               (1 cm/s of slip at v_t0 = 0.2 m/s), as PredSim smooths its
 //                               switches (smoothIf); s(1) = 1 exactly, s >= 0, and it departs
-//                               from min(v_r, 1) by at most 0.011 (at |v_r - 1| ~ 0.03). For
+//                               from min(v_r, 1) by at most 0.007 (at |v_r - 1| = 0.032). For
 //                               gradient-based gait optimisation: the min's slope jump at
 //                               heel strike, where the heel lands sliding faster than v_t0,
 //                               stalls IPOPT (docs/gait-paper/README.md).
