@@ -244,8 +244,8 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit");
   cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(positive_number());
   cmd->add_option("--ordering", r->ordering,
-                  "MUMPS ordering: amf (the default: reproducible), metis or scotch (faster, differ from run to run), "
-                  "amd, pord, qamd, auto")
+                  "MUMPS ordering: scotch (the default: fastest), amf, amd, pord, qamd (all reproducible); metis, "
+                  "auto (SCOTCH in Debian's MUMPS, but depend on MUMPS's build)")
       ->check(CLI::IsMember(ocp::mumps_orderings()));
   cmd->add_option("--hessian", r->hessian,
                   "limited_memory (L-BFGS, as PredSim) or finite_difference (the exact Jacobian "

@@ -13,6 +13,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <exception>
 #include <ostream>
 #include <stdexcept>
@@ -459,6 +461,25 @@ constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, tru
                                              {"pord", 4, true},   {"metis", 5, false}, {"qamd", 6, true},
                                              {"auto", 7, false}};
 
+// SCOTCH, which MUMPS calls for the "scotch" ordering, orders with several threads by default, and
+// their work is shared differently from run to run: two processes then got different orderings, so
+// different rounding in every factorisation, and their iterates parted at iteration 5 of gait1018
+// (measured 2026-12-23). SCOTCH's pseudo-random generator is not the cause: with one thread the
+// iterates are identical to the last bit with or without a fixed seed. SCOTCH takes its thread count
+// from the environment variable SCOTCH_PTHREAD_NUMBER when it orders; the first solve sets it to 1
+// unless the user has set it, and the ordering counts as reproducible only if it is 1.
+constexpr const char* kScotchThreads = "SCOTCH_PTHREAD_NUMBER";
+
+void make_scotch_single_threaded() {
+  static std::once_flag once;
+  std::call_once(once, [] { setenv(kScotchThreads, "1", /*overwrite=*/0); });
+}
+
+bool scotch_is_single_threaded() {
+  const char* n = std::getenv(kScotchThreads);
+  return n == nullptr || std::string(n) == "1";  // unset: the first solve will set it
+}
+
 const MumpsOrdering& mumps_ordering(const std::string& o) {
   for (const MumpsOrdering& m : kMumpsOrderings)
     if (o == m.name) return m;
@@ -477,6 +498,7 @@ const std::vector<std::string>& mumps_orderings() {
 }
 
 bool mumps_ordering_is_deterministic(const std::string& o) {
+  if (o == "scotch") return scotch_is_single_threaded();
   for (const MumpsOrdering& m : kMumpsOrderings)
     if (o == m.name) return m.deterministic;
   return false;
@@ -511,6 +533,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
     throw std::invalid_argument("IPOPT: initialisation failed (options or output file " +
                                 options.output_file + ")");
 
+  if (options.linear_solver == "mumps") make_scotch_single_threaded();
   Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, options, result, start);
   if (options.progress) *options.progress << progress_header() << '\n';
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));

@@ -41,10 +41,13 @@ struct IpoptOptions {
   std::string mu_strategy = "adaptive";
   std::string linear_solver = "mumps";
   // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order), one of mumps_orderings(). "amf"
-  // (approximate minimum fill) is deterministic: the same problem gives the same iterates in
-  // every process. "metis" and "scotch" (IPOPT's automatic choice) give 1.3-2x faster factorisations
-  // of the gait problems but are randomised in Debian's builds: runs then differ from process to
-  // process after a few iterations (1e-6 relative at iteration 2 of gait1018, measured 2026-12-21).
+  // (approximate minimum fill) suits small problems. On the gait problems "scotch" (nested
+  // dissection by SCOTCH) halves IPOPT's time (26.7 s against 51.9 s for 40 iterations of
+  // sagittal_4seg at 50 intervals, measured 2026-12-23), so the gait studies default to it
+  // (predict/gait_study.hpp). Both are deterministic, the same problem giving the same iterates in
+  // every process; SCOTCH only once it orders with one thread, which the solve arranges
+  // (ipopt_solver.cpp). Debian's MUMPS has no METIS: "metis" and "auto" fall back to SCOTCH there,
+  // but count as not reproducible, as that depends on how MUMPS was built.
   std::string ordering = "amf";
   double tol = 1e-4;              // IPOPT tol (scaled overall optimality error)
   double constr_viol_tol = 1e-6;  // IPOPT constr_viol_tol (unscaled)
@@ -71,7 +74,8 @@ struct IpoptOptions {
 // The orderings `IpoptOptions::ordering` takes, in IPOPT's mumps_pivot_order numbering (0 amd,
 // 2 amf, 3 scotch, 4 pord, 5 metis, 6 qamd, 7 auto) and the deterministic ones.
 const std::vector<std::string>& mumps_orderings();     // amd, amf, scotch, pord, metis, qamd, auto
-bool mumps_ordering_is_deterministic(const std::string& ordering);  // amd, amf, pord, qamd
+// amd, amf, pord, qamd, and scotch unless SCOTCH_PTHREAD_NUMBER is set to more than one thread.
+bool mumps_ordering_is_deterministic(const std::string& ordering);
 
 // Calls to one kind of Nlp evaluation and the wall time spent in them.
 struct EvaluationCount {

@@ -116,7 +116,7 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
     if (std::find(known.begin(), known.end(), *p.ordering) == known.end()) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + quote(k);
-      r.fail("ordering", "must be one of " + list + " (MUMPS orderings; amf is reproducible)");
+      r.fail("ordering", "must be one of " + list + " (MUMPS orderings; scotch, amf, amd, pord and qamd are reproducible)");
     }
   }
   if (r.has("ipopt")) {

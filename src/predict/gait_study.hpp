@@ -63,7 +63,7 @@ struct GaitCase {
   // "limited_memory" (L-BFGS, as PredSim), "finite_difference" (GaitOcpSettings::
   // differenced_hessian) or "exact" (second derivatives by AD: not available, refused by name).
   std::string hessian = "limited_memory";
-  std::string ordering = "amf";  // MUMPS ordering (ocp/ipopt_solver.hpp: amf is reproducible)
+  std::string ordering = "scotch";  // MUMPS ordering (ocp/ipopt_solver.hpp: scotch is the fastest reproducible one)
   // Further IPOPT options by name (study key `ipopt`), applied after footbench's own; IPOPT
   // checks names, types and ranges when the solve starts.
   std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;

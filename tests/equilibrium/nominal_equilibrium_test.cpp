@@ -25,6 +25,7 @@
 #include "experiments/experiment.hpp"
 #include "experiments/runner.hpp"
 #include "model/load_model.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -263,7 +264,7 @@ loads_N = [300, 1.0e6]
   EXPECT_FALSE(cr.points[1].converged);
   EXPECT_EQ(cr.rows[1].get("load_N"), 1.0e6);
   EXPECT_EQ(cr.converged_count(), 1);
-  const auto dir = std::filesystem::temp_directory_path() / "footbench_eq_overload";
+  const auto dir = test::process_temp_path("footbench_eq_overload");
   std::filesystem::remove_all(dir);
   write_case_csvs(r, dir);
   std::ifstream in(dir / "overload" / "overload.csv");

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "experiments/runner.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -105,7 +106,7 @@ TEST(FiniteOutputs, TheWriterRefusesAConvergedRowWithANonFiniteValue) {
   ExperimentResult r = run(welte("1.0", "[100, 200]"));
   ASSERT_TRUE(r.cases[0].points[1].converged) << r.cases[0].points[1].status;
   r.cases[0].rows[1].columns[3].second = std::nan("");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "footbench_finite_writer";
+  const std::filesystem::path dir = test::process_temp_path("footbench_finite_writer");
   EXPECT_THROW(write_case_csvs(r, dir), std::logic_error);
   std::filesystem::remove_all(dir);
 }

@@ -13,6 +13,7 @@
 
 #include "io/input_error.hpp"
 #include "io/osim_import.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -85,7 +86,7 @@ struct Tiny {
 };
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "footbench_import_test";
+  const fs::path dir = test::process_temp_path("footbench_import_test");
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;

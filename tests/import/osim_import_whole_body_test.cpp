@@ -20,6 +20,7 @@
 #include "import_test_util.hpp"
 #include "io/osim_import.hpp"
 #include "model/load_model.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -144,7 +145,7 @@ struct Tiny {
 };
 
 fs::path temp_dir() {
-  const fs::path dir = fs::temp_directory_path() / "footbench_import_whole_body_test";
+  const fs::path dir = test::process_temp_path("footbench_import_whole_body_test");
   fs::create_directories(dir);
   return dir;
 }

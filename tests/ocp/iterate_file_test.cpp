@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/input_error.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench::ocp {
 namespace {
@@ -29,7 +30,7 @@ std::string error_of(const fs::path& file, int n) {
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 TEST(IterateFile, ValuesReadBackExactly) {
-  const fs::path file = fs::temp_directory_path() / "footbench_iterate_test.iterate";
+  const fs::path file = test::process_temp_path("footbench_iterate_test", ".iterate");
   const std::vector<double> x = {0.1, -2.5e-17, 1.0 / 3.0, 1e300, -0.0};
   write_iterate(file, x, "two lines\nof comment");
   EXPECT_EQ(read_iterate(file, 5), x);
@@ -39,7 +40,7 @@ TEST(IterateFile, ValuesReadBackExactly) {
 }
 
 TEST(IterateFile, FilesThatDoNotFitGetNamedErrors) {
-  const fs::path file = fs::temp_directory_path() / "footbench_iterate_bad.iterate";
+  const fs::path file = test::process_temp_path("footbench_iterate_bad", ".iterate");
   const std::string head = "# footbench NLP iterate\n# a comment\nn = 2\n";
   write_text(file, head + "1\n2\n");
   EXPECT_EQ(error_of(file, 2), "");

@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/storage.hpp"
+#include "../temp_path.hpp"
 
 extern char** environ;
 
@@ -51,9 +52,9 @@ std::string text(const fs::path& p) {
 }
 
 TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
-  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_test";
+  const fs::path out = test::process_temp_path("footbench_gait_predict_test");
   fs::remove_all(out);
-  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_test.log";
+  const fs::path log = test::process_temp_path("footbench_gait_predict_test", ".log");
   const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --threads 2 --out " + out.string(), log);
   ASSERT_EQ(rc, 0) << text(log);
   const fs::path dir = out / "gait2024" / "gait1018";
@@ -111,9 +112,9 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
 // cost of transport of a walk (measured 3.47 J/kg/m; the hop costs 7.9 and its objective is ten
 // times larger).
 TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
-  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_walk_test";
+  const fs::path out = test::process_temp_path("footbench_gait_predict_walk_test");
   fs::remove_all(out);
-  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_walk_test.log";
+  const fs::path log = test::process_temp_path("footbench_gait_predict_walk_test", ".log");
   const std::string guess = std::string(FOOTBENCH_SHARED_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
   const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --threads 2 --guess " + guess +
                          " --out " + out.string(), log);
@@ -150,9 +151,9 @@ TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
 // A solve that cannot converge in its budget exits 3, says so, and still writes its last
 // iterate marked as not converged.
 TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
-  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_fail_test";
+  const fs::path out = test::process_temp_path("footbench_gait_predict_fail_test");
   fs::remove_all(out);
-  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_fail_test.log";
+  const fs::path log = test::process_temp_path("footbench_gait_predict_fail_test", ".log");
   const int rc = run("gait predict gait2024/gait1018 --mesh 4 --max-iter 3 --threads 1 --out " + out.string(), log);
   EXPECT_EQ(rc, 3) << text(log);
   EXPECT_NE(text(log).find("IPOPT did not converge"), std::string::npos) << text(log);
@@ -165,37 +166,49 @@ TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
   fs::remove_all(out);
 }
 
-// The same command twice, in two processes, gives the same iterates to the last bit (the default
-// MUMPS ordering, amf, is deterministic; metis and scotch are not in Debian's builds and made
-// gait1018 runs differ at 1e-6 from iteration 2 on): the last iterate files are byte-identical.
-TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
+// The same command twice, in two processes, gives the same iterates to the last bit: the last
+// iterate files are byte-identical. With the default ordering, scotch, that needs SCOTCH to order
+// with one thread: with SCOTCH_PTHREAD_NUMBER=2 two of these runs part within the 15 iterations
+// (at iteration 5 at 20 intervals). amf is deterministic as it is. The variable is cleared here,
+// so the solve must set it.
+void expect_the_same_iterates_in_two_processes(const std::string& ordering_option, const std::string& ordering) {
+  ASSERT_EQ(unsetenv("SCOTCH_PTHREAD_NUMBER"), 0);
   std::string iterate[2];
   for (int k = 0; k < 2; ++k) {
-    const fs::path out = fs::temp_directory_path() / ("footbench_gait_predict_repro_" + std::to_string(k));
+    const std::string stem = "footbench_gait_predict_repro_" + ordering + "_" + std::to_string(k);
+    const fs::path out = test::process_temp_path(stem);
     fs::remove_all(out);
-    const fs::path log = out.string() + ".log";
-    const int rc = run("gait predict gait2024/gait1018 --mesh 8 --tol 1e-3 --max-iter 40 --threads 2 --out " +
-                           out.string(),
+    const fs::path log = test::process_temp_path(stem, ".log");
+    const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --max-iter 15 --threads 2" +
+                           ordering_option + " --out " + out.string(),
                        log);
     ASSERT_TRUE(rc == 0 || rc == 3) << text(log);
     const fs::path dir = out / "gait2024" / "gait1018";
     const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
-    EXPECT_EQ(r["linear_solver_ordering"].get<std::string>(), "amf");
+    EXPECT_EQ(r["linear_solver_ordering"].get<std::string>(), ordering);
     EXPECT_TRUE(r["reproducible"].get<bool>());
     iterate[k] = text(dir / "solution.iterate");
     ASSERT_FALSE(iterate[k].empty());
     fs::remove_all(out);
   }
-  EXPECT_TRUE(iterate[0] == iterate[1]) << "the two runs' iterates differ";
+  EXPECT_TRUE(iterate[0] == iterate[1]) << "the two runs' iterates differ (" << ordering << ")";
+}
+
+TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
+  expect_the_same_iterates_in_two_processes("", "scotch");
+}
+
+TEST(GaitPredict, TheAmfOrderingIsReproducibleToo) {
+  expect_the_same_iterates_in_two_processes(" --ordering amf", "amf");
 }
 
 // SIGTERM (scancel, a job's time limit) or Ctrl-C during a solve: the run stops at the next
 // iteration and still writes its report and last iterate, marked as not converged, exit status 3
 // (the default action would kill it with nothing written).
 TEST(GaitPredict, ASignalStopsTheSolveAndTheLastIterateIsWritten) {
-  const fs::path out = fs::temp_directory_path() / "footbench_gait_predict_signal";
+  const fs::path out = test::process_temp_path("footbench_gait_predict_signal");
   fs::remove_all(out);
-  const fs::path log = out.string() + ".log";
+  const fs::path log = test::process_temp_path("footbench_gait_predict_signal", ".log");
   const std::string cmd = std::string("exec ") + FOOTBENCH_CLI +
                           " gait predict gait2024/gait1018 --mesh 10 --max-iter 100000 --threads 1 --out " +
                           out.string() + " > " + log.string() + " 2>&1";
@@ -225,7 +238,7 @@ TEST(GaitPredict, ASignalStopsTheSolveAndTheLastIterateIsWritten) {
 }
 
 TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
-  const fs::path log = fs::temp_directory_path() / "footbench_gait_predict_bad.log";
+  const fs::path log = test::process_temp_path("footbench_gait_predict_bad", ".log");
   EXPECT_EQ(run("gait predict gait2024/nope", log), 2);
   EXPECT_NE(text(log).find("unknown case"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 1", log), 2);

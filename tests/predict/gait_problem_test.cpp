@@ -30,6 +30,7 @@
 #include "ocp/derivative_check.hpp"
 #include "predict/gait_prediction.hpp"
 #include "predict/gait_study.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -355,7 +356,7 @@ TEST(GaitStudy, IpoptOptionsAreReadByTypeAndOverlaidByName) {
 }
 
 TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
-  const fs::path dir = fs::temp_directory_path() / "footbench_gait_study_test";
+  const fs::path dir = test::process_temp_path("footbench_gait_study_test");
   fs::create_directories(dir);
   const std::string head = "format = \"footbench-gait-study-1\"\nname = \"s\"\ndescription = \"d\"\n"
                            "[defaults]\ndescription = \"x\"\nmodel = \"" +
