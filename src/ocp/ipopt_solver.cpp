@@ -451,13 +451,14 @@ std::string ipopt_option_problem(const std::string& name, const std::variant<std
 
 namespace {
 
-// The orderings: name, IPOPT mumps_pivot_order, deterministic in Debian's builds.
+// The orderings: name, IPOPT mumps_pivot_order, deterministic in Debian's builds (scotch with one
+// SCOTCH thread, below; metis and auto are SCOTCH there too, but that depends on MUMPS's build).
 struct MumpsOrdering {
   const char* name;
   int code;
   bool deterministic;
 };
-constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, true},  {"scotch", 3, false},
+constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, true},  {"scotch", 3, true},
                                              {"pord", 4, true},   {"metis", 5, false}, {"qamd", 6, true},
                                              {"auto", 7, false}};
 
@@ -498,9 +499,8 @@ const std::vector<std::string>& mumps_orderings() {
 }
 
 bool mumps_ordering_is_deterministic(const std::string& o) {
-  if (o == "scotch") return scotch_is_single_threaded();
   for (const MumpsOrdering& m : kMumpsOrderings)
-    if (o == m.name) return m.deterministic;
+    if (o == m.name) return m.deterministic && (o != "scotch" || scotch_is_single_threaded());
   return false;
 }
 
