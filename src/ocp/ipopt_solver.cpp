@@ -8,6 +8,7 @@
 #include <IpTNLP.hpp>
 #include <IpTNLPAdapter.hpp>
 #include <IpoptConfig.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -481,6 +482,26 @@ bool scotch_is_single_threaded() {
   return n == nullptr || std::string(n) == "1";  // unset: the first solve will set it
 }
 
+// OpenBLAS, which does MUMPS's dense work, starts one thread per core, and its idle threads wait by
+// spinning. On a machine where anything else runs (the evaluation threads, another job) they take
+// the cores from the work: 20 iterations of sagittal_4seg beside a compiler on the 2 cores took
+// IPOPT 69.3 s with OpenBLAS's two threads and 27.4 s with one; alone, 40 iterations took
+// 25.6 s and 27.0 s, and the evaluations 5.7 s and 4.7 s, the same in all (measured 2026-12-23).
+// The thread count also changes MUMPS's rounding, so with one thread the iterates no longer depend
+// on the machine's core count. The solves therefore ask OpenBLAS for one thread
+// (openblas_set_num_threads, looked up in the running process: a BLAS other than OpenBLAS is left
+// as it is), unless the user has set OPENBLAS_NUM_THREADS.
+constexpr const char* kOpenBlasThreads = "OPENBLAS_NUM_THREADS";
+
+void make_openblas_single_threaded() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::getenv(kOpenBlasThreads) != nullptr) return;  // the user's choice
+    if (void* set = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))
+      reinterpret_cast<void (*)(int)>(set)(1);
+  });
+}
+
 const MumpsOrdering& mumps_ordering(const std::string& o) {
   for (const MumpsOrdering& m : kMumpsOrderings)
     if (o == m.name) return m;
@@ -496,6 +517,11 @@ const std::vector<std::string>& mumps_orderings() {
     return n;
   }();
   return names;
+}
+
+int blas_threads() {
+  void* get = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+  return get == nullptr ? 0 : reinterpret_cast<int (*)()>(get)();
 }
 
 bool mumps_ordering_is_deterministic(const std::string& o) {
@@ -534,6 +560,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
                                 options.output_file + ")");
 
   if (options.linear_solver == "mumps") make_scotch_single_threaded();
+  make_openblas_single_threaded();
   Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, options, result, start);
   if (options.progress) *options.progress << progress_header() << '\n';
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));

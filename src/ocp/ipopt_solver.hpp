@@ -77,6 +77,10 @@ const std::vector<std::string>& mumps_orderings();     // amd, amf, scotch, pord
 // amd, amf, pord, qamd, and scotch unless SCOTCH_PTHREAD_NUMBER is set to more than one thread.
 bool mumps_ordering_is_deterministic(const std::string& ordering);
 
+// OpenBLAS's thread count (0: the BLAS is not OpenBLAS). The solves set it to 1 unless
+// OPENBLAS_NUM_THREADS is set (ipopt_solver.cpp: spinning idle threads, rounding by core count).
+int blas_threads();
+
 // Calls to one kind of Nlp evaluation and the wall time spent in them.
 struct EvaluationCount {
   int calls = 0;

@@ -129,6 +129,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"ipopt_options", ipopt_options_json(p.gait_case.ipopt_options)},
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
+      {"blas_threads", ocp::blas_threads()},
       {"guess", p.guess_description},
       {"mesh_intervals", p.half.N},
       {"variables", p.ocp->num_variables()},

@@ -167,26 +167,29 @@ TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
 }
 
 // The same command twice, in two processes, gives the same iterates to the last bit: the last
-// iterate files are byte-identical. With the default ordering, scotch, that needs SCOTCH to order
-// with one thread: with SCOTCH_PTHREAD_NUMBER=2 two of these runs part within the 15 iterations
-// (at iteration 5 at 20 intervals). amf is deterministic as it is. The variable is cleared here,
-// so the solve must set it.
+// iterate files are byte-identical, also with another number of evaluation threads. With the
+// default ordering, scotch, that needs SCOTCH to order with one thread: with
+// SCOTCH_PTHREAD_NUMBER=2 two of these runs part within the 15 iterations (at iteration 5 at 20
+// intervals). amf is deterministic as it is. OpenBLAS must run one thread, whatever the machine's
+// cores (its count changes the rounding). Both variables are cleared here, so the solve must act.
 void expect_the_same_iterates_in_two_processes(const std::string& ordering_option, const std::string& ordering) {
   ASSERT_EQ(unsetenv("SCOTCH_PTHREAD_NUMBER"), 0);
+  ASSERT_EQ(unsetenv("OPENBLAS_NUM_THREADS"), 0);
   std::string iterate[2];
   for (int k = 0; k < 2; ++k) {
     const std::string stem = "footbench_gait_predict_repro_" + ordering + "_" + std::to_string(k);
     const fs::path out = test::process_temp_path(stem);
     fs::remove_all(out);
     const fs::path log = test::process_temp_path(stem, ".log");
-    const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --max-iter 15 --threads 2" +
-                           ordering_option + " --out " + out.string(),
+    const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --max-iter 15 --threads " +
+                           std::to_string(2 - k) + ordering_option + " --out " + out.string(),
                        log);
     ASSERT_TRUE(rc == 0 || rc == 3) << text(log);
     const fs::path dir = out / "gait2024" / "gait1018";
     const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
     EXPECT_EQ(r["linear_solver_ordering"].get<std::string>(), ordering);
     EXPECT_TRUE(r["reproducible"].get<bool>());
+    EXPECT_EQ(r["blas_threads"].get<int>(), 1);
     iterate[k] = text(dir / "solution.iterate");
     ASSERT_FALSE(iterate[k].empty());
     fs::remove_all(out);
