@@ -15,8 +15,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
 #include <exception>
+#include <mutex>
 #include <ostream>
 #include <stdexcept>
 
@@ -486,7 +486,7 @@ bool scotch_is_single_threaded() {
 // spinning. On a machine where anything else runs (the evaluation threads, another job) they take
 // the cores from the work: 20 iterations of sagittal_4seg beside a compiler on the 2 cores took
 // IPOPT 69.3 s with OpenBLAS's two threads and 27.4 s with one; alone, 40 iterations took
-// 25.6 s and 27.0 s, and the evaluations 5.7 s and 4.7 s, the same in all (measured 2026-12-23).
+// 31.4 s and 31.8 s in all (IPOPT 25.6 and 27.0 s, evaluations 5.7 and 4.7 s; 2026-12-23).
 // The thread count also changes MUMPS's rounding, so with one thread the iterates no longer depend
 // on the machine's core count. The solves therefore ask OpenBLAS for one thread
 // (openblas_set_num_threads, looked up in the running process: a BLAS other than OpenBLAS is left
