@@ -13,6 +13,7 @@
 // symbolic variant (smoothIf over 0.1 MPa) is not reproduced.
 #pragma once
 
+#include "laws/gefen2002_exponential_fit.hpp"
 #include "laws/law_common.hpp"
 
 namespace footbench {
@@ -34,8 +35,7 @@ struct LigamentGefen2002Exponential {
   // Unclamped stress [Pa] at stretch lambda (negative below c3).
   template <typename T>
   T stress(const T& lambda) const {
-    using ad::exp;
-    return T(c1) * (exp(T(c2) * (lambda - T(c3))) - T(1.0));
+    return gefen2002_exponential_stress(lambda, c1, c2, c3);
   }
 
   // Tension [N], clamped at >= 0, at length [m], slack length [m], cross-section [m^2].

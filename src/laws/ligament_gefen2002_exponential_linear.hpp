@@ -16,6 +16,7 @@
 // this law directly sees it. The law is C1 at lambda_lin. A Jet differentiates the active branch.
 #pragma once
 
+#include "laws/gefen2002_exponential_fit.hpp"
 #include "laws/law_common.hpp"
 
 namespace footbench {
@@ -37,16 +38,15 @@ struct LigamentGefen2002ExponentialLinear {
 
   explicit LigamentGefen2002ExponentialLinear(const ParamValues& p)
       : c1(p[0]), c2(p[1]), c3(p[2]), lambda_lin(p[3]),
-        sigma_lin(c1 * (std::exp(c2 * (lambda_lin - c3)) - 1.0)),
-        sigma_lin_slope(c1 * c2 * std::exp(c2 * (lambda_lin - c3))) {}
+        sigma_lin(gefen2002_exponential_stress(lambda_lin, c1, c2, c3)),
+        sigma_lin_slope(gefen2002_exponential_stress_slope(lambda_lin, c1, c2, c3)) {}
 
   // Stress [Pa] at stretch lambda.
   template <typename T>
   T stress(const T& lambda) const {
-    using ad::exp;
     if (lambda < T(1.0)) return T(0.0);
     if (lambda > T(lambda_lin)) return T(sigma_lin) + T(sigma_lin_slope) * (lambda - T(lambda_lin));
-    return T(c1) * (exp(T(c2) * (lambda - T(c3))) - T(1.0));
+    return gefen2002_exponential_stress(lambda, c1, c2, c3);
   }
 
   // Tension [N] at length [m], slack length [m], cross-section [m^2].

@@ -13,6 +13,7 @@
 
 #include <numbers>
 
+#include "laws/gefen2002_exponential_fit.hpp"
 #include "laws/law_common.hpp"
 
 namespace footbench {
@@ -36,8 +37,7 @@ struct LigamentGefen2002ExponentialSmooth {
   // Stress [Pa] at stretch lambda (negative below c3).
   template <typename T>
   T stress(const T& lambda) const {
-    using ad::exp;
-    return T(c1) * (exp(T(c2) * (lambda - T(c3))) - T(1.0));
+    return gefen2002_exponential_stress(lambda, c1, c2, c3);
   }
 
   // The switch S(sigma) in [0, 1].

@@ -11,13 +11,14 @@
 #include <sstream>
 #include <string>
 
+#include "../temp_path.hpp"
+
 namespace footbench::test {
 
 class CliDir {
  public:
   explicit CliDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("footbench_cli_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(process_temp_path("footbench_cli_" + name)) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -13,14 +13,14 @@
 #include "experiments/runner.hpp"
 #include "fit/study.hpp"
 #include "report/report.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench::fit::test {
 
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("footbench_fit_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(footbench::test::process_temp_path("footbench_fit_" + name)) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

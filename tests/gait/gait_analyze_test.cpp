@@ -17,6 +17,7 @@
 #include "io/input_error.hpp"
 #include "io/storage.hpp"
 #include "model/load_model.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -29,7 +30,7 @@ fs::path gait_model_file() { return fs::path(FOOTBENCH_SOURCE_DIR) / "models" / 
 fs::path ik_file() { return fs::path(FOOTBENCH_SHARED_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot"; }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("footbench_gait_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d = footbench::test::process_temp_path("footbench_gait_" + name);
   fs::create_directories(d);
   return d;
 }

@@ -12,6 +12,7 @@
 
 #include "io/input_error.hpp"
 #include "report/compare.hpp"
+#include "../temp_path.hpp"
 
 namespace footbench {
 namespace {
@@ -256,9 +257,9 @@ TEST(ReferenceDerivedNumbers, WelteStiffnessRatioFromThePrintedCompressions) {
 class ReferenceReader : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("footbench_reference_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = footbench::test::process_temp_path(
+        std::string("footbench_reference_test_") +
+        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
