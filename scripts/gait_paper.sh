@@ -5,7 +5,10 @@
 # each into results/gait_paper/<mesh>/gait2024/<case>/ with its log; report.json, report.md and
 # gait.png are copied to docs/gait-paper/<case>_N<mesh>/. Peak memory from /usr/bin/time when
 # present. A killed run keeps its last iterate in results/gait_paper/<mesh>/gait2024/<case>.last_iterate;
-# rerun with RESUME=1 to start from it.
+# rerun with RESUME=1 to start from it, or RESUME=warm to start from it with IPOPT's bound pushes
+# and initial barrier parameter made small (bound_push=bound_frac=1e-8, mu_init=1e-4), for a run
+# that got close to the optimum (docs/gait.md "Resuming": with the defaults a resumed iterate near
+# the optimum is pushed away from it).
 # GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
 # §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
 # results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
@@ -36,11 +39,22 @@ for run in "${runs[@]}"; do
   root=results/gait_paper/$mesh$suffix
   mkdir -p "$root"
   guess=()
+  resumed=0
   [ -n "$guess_file" ] && guess=(--guess "$guess_file" --guess-missing default)
-  if [ "${RESUME:-0}" = 1 ] && [ -f "$root/gait2024/$case_name.last_iterate" ]; then
+  if [ "${RESUME:-0}" != 0 ] && [ -f "$root/gait2024/$case_name.last_iterate" ]; then
     guess=(--guess "$root/gait2024/$case_name.last_iterate")
+    resumed=1
+    if [ "$RESUME" = warm ]; then
+      guess+=(--ipopt bound_push=1e-8 --ipopt bound_frac=1e-8 --ipopt mu_init=1e-4)
+    fi
   fi
   log=$root/$case_name.log
+  # A resumed run keeps the log of the run it continues: its own goes to the next free .resumeK.log.
+  if [ $resumed = 1 ]; then
+    k=1
+    while [ -e "$root/$case_name.resume$k.log" ]; do k=$((k + 1)); done
+    log=$root/$case_name.resume$k.log
+  fi
   echo "gait_paper: $case_name, $mesh mesh intervals -> $root/gait2024/$case_name (log $log)"
   timer=()
   [ -x /usr/bin/time ] && timer=(/usr/bin/time -v)
