@@ -9,6 +9,9 @@
 #include <IpTNLPAdapter.hpp>
 #include <IpoptConfig.h>
 #include <dlfcn.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -502,6 +505,36 @@ void make_openblas_single_threaded() {
   });
 }
 
+// MUMPS takes its factorisation workspace from malloc at every factorisation and gives it back
+// after. glibc serves blocks that large with mmap and returns them with munmap, and it trims the
+// heap's top once more than 128 kB-32 MB is free there, so every factorisation faulted its
+// workspace back in page by page, pages the kernel zeroes first: 6 iterations of nominal_4seg at
+// 100 intervals spent 9.5 s in the kernel and IPOPT 61.4 s; 40 of sagittal_4seg at 50, 5.6 s and
+// 28.4 s. Served from the heap (no mmap) and never trimmed, the workspace is reused from one
+// factorisation to the next: 1.1 s and IPOPT 45.3 s; 0.5 s and 17.7 s (2026-12-24, one evaluation
+// thread, the same iterates to the bit). The price is a peak resident memory that stays at its
+// high-water mark: 805 MB against 745 MB, and 303 against 270 MB. The solves set this once per
+// process (glibc only), unless the user tunes glibc's malloc (GLIBC_TUNABLES with glibc.malloc.*,
+// MALLOC_MMAP_MAX_, MALLOC_TRIM_THRESHOLD_).
+bool heap_reuse_applied = false;
+
+bool user_tunes_malloc() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  return (tunables != nullptr && std::string(tunables).find("glibc.malloc.") != std::string::npos) ||
+         std::getenv("MALLOC_MMAP_MAX_") != nullptr || std::getenv("MALLOC_TRIM_THRESHOLD_") != nullptr;
+}
+
+void keep_freed_memory_for_reuse() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+#if defined(__GLIBC__)
+    if (user_tunes_malloc()) return;
+    // M_TRIM_THRESHOLD takes an int: 2 GB, far above any workspace here.
+    heap_reuse_applied = mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, 2147483647) == 1;
+#endif
+  });
+}
+
 const MumpsOrdering& mumps_ordering(const std::string& o) {
   for (const MumpsOrdering& m : kMumpsOrderings)
     if (o == m.name) return m;
@@ -518,6 +551,8 @@ const std::vector<std::string>& mumps_orderings() {
   }();
   return names;
 }
+
+bool heap_keeps_freed_memory() { return heap_reuse_applied; }
 
 int blas_threads() {
   void* get = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
@@ -561,6 +596,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
 
   if (options.linear_solver == "mumps") make_scotch_single_threaded();
   make_openblas_single_threaded();
+  keep_freed_memory_for_reuse();
   Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, options, result, start);
   if (options.progress) *options.progress << progress_header() << '\n';
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(GetRawPtr(adapter));

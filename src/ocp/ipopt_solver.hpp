@@ -81,6 +81,11 @@ bool mumps_ordering_is_deterministic(const std::string& ordering);
 // OPENBLAS_NUM_THREADS is set (ipopt_solver.cpp: spinning idle threads, rounding by core count).
 int blas_threads();
 
+// Whether the solves have told glibc's malloc to keep freed memory in the heap for reuse instead of
+// returning it to the system (ipopt_solver.cpp: MUMPS's workspace, faulted in afresh at every
+// factorisation otherwise). False before the first solve, off glibc, or if the user tunes malloc.
+bool heap_keeps_freed_memory();
+
 // Calls to one kind of Nlp evaluation and the wall time spent in them.
 struct EvaluationCount {
   int calls = 0;

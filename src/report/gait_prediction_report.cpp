@@ -130,6 +130,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
       {"blas_threads", ocp::blas_threads()},
+      {"heap_keeps_freed_memory", ocp::heap_keeps_freed_memory()},
       {"guess", p.guess_description},
       {"mesh_intervals", p.half.N},
       {"variables", p.ocp->num_variables()},

@@ -205,6 +205,45 @@ TEST(GaitPredict, TheAmfOrderingIsReproducibleToo) {
   expect_the_same_iterates_in_two_processes(" --ordering amf", "amf");
 }
 
+// The solves tell glibc's malloc to keep MUMPS's freed workspace in the heap for the next
+// factorisation (src/ocp/ipopt_solver.cpp) and say so in report.json, unless the user tunes malloc
+// through GLIBC_TUNABLES; then they leave it alone. (A sanitizer brings its own malloc, where
+// mallopt means nothing: there only the second half is checked. The sanitizer tiers of
+// scripts/test_sanitizers.sh leave GaitPredict out anyway.)
+bool heap_reuse_reported(const std::string& stem) {
+  const fs::path out = test::process_temp_path(stem);
+  fs::remove_all(out);
+  const fs::path log = test::process_temp_path(stem, ".log");
+  const int rc = run("gait predict gait2024/gait1018 --mesh 4 --max-iter 3 --threads 1 --out " + out.string(), log);
+  EXPECT_EQ(rc, 3) << text(log);
+  const nlohmann::json r = nlohmann::json::parse(text(out / "gait2024" / "gait1018" / "report.json"));
+  fs::remove_all(out);
+  return r.at("heap_keeps_freed_memory").get<bool>();
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizedMalloc = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitizedMalloc = true;
+#else
+constexpr bool kSanitizedMalloc = false;
+#endif
+#else
+constexpr bool kSanitizedMalloc = false;
+#endif
+
+TEST(GaitPredict, TheHeapKeepsFreedMemoryUnlessTheUserTunesMalloc) {
+  ASSERT_EQ(unsetenv("GLIBC_TUNABLES"), 0);
+  const bool untuned = heap_reuse_reported("footbench_gait_predict_heap");
+  if (!kSanitizedMalloc) {
+    EXPECT_TRUE(untuned);
+  }
+  ASSERT_EQ(setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0", 1), 0);
+  EXPECT_FALSE(heap_reuse_reported("footbench_gait_predict_heap_tuned"));
+  ASSERT_EQ(unsetenv("GLIBC_TUNABLES"), 0);
+}
+
 // SIGTERM (scancel, a job's time limit) or Ctrl-C during a solve: the run stops at the next
 // iteration and still writes its report and last iterate, marked as not converged, exit status 3
 // (the default action would kill it with nothing written).
