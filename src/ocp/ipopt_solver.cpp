@@ -507,8 +507,8 @@ void make_openblas_single_threaded() {
 
 // MUMPS takes its factorisation workspace from malloc at every factorisation and gives it back
 // after. glibc serves blocks that large with mmap and returns them with munmap, and it trims the
-// heap's top once more than 128 kB-32 MB is free there, so every factorisation faulted its
-// workspace back in page by page, pages the kernel zeroes first: 6 iterations of nominal_4seg at
+// heap's top once more than 128 kB to 64 MB (it adapts) is free there, so every factorisation
+// faulted its workspace back in page by page, pages the kernel zeroes first: 6 iterations of nominal_4seg at
 // 100 intervals spent 9.5 s in the kernel and IPOPT 61.4 s; 40 of sagittal_4seg at 50, 5.6 s and
 // 28.4 s. Served from the heap (no mmap) and never trimmed, the workspace is reused from one
 // factorisation to the next: 1.1 s and IPOPT 45.3 s; 0.5 s and 17.7 s (2026-12-24, one evaluation
