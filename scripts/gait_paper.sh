@@ -4,11 +4,12 @@
 #   gait2024/sagittal_4seg at 50 mesh intervals, gait2024/nominal_4seg at 50 and at 100,
 # each into results/gait_paper/<mesh>/gait2024/<case>/ with its log; report.json, report.md and
 # gait.png are copied to docs/gait-paper/<case>_N<mesh>/. Peak memory from /usr/bin/time when
-# present. A killed run keeps its last iterate in results/gait_paper/<mesh>/gait2024/<case>.last_iterate;
-# rerun with RESUME=1 to start from it, or RESUME=warm to start from it with IPOPT's bound pushes
-# and initial barrier parameter made small (bound_push=bound_frac=1e-8, mu_init=1e-4), for a run
-# that got close to the optimum (docs/gait.md "Resuming": with the defaults a resumed iterate near
-# the optimum is pushed away from it).
+# present. A killed run keeps its last iterate, with IPOPT's multipliers, barrier parameter and
+# scaling, in results/gait_paper/<mesh>/gait2024/<case>.last_iterate (every 10 iterations); rerun
+# with RESUME=1 to resume the solve from it (docs/gait.md "Resuming"). An iterate of x alone (from
+# before 2026-12-24) is a warm start; RESUME=warm then also makes IPOPT's bound pushes and initial
+# barrier parameter small (bound_push=bound_frac=1e-8, mu_init=1e-4), for one that got close to
+# the optimum (with the defaults it is pushed away from it).
 # GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
 # §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
 # results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
@@ -44,7 +45,7 @@ for run in "${runs[@]}"; do
   if [ "${RESUME:-0}" != 0 ] && [ -f "$root/gait2024/$case_name.last_iterate" ]; then
     guess=(--guess "$root/gait2024/$case_name.last_iterate")
     resumed=1
-    if [ "$RESUME" = warm ]; then
+    if [ "$RESUME" = warm ] && ! grep -q '^mu = ' "$root/gait2024/$case_name.last_iterate"; then
       guess+=(--ipopt bound_push=1e-8 --ipopt bound_frac=1e-8 --ipopt mu_init=1e-4)
     fi
   fi

@@ -233,7 +233,7 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--guess", r->guess,
                   "initial guess: a .mot/.sto of coordinates, or a previous solution (its folder or "
-                  "solution.iterate, or a .last_iterate)");
+                  "solution.iterate); a stopped solve's .last_iterate resumes it (its multipliers and mu)");
   auto missing = std::make_shared<std::string>("error");
   cmd->add_option("--guess-missing", *missing,
                   "coordinates without a column in a .mot guess: error, or default (held at the "

@@ -1,5 +1,6 @@
 #include "ocp/ipopt_solver.hpp"
 
+#include <IpDenseVector.hpp>
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpIpoptData.hpp>
@@ -115,6 +116,16 @@ class Adapter : public Ipopt::TNLP {
     }
     last_x_.resize(static_cast<std::size_t>(n_));
     nlp.starting_point(last_x_);
+    if (const SolverState* r = options.resume_from) {
+      if (r->z_lower.size() != last_x_.size() || r->z_upper.size() != last_x_.size() ||
+          r->lambda.size() != static_cast<std::size_t>(m_) || r->constraint_scaling.size() != r->lambda.size())
+        throw std::invalid_argument("IPOPT resume: the state has " + std::to_string(r->z_lower.size()) + ", " +
+                                    std::to_string(r->z_upper.size()) + " bound and " +
+                                    std::to_string(r->lambda.size()) + " constraint multipliers and " +
+                                    std::to_string(r->constraint_scaling.size()) +
+                                    " constraint scaling factors; the problem has " + std::to_string(n_) +
+                                    " variables and " + std::to_string(m_) + " constraints");
+    }
   }
 
   const std::vector<double>& last_x() const { return last_x_; }
@@ -159,10 +170,29 @@ class Adapter : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (init_z || init_lambda) return false;  // no multiplier warm start
+                          Ipopt::Number* z_l, Ipopt::Number* z_u, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number* lambda) override {
+    const SolverState* resume = options_.resume_from;
+    if ((init_z || init_lambda) && resume == nullptr) return false;  // multipliers only to resume
     if (init_x) std::copy(last_x_.begin(), last_x_.end(), x);
+    if (init_z) {
+      std::copy(resume->z_lower.begin(), resume->z_lower.end(), z_l);
+      std::copy(resume->z_upper.begin(), resume->z_upper.end(), z_u);
+    }
+    if (init_lambda) std::copy(resume->lambda.begin(), resume->lambda.end(), lambda);
+    return true;
+  }
+
+  // A resumed solve scales the problem as the stopped one did (nlp_scaling_method user-scaling).
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index,
+                              Ipopt::Number*, bool& use_g_scaling, Ipopt::Index,
+                              Ipopt::Number* g_scaling) override {
+    const SolverState* resume = options_.resume_from;
+    if (resume == nullptr) return false;
+    obj_scaling = resume->objective_scaling;
+    use_x_scaling = false;
+    use_g_scaling = true;
+    std::copy(resume->constraint_scaling.begin(), resume->constraint_scaling.end(), g_scaling);
     return true;
   }
 
@@ -238,6 +268,13 @@ class Adapter : public Ipopt::TNLP {
     if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
       have_iterate_ = true;
       info.x = last_x_;
+      if (options_.capture_state && fetch_current_state(ip_data, ip_cq)) {
+        info.z_lower = z_lower_;
+        info.z_upper = z_upper_;
+        info.lambda = lambda_;
+        info.objective_scaling = objective_scaling_;
+        info.constraint_scaling = constraint_scaling_;
+      }
       if (!locate_dual_infeasibility(ip_cq)) {  // not known at this iterate
         grad_lag_x_.clear();
         grad_lag_s_.clear();
@@ -346,6 +383,55 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
 
+  // A copy of an IPOPT vector whose values are stored element by element: IPOPT keeps a vector
+  // of equal entries as one number (a homogeneous DenseVector), which the adapter's Resort
+  // functions of IPOPT 3.11 do not all expand.
+  static Ipopt::SmartPtr<const Ipopt::Vector> expanded(const Ipopt::SmartPtr<const Ipopt::Vector>& v) {
+    const auto* dense = dynamic_cast<const Ipopt::DenseVector*>(Ipopt::GetRawPtr(v));
+    if (dense == nullptr || !dense->IsHomogeneous()) return v;
+    Ipopt::SmartPtr<Ipopt::Vector> copy = v->MakeNew();
+    auto* dense_copy = dynamic_cast<Ipopt::DenseVector*>(Ipopt::GetRawPtr(copy));
+    if (dense_copy == nullptr) return v;
+    Ipopt::Number* values = dense_copy->Values();
+    std::fill(values, values + dense_copy->Dim(), dense->Scalar());
+    return Ipopt::ConstPtr(copy);
+  }
+
+  // IPOPT's multipliers at the current iterate, in the problem's unscaled terms: the inverse of
+  // what IPOPT 3.11 does to the multipliers a warm start hands it (OrigIpoptNLP::
+  // InitializeStructures: constraint multipliers by the constraints' scaling, all by the
+  // objective's), then the adapter's map back to the problem's variables and rows (fixed
+  // variables, which IPOPT turns into parameters, get 0); and IPOPT's scaling factors of the
+  // objective and the rows. False if IPOPT scales the variables themselves (its gradient-based
+  // scaling does not), which this does not undo.
+  bool fetch_current_state(const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) {
+    const auto [orig, adapter] = ipopt_nlp(ip_cq);
+    if (adapter == nullptr || !Ipopt::IsValid(ip_data->curr())) return false;
+    Ipopt::NLPScalingObject& scaling = *orig->NLP_scaling();
+    if (scaling.have_x_scaling()) return false;
+    const Ipopt::IteratesVector& it = *ip_data->curr();
+    const double objective_scale = scaling.apply_obj_scaling(1.0);
+    if (!(objective_scale != 0)) return false;
+    z_lower_.assign(static_cast<std::size_t>(n_), 0.0);
+    z_upper_.assign(static_cast<std::size_t>(n_), 0.0);
+    adapter->ResortBnds(*expanded(it.z_L()), z_lower_.data(), *expanded(it.z_U()), z_upper_.data());
+    Ipopt::SmartPtr<const Ipopt::Vector> y_c = it.y_c(), y_d = it.y_d();
+    if (scaling.have_c_scaling()) y_c = scaling.apply_vector_scaling_c(y_c);
+    if (scaling.have_d_scaling()) y_d = scaling.apply_vector_scaling_d(y_d);
+    lambda_.assign(static_cast<std::size_t>(m_), 0.0);
+    adapter->ResortG(*expanded(y_c), *expanded(y_d), lambda_.data());
+    for (std::vector<double>* v : {&z_lower_, &z_upper_, &lambda_})
+      for (double& e : *v) e /= objective_scale;
+    objective_scaling_ = objective_scale;
+    Ipopt::SmartPtr<Ipopt::Vector> ones_c = ip_cq->curr_c()->MakeNew(), ones_d = ip_cq->curr_d()->MakeNew();
+    ones_c->Set(1.0);
+    ones_d->Set(1.0);
+    constraint_scaling_.assign(static_cast<std::size_t>(m_), 1.0);
+    adapter->ResortG(*expanded(scaling.apply_vector_scaling_c(Ipopt::ConstPtr(ones_c))),
+                     *expanded(scaling.apply_vector_scaling_d(Ipopt::ConstPtr(ones_d))), constraint_scaling_.data());
+    return true;
+  }
+
   // The gradient of the Lagrangian in IPOPT's scaled problem, by variable, and its slack part by
   // constraint row (inequalities only; 0 for equalities and fixed variables): the entries of
   // inf_du. IPOPT 3.11 keeps them in its own spaces; the TNLPAdapter maps them back.
@@ -359,7 +445,7 @@ class Adapter : public Ipopt::TNLP {
     Ipopt::SmartPtr<Ipopt::Vector> no_c = ip_cq->curr_c()->MakeNew();
     no_c->Set(0.0);
     grad_lag_s_.resize(static_cast<std::size_t>(m_));
-    adapter->ResortG(*no_c, *ip_cq->curr_grad_lag_s(), grad_lag_s_.data());
+    adapter->ResortG(*expanded(Ipopt::ConstPtr(no_c)), *expanded(ip_cq->curr_grad_lag_s()), grad_lag_s_.data());
     for (std::size_t i = 0; i < grad_lag_s_.size(); ++i)
       if (g_lo_[i] == g_hi_[i]) grad_lag_s_[i] = 0;  // equalities have no slack
     return true;
@@ -373,6 +459,9 @@ class Adapter : public Ipopt::TNLP {
   SparsityPattern jacobian_, hessian_;
   std::vector<double> last_x_;  // the starting point, then the last accepted iterate
   std::vector<double> grad_lag_x_, grad_lag_s_;  // at the last accepted iterate
+  std::vector<double> z_lower_, z_upper_, lambda_;  // at the last accepted iterate (capture_state)
+  double objective_scaling_ = 1;
+  std::vector<double> constraint_scaling_;
   bool have_iterate_ = false;
   bool finalized_ = false;
   int last_iteration_ = -1;
@@ -588,6 +677,16 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   if (!options.output_file.empty()) {
     set_option(list, "output_file", options.output_file);
     set_option(list, "file_print_level", options.file_print_level);
+  }
+  if (options.resume_from != nullptr) {
+    // Start from the saved multipliers and barrier parameter, pushed into their bounds by as
+    // little as IPOPT's warm start allows for (its defaults, 1e-3, move a converging iterate).
+    set_option(list, "warm_start_init_point", std::string("yes"));
+    set_option(list, "nlp_scaling_method", std::string("user-scaling"));
+    set_option(list, "mu_init", options.resume_from->mu);
+    for (const char* push : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                             "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+      set_option(list, push, 1e-9);
   }
   for (const auto& [name, value] : options.extra) set_option(list, name, value);
   if (app->Initialize("") != Ipopt::Solve_Succeeded)

@@ -26,6 +26,7 @@
 #include <variant>
 #include <vector>
 
+#include "ocp/iterate_file.hpp"
 #include "ocp/nlp.hpp"
 
 namespace footbench::ocp {
@@ -66,6 +67,20 @@ struct IpoptOptions {
   std::ostream* progress = nullptr;
   // The caller's hook, after the problem's: return false to stop (status "stopped by the caller").
   std::function<bool(const IterationInfo&)> on_iteration;
+  // Give the hooks IPOPT's multipliers at every accepted iteration (IterationInfo::z_lower, ...),
+  // so that a hook can save a state that resume_from continues.
+  bool capture_state = false;
+  // Resume a stopped solve: IPOPT starts from the problem's starting point (the saved x) with
+  // these multipliers and this barrier parameter (warm_start_init_point yes, mu_init = mu, the
+  // warm-start pushes of x, slacks and multipliers into their bounds 1e-9 instead of 1e-3), not
+  // with its default multipliers (1 for the bounds, least squares for the constraints) and
+  // mu_init 0.1, which undo the progress of the stopped solve (docs/gait.md "Resuming"); and
+  // with the stopped solve's scaling (nlp_scaling_method user-scaling), not the gradient-based
+  // scaling at the new start, so that mu, the multipliers and the tolerances mean what they
+  // meant. Only IPOPT's L-BFGS memory and its barrier strategy's history are lost.
+  // Null: a cold start.
+  // Sizes must match the problem (std::invalid_argument otherwise); `extra` still overrides.
+  const SolverState* resume_from = nullptr;
 
   // Any other IPOPT option by name (applied last, so it overrides the fields above).
   std::vector<std::pair<std::string, std::variant<std::string, int, double>>> extra;

@@ -66,6 +66,14 @@ struct IterationInfo {
   // The current iterate in the problem's variables (n values); empty in the restoration phase,
   // where IPOPT 3.11 keeps it in its restoration problem. Valid only during the call.
   std::span<const double> x;
+  // IPOPT's multipliers at this iterate in the problem's unscaled terms (n, n and m values), the
+  // state that, with x, mu and the scaling below, lets a stopped solve be resumed (ocp/iterate_file.hpp SolverState):
+  // filled only if the solve was asked to (IpoptOptions::capture_state) and outside the
+  // restoration phase; empty otherwise. Valid only during the call.
+  std::span<const double> z_lower, z_upper, lambda;
+  // IPOPT's scaling of the objective and of the rows (m values), filled with the multipliers.
+  double objective_scaling = 1;
+  std::span<const double> constraint_scaling;
 };
 
 class Nlp {

@@ -166,13 +166,27 @@ std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptio
   return o.out_root / c.study / c.name;
 }
 
-std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
-                                       const GaitPredictionOptions& o, std::string& description) {
+ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
+                                   const GaitPredictionOptions& o, std::string& description) {
   namespace fs = std::filesystem;
-  const auto from_iterate = [&](const fs::path& file, const std::string& what) {
-    std::vector<double> x = ocp::read_iterate(file, ocp.num_variables());
+  // A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
+  // state resumes the solve that wrote it.
+  const auto from_iterate = [&](const fs::path& file, const std::string& what, bool resume) {
+    ocp::NlpIterate it = ocp::read_iterate_file(file, ocp.num_variables(), ocp.num_constraints());
+    if (resume && it.has_state) {
+      description = "resumed from a stopped solve's state (" + file.string() +
+                    ": x, the multipliers and the barrier parameter mu = " + number_text(it.state.mu) + ")";
+      return it;
+    }
+    it.has_state = false;
+    it.state = {};
     description = what + " (" + file.string() + ")";
-    return x;
+    return it;
+  };
+  const auto x_only = [](std::vector<double> x) {
+    ocp::NlpIterate it;
+    it.x = std::move(x);
+    return it;
   };
   const auto from_trajectory = [&](const fs::path& file) {
     TrajectoryOptions opt;
@@ -184,7 +198,7 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
     description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
                   (held.empty() ? "" : "; held at their defaults: " + held) + ")";
-    return ocp.guess_from_trajectory(t);
+    return x_only(ocp.guess_from_trajectory(t));
   };
   if (!o.guess.empty()) {
     const fs::path g = o.guess;
@@ -192,11 +206,12 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       if (!fs::exists(g / "solution.iterate"))
         throw InputError("command line", "--guess", g.string(),
                          "a folder must be a footbench gait predict output with solution.iterate");
-      return from_iterate(g / "solution.iterate", "warm start from a previous solution");
+      return from_iterate(g / "solution.iterate", "warm start from a previous solution", false);
     }
     const std::string ext = g.extension().string();
     if (ext == ".mot" || ext == ".sto") return from_trajectory(g);
-    if (ext == ".iterate" || ext == ".last_iterate") return from_iterate(g, "warm start from an iterate");
+    if (ext == ".iterate" || ext == ".last_iterate")
+      return from_iterate(g, "warm start from an iterate", ext == ".last_iterate");
     throw InputError("command line", "--guess", g.string(),
                      "must be a .mot or .sto of coordinates, a solution.iterate or a gait predict "
                      "output folder");
@@ -204,10 +219,10 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   switch (c.guess.kind) {
     case GuessKind::kQuasiRandom:
       description = "quasi-random (spec gait.md §4.8.1)";
-      return ocp.quasi_random_guess();
+      return x_only(ocp.quasi_random_guess());
     case GuessKind::kAntiphase:
       description = "quasi-random (spec gait.md §4.8.1) with the hips in antiphase, +-0.3 rad";
-      return ocp.antiphase_guess(0.3);
+      return x_only(ocp.antiphase_guess(0.3));
     case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
     case GuessKind::kCase: {
       GaitCase other = c;
@@ -220,10 +235,10 @@ std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
                          "warm start needs the solution of case " + c.guess.case_name + " in " +
                              file.string() + ": run `footbench gait predict " + c.study + "/" +
                              c.guess.case_name + "` first (same --out), or give --guess");
-      return from_iterate(file, "warm start from case " + c.guess.case_name);
+      return from_iterate(file, "warm start from case " + c.guess.case_name, false);
     }
   }
-  return ocp.quasi_random_guess();
+  return x_only(ocp.quasi_random_guess());
 }
 
 void decode_prediction(GaitPrediction& p, std::span<const double> x) {
@@ -301,8 +316,8 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   p.gait_case.ocp = settings;
   p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
   p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
-  std::vector<double> x0 = starting_point_for(*p.ocp, c, o, p.guess_description);
-  p.ocp->set_starting_point(x0);
+  const ocp::NlpIterate start = starting_point_for(*p.ocp, c, o, p.guess_description);
+  p.ocp->set_starting_point(start.x);
 
   ocp::IpoptOptions opt;
   opt.tol = o.tolerance.value_or(c.tolerance);
@@ -327,15 +342,28 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   p.gait_case.ipopt_options = opt.extra;  // as run (reported)
   opt.progress = o.progress;
   opt.stop = o.stop;
+  if (start.has_state) opt.resume_from = &start.state;
   if (!o.iterate_file.empty()) {
     const std::filesystem::path file = o.iterate_file;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+    opt.capture_state = true;
     opt.on_iteration = [file, label = c.label()](const ocp::IterationInfo& info) {
-      if (info.iteration % 10 == 0 && !info.x.empty())
-        ocp::write_iterate(file, info.x,
-                           label + ": iteration " + std::to_string(info.iteration) +
-                               ", objective " + number_text(info.objective) + ", inf_pr " +
-                               number_text(info.inf_pr));
+      if (info.iteration % 10 != 0 || info.x.empty()) return true;
+      ocp::NlpIterate it;
+      it.x.assign(info.x.begin(), info.x.end());
+      if (!info.z_lower.empty()) {
+        it.has_state = true;
+        it.state.mu = info.mu;
+        it.state.z_lower.assign(info.z_lower.begin(), info.z_lower.end());
+        it.state.z_upper.assign(info.z_upper.begin(), info.z_upper.end());
+        it.state.lambda.assign(info.lambda.begin(), info.lambda.end());
+        it.state.objective_scaling = info.objective_scaling;
+        it.state.constraint_scaling.assign(info.constraint_scaling.begin(), info.constraint_scaling.end());
+      }
+      ocp::write_iterate(file, it,
+                         label + ": iteration " + std::to_string(info.iteration) + ", objective " +
+                             number_text(info.objective) + ", inf_pr " + number_text(info.inf_pr) +
+                             (it.has_state ? "; with IPOPT's multipliers and mu: resumable" : ""));
       return true;
     };
   }

@@ -39,7 +39,8 @@ struct GaitPredictionOptions {
   std::optional<std::string> ordering;  // MUMPS ordering (the case's otherwise)
   // IPOPT options by name, after the case's (--ipopt NAME=VALUE).
   std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;
-  // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate.
+  // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate, or
+  // the .last_iterate of a stopped solve (resumed with its multipliers if it has them).
   std::filesystem::path guess;
   // A trajectory guess without a column for a free coordinate: an error (false), or the
   // coordinate at its default (true; spec §4.8.2 holds e.g. mtj at 0).
@@ -88,9 +89,11 @@ struct GaitPrediction {
 };
 
 // Resolves the case's guess: `o.guess` (--guess) wins, then the case's; a warm start from another
-// case reads <out_root>/<study>/<case>/solution.iterate. InputError naming what is missing.
-std::vector<double> starting_point_for(const GaitOcp& ocp, const GaitCase& c,
-                                       const GaitPredictionOptions& o, std::string& description);
+// case reads <out_root>/<study>/<case>/solution.iterate. A .last_iterate that carries IPOPT's
+// state (written during a solve) comes back with it (has_state), to resume that solve; every other
+// guess is x only. InputError naming what is missing.
+ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
+                                   const GaitPredictionOptions& o, std::string& description);
 
 // The case's folder: out_root/<study>/<case>.
 std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptions& o);

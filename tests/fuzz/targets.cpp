@@ -21,6 +21,7 @@
 #include "io/storage.hpp"
 #include "laws/law_table.hpp"
 #include "laws/tabulated_law.hpp"
+#include "ocp/iterate_file.hpp"
 #include "model/law_defaults.hpp"
 #include "model/load_model.hpp"
 #include "predict/gait_study.hpp"
@@ -147,6 +148,29 @@ void osim(std::string_view bytes) {
   (void)load_model_from_string(model_text, (dir / "imported.toml").string());
 }
 
+// An NLP iterate (the warm starts and resumes of gait predict; the reader reads files): what the
+// reader accepts the writer writes, and it reads back equal, the solver's state included.
+void iterate(std::string_view bytes) {
+  const fs::path dir = fs::temp_directory_path() / ("footbench_fuzz_iterate_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  struct RemoveAtEnd {
+    fs::path dir;
+    ~RemoveAtEnd() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } remove_at_end{dir};
+  const fs::path file = dir / "fuzz.last_iterate";
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const ocp::NlpIterate a = ocp::read_iterate_file(file);
+  ocp::write_iterate(dir / "written.last_iterate", a, "written back");
+  const ocp::NlpIterate b = ocp::read_iterate_file(dir / "written.last_iterate");
+  if (b.x != a.x || b.has_state != a.has_state || b.state.mu != a.state.mu || b.state.z_lower != a.state.z_lower ||
+      b.state.z_upper != a.state.z_upper || b.state.lambda != a.state.lambda ||
+      b.state.objective_scaling != a.state.objective_scaling || b.state.constraint_scaling != a.state.constraint_scaling)
+    throw PropertyViolation("iterate: the written file does not read back equal");
+}
+
 void study(std::string_view bytes) {
   const sweep::Study s = sweep::parse_study(std::string(bytes), "fuzz_study.toml");
   (void)s.task_count();
@@ -165,7 +189,7 @@ const std::vector<NamedTarget>& targets() {
   static const std::vector<NamedTarget> all = {
       {"model", model},         {"experiment", experiment}, {"reference", reference},
       {"law_table", law_table}, {"osim", osim},             {"storage", storage},
-      {"study", study},         {"gait_study", gait_study},
+      {"study", study},         {"gait_study", gait_study}, {"iterate", iterate},
   };
   return all;
 }

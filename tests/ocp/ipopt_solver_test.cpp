@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -162,6 +163,160 @@ TEST(IpoptSolver, AnUnconvergedSolveNamesWhereTheDualInfeasibilityIsLargest) {
   EXPECT_NEAR(r.largest_dual_infeasibility[1].value, -0.5, 1e-12);
   const std::string text = format_named_values(r.largest_dual_infeasibility);
   EXPECT_NE(text.find("-1.000e+02  variable beta\n"), std::string::npos) << text;
+}
+
+// Hock-Schittkowski problem 71 (an inequality, an equality, bounds on every variable), with the
+// objective and the inequality multiplied by 1e4 and 1e3 so that IPOPT's gradient-based scaling
+// (largest gradient to 100) scales the objective and both kinds of rows: the case in which the
+// multipliers a resumed solve hands back must undo IPOPT's scaling. Optimum (HS71): f =
+// 17.0140173 (x 1e4) at (1, 4.7429996, 3.8211500, 1.3794083). The starting point is settable,
+// to resume from a saved x.
+class ScaledHs71 : public Nlp {
+ public:
+  static constexpr double kF = 1e4, kG = 1e3;
+  std::vector<double> start = {1, 5, 5, 1};
+  int num_variables() const override { return 4; }
+  int num_constraints() const override { return 2; }
+  void variable_bounds(std::span<double> lo, std::span<double> hi) const override {
+    std::fill(lo.begin(), lo.end(), 1.0);
+    std::fill(hi.begin(), hi.end(), 5.0);
+  }
+  void constraint_bounds(std::span<double> lo, std::span<double> hi) const override {
+    lo[0] = 25 * kG;
+    hi[0] = 1e20;
+    lo[1] = hi[1] = 40;
+  }
+  void starting_point(std::span<double> x) const override { std::copy(start.begin(), start.end(), x.begin()); }
+  double objective(std::span<const double> x) override {
+    return kF * (x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]);
+  }
+  void objective_gradient(std::span<const double> x, std::span<double> g) override {
+    g[0] = kF * (x[3] * (2 * x[0] + x[1] + x[2]));
+    g[1] = kF * (x[0] * x[3]);
+    g[2] = kF * (x[0] * x[3] + 1);
+    g[3] = kF * (x[0] * (x[0] + x[1] + x[2]));
+  }
+  void constraints(std::span<const double> x, std::span<double> g) override {
+    g[0] = kG * x[0] * x[1] * x[2] * x[3];
+    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+  }
+  SparsityPattern jacobian_pattern() const override {
+    SparsityPattern p;
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 4; ++c) p.add(r, c);
+    return p;
+  }
+  void jacobian_values(std::span<const double> x, std::span<double> v) override {
+    v[0] = kG * x[1] * x[2] * x[3];
+    v[1] = kG * x[0] * x[2] * x[3];
+    v[2] = kG * x[0] * x[1] * x[3];
+    v[3] = kG * x[0] * x[1] * x[2];
+    for (int c = 0; c < 4; ++c) v[static_cast<std::size_t>(4 + c)] = 2 * x[static_cast<std::size_t>(c)];
+  }
+};
+
+// What a hook saw at one iteration, with the state it was given.
+struct SeenIteration {
+  int iteration = -1;
+  double objective = 0, inf_du = 0;
+  std::vector<double> x;
+  SolverState state;
+};
+
+// The variables' entries of IPOPT's dual infeasibility (the gradient of the Lagrangian in x,
+// IPOPT's scaled problem) at a solve's last iteration, by variable name.
+std::map<std::string, double> lagrangian_gradient_in_x(const SolveResult& r) {
+  std::map<std::string, double> out;
+  for (const SolveResult::NamedValue& e : r.largest_dual_infeasibility)
+    if (e.where.rfind("variable ", 0) == 0) out[e.where] = e.value;
+  return out;
+}
+
+// Resuming a stopped solve from its state continues it. IPOPT's Lagrangian gradient in x at the
+// resumed solve's iteration 0 is, entry by entry, the one the stopped solve had at its last
+// iteration: the same x with the same multipliers in the same scaled problem, so they came back
+// through IPOPT's scaling both ways, and the scaling was kept (the gradient-based one, computed at
+// the resumed start, differs here by a factor 0.83 on the objective; the slacks' part of the dual
+// infeasibility is recomputed by IPOPT's warm start, so it is not compared). The objective
+// scaling is the one computed by hand at the start (1, 5, 5, 1): 100 over the largest gradient
+// entry, 1.2e5. A restart
+// from the same x with IPOPT's default multipliers has another gradient (checked, so that the
+// comparison can fail) and needs more iterations to the optimum than the resumed solve.
+TEST(IpoptSolver, AResumedSolveContinuesFromItsSavedMultipliers) {
+  ScaledHs71 problem;
+  const auto options = [](int max_iter, SeenIteration* last) {
+    IpoptOptions o;
+    o.tol = 1e-9;
+    o.max_iter = max_iter;
+    o.capture_state = true;
+    o.on_iteration = [last](const IterationInfo& info) {
+      if (last == nullptr) return true;
+      last->iteration = info.iteration;
+      last->objective = info.objective;
+      last->inf_du = info.inf_du;
+      last->x.assign(info.x.begin(), info.x.end());
+      last->state.mu = info.mu;
+      last->state.z_lower.assign(info.z_lower.begin(), info.z_lower.end());
+      last->state.z_upper.assign(info.z_upper.begin(), info.z_upper.end());
+      last->state.lambda.assign(info.lambda.begin(), info.lambda.end());
+      last->state.objective_scaling = info.objective_scaling;
+      last->state.constraint_scaling.assign(info.constraint_scaling.begin(), info.constraint_scaling.end());
+      return true;
+    };
+    return o;
+  };
+  const SolveResult full = solve_with_ipopt(problem, options(100, nullptr));
+  ASSERT_TRUE(full.converged) << full.status;
+  EXPECT_NEAR(full.objective, 17.0140173 * ScaledHs71::kF, 1e-6 * 17.0140173 * ScaledHs71::kF);
+  const int stop_at = full.iterations / 2;
+  ASSERT_GE(stop_at, 4) << "HS71 converged in " << full.iterations << " iterations";
+
+  SeenIteration saved;
+  const SolveResult stopped = solve_with_ipopt(problem, options(stop_at, &saved));
+  ASSERT_FALSE(stopped.converged);
+  ASSERT_EQ(saved.iteration, stop_at);
+  ASSERT_EQ(saved.state.z_lower.size(), 4u);
+  ASSERT_EQ(saved.state.z_upper.size(), 4u);
+  ASSERT_EQ(saved.state.lambda.size(), 2u);
+  for (double z : saved.state.z_lower) EXPECT_GT(z, 0);
+  EXPECT_GT(saved.state.mu, 0);
+  EXPECT_NEAR(saved.state.objective_scaling, 100 / 1.2e5, 1e-15);
+  ASSERT_EQ(saved.state.constraint_scaling.size(), 2u);
+  EXPECT_NEAR(saved.state.constraint_scaling[0], 100 / (ScaledHs71::kG * 25), 1e-15);  // max of the row's gradient
+  EXPECT_EQ(saved.state.constraint_scaling[1], 1.0);  // largest entry 10, under 100: not scaled
+  const std::map<std::string, double> before = lagrangian_gradient_in_x(stopped);
+  ASSERT_EQ(before.size(), 4u);
+
+  problem.start = saved.x;
+  IpoptOptions resume = options(0, nullptr);
+  resume.resume_from = &saved.state;
+  const std::map<std::string, double> resumed_at_0 = lagrangian_gradient_in_x(solve_with_ipopt(problem, resume));
+  const std::map<std::string, double> restarted_at_0 = lagrangian_gradient_in_x(solve_with_ipopt(problem, options(0, nullptr)));
+  double restart_difference = 0;
+  for (const auto& [name, value] : before) {
+    ASSERT_TRUE(resumed_at_0.count(name)) << name;
+    EXPECT_NEAR(resumed_at_0.at(name), value, 1e-12 * std::max(1.0, std::abs(value))) << name;
+    ASSERT_TRUE(restarted_at_0.count(name)) << name;
+    restart_difference = std::max(restart_difference, std::abs(restarted_at_0.at(name) - value));
+  }
+  EXPECT_GT(restart_difference, 1e-2);
+
+  resume.max_iter = 100;
+  const SolveResult resumed = solve_with_ipopt(problem, resume);
+  ASSERT_TRUE(resumed.converged) << resumed.status;
+  EXPECT_NEAR(resumed.objective, full.objective, 1e-6 * full.objective);
+  const SolveResult restarted = solve_with_ipopt(problem, options(100, nullptr));
+  ASSERT_TRUE(restarted.converged) << restarted.status;
+  EXPECT_LT(resumed.iterations, restarted.iterations);
+  std::cout << "HS71 (scaled): " << full.iterations << " iterations; stopped at " << stop_at << " (mu "
+            << saved.state.mu << "), then resumed in " << resumed.iterations << ", restarted from x in "
+            << restarted.iterations << "; largest Lagrangian-gradient difference of the restart at its iteration 0 "
+            << restart_difference << "\n";
+
+  SolverState wrong = saved.state;
+  wrong.lambda.pop_back();
+  resume.resume_from = &wrong;
+  EXPECT_THROW((void)solve_with_ipopt(problem, resume), std::invalid_argument);
 }
 
 }  // namespace

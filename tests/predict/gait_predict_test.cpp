@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <thread>
 
@@ -277,6 +278,74 @@ TEST(GaitPredict, ASignalStopsTheSolveAndTheLastIterateIsWritten) {
   EXPECT_TRUE(fs::exists(dir / "solution.iterate"));
   EXPECT_NE(text(dir / "report.md").find("NOT converged"), std::string::npos);
   fs::remove_all(out);
+}
+
+// A solve stopped near its end (gait1018 at 4 intervals: 190 iterations in one go, stopped at 170)
+// and resumed from its .last_iterate, which holds IPOPT's multipliers, mu and scaling, continues
+// to the optimum of the uninterrupted solve (objective to 1e-6 relative; measured 4e-9) in about
+// the iterations that solve had left (20; measured 22; at most twice that is accepted, for the
+// L-BFGS memory the resume starts without). From the same x alone, IPOPT's default start moves
+// it: 104 iterations to a neighbouring point (objective 3131.430 against 3131.089). The iterates
+// are reproducible (the tests above), so these counts are too.
+nlohmann::json predict_report(const std::string& stem, const std::string& options) {
+  const fs::path out = test::process_temp_path(stem);
+  fs::remove_all(out);
+  const fs::path log = test::process_temp_path(stem, ".log");
+  const int rc = run("gait predict gait2024/gait1018 --mesh 4 --threads 1 " + options + " --out " + out.string(), log);
+  EXPECT_TRUE(rc == 0 || rc == 3) << text(log);
+  nlohmann::json r = nlohmann::json::parse(text(out / "gait2024" / "gait1018" / "report.json"));
+  r["log"] = text(log);
+  return r;
+}
+
+TEST(GaitPredict, AStoppedSolveResumesFromItsLastIterate) {
+  const nlohmann::json full = predict_report("footbench_gait_resume_full", "");
+  ASSERT_TRUE(full["converged"].get<bool>()) << full["log"];
+  const int stop_at = 170;
+  ASSERT_GT(full["iterations"].get<int>(), stop_at + 10);
+
+  const fs::path stopped_out = test::process_temp_path("footbench_gait_resume_stopped");
+  fs::remove_all(stopped_out);
+  const fs::path log = test::process_temp_path("footbench_gait_resume_stopped", ".log");
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 4 --threads 1 --max-iter " + std::to_string(stop_at) +
+                    " --out " + stopped_out.string(),
+                log),
+            3)
+      << text(log);
+  const fs::path state = test::process_temp_path("footbench_gait_resume", ".last_iterate");
+  const fs::path x_only = test::process_temp_path("footbench_gait_resume_x", ".last_iterate");
+  fs::copy_file(stopped_out / "gait2024" / "gait1018.last_iterate", state, fs::copy_options::overwrite_existing);
+  fs::remove_all(stopped_out);
+  {
+    std::ifstream in(state);
+    std::ofstream out(x_only);
+    std::string line;
+    bool has_state = false;
+    while (std::getline(in, line) && !(has_state = line.rfind("mu = ", 0) == 0)) out << line << '\n';
+    ASSERT_TRUE(has_state) << "the last iterate has no solver state";
+  }
+
+  const nlohmann::json resumed = predict_report("footbench_gait_resume_state", "--guess " + state.string());
+  ASSERT_TRUE(resumed["converged"].get<bool>()) << resumed["log"];
+  EXPECT_NE(resumed["guess"].get<std::string>().find("resumed from a stopped solve's state"), std::string::npos)
+      << resumed["guess"];
+  const double optimum = full["objective"].get<double>();
+  EXPECT_NEAR(resumed["objective"].get<double>(), optimum, 1e-6 * optimum);
+  const int left = full["iterations"].get<int>() - stop_at;
+  EXPECT_LE(resumed["iterations"].get<int>(), 2 * left);
+
+  const nlohmann::json restarted = predict_report("footbench_gait_resume_x", "--guess " + x_only.string());
+  ASSERT_TRUE(restarted["converged"].get<bool>()) << restarted["log"];
+  EXPECT_EQ(restarted["guess"].get<std::string>().find("resumed"), std::string::npos) << restarted["guess"];
+  EXPECT_GT(restarted["iterations"].get<int>(), resumed["iterations"].get<int>());
+  std::cout << "gait1018 at 4 intervals: " << full["iterations"] << " iterations in one go; stopped at " << stop_at
+            << ", resumed with the state in " << resumed["iterations"] << " (objective " << resumed["objective"]
+            << " against " << full["objective"] << "), from x alone in " << restarted["iterations"] << " (objective "
+            << restarted["objective"] << ")\n";
+  fs::remove(state);
+  fs::remove(x_only);
+  for (const char* stem : {"footbench_gait_resume_full", "footbench_gait_resume_state", "footbench_gait_resume_x"})
+    fs::remove_all(test::process_temp_path(stem));
 }
 
 TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
