@@ -175,7 +175,8 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     ocp::NlpIterate it = ocp::read_iterate_file(file, ocp.num_variables(), ocp.num_constraints());
     if (resume && it.has_state) {
       description = "resumed from a stopped solve's state (" + file.string() +
-                    ": x, the multipliers and the barrier parameter mu = " + number_text(it.state.mu) + ")";
+                    ": x, the multipliers, IPOPT's scaling and the barrier parameter mu = " +
+                    number_text(it.state.mu) + ")";
       return it;
     }
     it.has_state = false;
