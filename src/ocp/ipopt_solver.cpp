@@ -423,6 +423,7 @@ class Adapter : public Ipopt::TNLP {
     for (std::vector<double>* v : {&z_lower_, &z_upper_, &lambda_})
       for (double& e : *v) e /= objective_scale;
     objective_scaling_ = objective_scale;
+    if (!constraint_scaling_.empty()) return true;  // fixed for the solve: taken once
     Ipopt::SmartPtr<Ipopt::Vector> ones_c = ip_cq->curr_c()->MakeNew(), ones_d = ip_cq->curr_d()->MakeNew();
     ones_c->Set(1.0);
     ones_d->Set(1.0);

@@ -39,6 +39,27 @@ std::pair<std::string_view, std::string_view> split_first_line(std::string_view 
   return {bytes.substr(0, nl), bytes.substr(nl + 1)};
 }
 
+// A folder of this process's own for the targets whose reader reads files, removed at the end.
+struct ScratchDir {
+  fs::path path;
+  explicit ScratchDir(const std::string& target)
+      : path(fs::temp_directory_path() / ("footbench_fuzz_" + target + "_" + std::to_string(getpid()))) {
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  // The bytes as the file `name` in the folder.
+  fs::path file(const std::string& name, std::string_view bytes) const {
+    const fs::path f = path / name;
+    std::ofstream(f, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return f;
+  }
+};
+
 void model(std::string_view bytes) {
   (void)load_model_from_string(bytes, "fuzz_model.toml");
 }
@@ -129,17 +150,9 @@ void osim(std::string_view bytes) {
   else if (mode == "tibia_foot l") options.side = "l";
   else if (mode == "whole_body") whole_body = true;
   else return;
-  const fs::path dir = fs::temp_directory_path() / ("footbench_fuzz_osim_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct RemoveAtEnd {
-    fs::path dir;
-    ~RemoveAtEnd() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } remove_at_end{dir};
-  const fs::path file = dir / "model.osim";
-  std::ofstream(file, std::ios::binary | std::ios::trunc).write(text.data(), static_cast<std::streamsize>(text.size()));
+  const ScratchDir scratch("osim");
+  const fs::path& dir = scratch.path;
+  const fs::path file = scratch.file("model.osim", text);
   if (whole_body) {
     options.settings_path = (dir / "settings.toml").string();
     std::ofstream(options.settings_path, std::ios::trunc) << "[import]\nsubsystem = \"whole_body\"\n";
@@ -151,17 +164,9 @@ void osim(std::string_view bytes) {
 // An NLP iterate (the warm starts and resumes of gait predict; the reader reads files): what the
 // reader accepts the writer writes, and it reads back equal, the solver's state included.
 void iterate(std::string_view bytes) {
-  const fs::path dir = fs::temp_directory_path() / ("footbench_fuzz_iterate_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  struct RemoveAtEnd {
-    fs::path dir;
-    ~RemoveAtEnd() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } remove_at_end{dir};
-  const fs::path file = dir / "fuzz.last_iterate";
-  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const ScratchDir scratch("iterate");
+  const fs::path& dir = scratch.path;
+  const fs::path file = scratch.file("fuzz.last_iterate", bytes);
   const ocp::NlpIterate a = ocp::read_iterate_file(file);
   ocp::write_iterate(dir / "written.last_iterate", a, "written back");
   const ocp::NlpIterate b = ocp::read_iterate_file(dir / "written.last_iterate");
