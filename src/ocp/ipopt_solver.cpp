@@ -143,6 +143,12 @@ class Adapter : public Ipopt::TNLP {
   bool have_iterate() const { return have_iterate_; }
   bool finalized() const { return finalized_; }
   int last_iteration() const { return last_iteration_; }
+  // IPOPT's wall time in its primal-dual linear systems over the whole solve, given its main
+  // IpoptData at the end (IpoptApplication::IpoptDataObject; null if there is none).
+  double linear_algebra_time(const Ipopt::IpoptData* main_data) const {
+    const double main_s = main_data != nullptr ? linear_system_seconds(main_data) : main_linear_algebra_s_;
+    return main_s + finished_restoration_s_ + restoration_s_;
+  }
   const std::string& stop_reason() const { return stop_reason_; }
   std::exception_ptr error() const { return error_; }
   std::span<const double> x_lower() const { return x_lo_; }
@@ -264,6 +270,7 @@ class Adapter : public Ipopt::TNLP {
     info.restoration = mode == Ipopt::RestorationPhaseMode;
     info.elapsed_s = seconds_since(start_);
     info.evaluation_s = result_.evaluations.seconds();
+    info.linear_algebra_s = note_linear_algebra_time(mode == Ipopt::RestorationPhaseMode, ip_data);
     last_iteration_ = iter;
     if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
       have_iterate_ = true;
@@ -312,6 +319,34 @@ class Adapter : public Ipopt::TNLP {
     }
     result_.callback_time_s += seconds_since(t0);
     return go_on;
+  }
+
+  // IPOPT's TimingStatistics::PDSystemSolverTotal of one IpoptData: MUMPS's analysis,
+  // factorisations and back-solves, and IPOPT's residual checks of its solutions.
+  static double linear_system_seconds(const Ipopt::IpoptData* data) {
+    return const_cast<Ipopt::IpoptData*>(data)->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
+  }
+  // The linear-system time so far, as seen at an iteration. IPOPT 3.11 gives each restoration
+  // phase an IpoptData of its own (IpRestoMinC_1Nrm.cpp), so a phase's time is added up as last
+  // seen at its own iterations; what it spends after its last iteration is not counted.
+  double note_linear_algebra_time(bool restoration, const Ipopt::IpoptData* data) {
+    if (data == nullptr) return main_linear_algebra_s_ + finished_restoration_s_ + restoration_s_;
+    const double seconds = linear_system_seconds(data);
+    if (restoration) {
+      // Another phase (or a new one at the old one's address, whose timer starts again from 0).
+      if (data != restoration_data_ || seconds < restoration_s_) {
+        finished_restoration_s_ += restoration_s_;
+        restoration_s_ = 0;
+        restoration_data_ = data;
+      }
+      restoration_s_ = seconds;
+    } else {
+      main_linear_algebra_s_ = seconds;
+      finished_restoration_s_ += restoration_s_;
+      restoration_s_ = 0;
+      restoration_data_ = nullptr;
+    }
+    return main_linear_algebra_s_ + finished_restoration_s_ + restoration_s_;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x,
@@ -466,6 +501,10 @@ class Adapter : public Ipopt::TNLP {
   bool have_iterate_ = false;
   bool finalized_ = false;
   int last_iteration_ = -1;
+  // Seconds in IPOPT's linear systems, as last seen (note_linear_algebra_time): the main
+  // problem's, the finished restoration phases', the current restoration phase's.
+  double main_linear_algebra_s_ = 0, finished_restoration_s_ = 0, restoration_s_ = 0;
+  const Ipopt::IpoptData* restoration_data_ = nullptr;  // the current restoration phase's
   std::string stop_reason_;
   std::exception_ptr error_;
 };
@@ -741,6 +780,8 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   result.evaluation_time_s = result.evaluations.seconds();
   result.ipopt_time_s =
       std::max(0.0, result.solve_time_s - result.evaluation_time_s - result.callback_time_s);
+  result.linear_algebra_time_s =
+      adapter->linear_algebra_time(Ipopt::IsValid(app->IpoptDataObject()) ? GetRawPtr(app->IpoptDataObject()) : nullptr);
   return result;
 }
 

@@ -146,6 +146,9 @@ struct SolveResult {
   double evaluation_time_s = 0;  // in the problem's evaluations
   double callback_time_s = 0;    // in the hooks and the progress output
   double ipopt_time_s = 0;       // the rest: IPOPT's own work (linear algebra, line search, ...)
+  // Of ipopt_time_s, the primal-dual linear systems: MUMPS's analysis, factorisations and
+  // back-solves (IPOPT's PDSystemSolverTotal timer; a restoration phase's up to its last iteration).
+  double linear_algebra_time_s = 0;
   EvaluationStatistics evaluations;
 };
 

@@ -63,6 +63,7 @@ struct IterationInfo {
   bool restoration = false;   // in IPOPT's restoration phase
   double elapsed_s = 0;       // wall time since the solve started
   double evaluation_s = 0;    // of which spent in the problem's evaluations
+  double linear_algebra_s = 0;  // and in IPOPT's linear systems (SolveResult::linear_algebra_time_s)
   // The current iterate in the problem's variables (n values); empty in the restoration phase,
   // where IPOPT 3.11 keeps it in its restoration problem. Valid only during the call.
   std::span<const double> x;

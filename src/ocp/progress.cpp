@@ -21,13 +21,13 @@ std::string format_progress_line(const IterationInfo& info) {
 }
 
 std::string format_summary(const SolveResult& r) {
-  char line[320];
+  char line[384];
   std::snprintf(line, sizeof line,
                 "IPOPT: %s %s, %d iterations, objective %.10g, constraint violation %.3g; "
-                "%.3f s = evaluations %.3f s + IPOPT %.3f s + hooks %.3f s",
+                "%.3f s = evaluations %.3f s + IPOPT %.3f s (linear systems %.3f s) + hooks %.3f s",
                 r.status.c_str(), r.converged ? "converged" : "NOT converged", r.iterations,
                 r.objective, r.constraint_violation, r.solve_time_s, r.evaluation_time_s,
-                r.ipopt_time_s, r.callback_time_s);
+                r.ipopt_time_s, r.linear_algebra_time_s, r.callback_time_s);
   return line;
 }
 

@@ -110,6 +110,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"solve_time_s", s.solve_time_s},
       {"evaluation_time_s", s.evaluation_time_s},
       {"ipopt_time_s", s.ipopt_time_s},
+      {"linear_algebra_time_s", s.linear_algebra_time_s},
       {"callback_time_s", s.callback_time_s},
       {"setup_time_s", p.setup_time_s},
       {"postprocess_time_s", p.postprocess_time_s},
@@ -185,7 +186,8 @@ std::string gait_prediction_markdown(const json& r) {
   s << (r["converged"].get<bool>() ? "**Converged**" : "**NOT converged**") << ": IPOPT "
     << r["ipopt_status"].get<std::string>() << ", " << r["iterations"].get<int>() << " iterations, "
     << num("solve_time_s", 1) << " s (evaluations " << num("evaluation_time_s", 1) << " s, IPOPT "
-    << num("ipopt_time_s", 1) << " s); " << r["hessian"].get<std::string>() << "; MUMPS ordering "
+    << num("ipopt_time_s", 1) << " s, of which linear systems " << num("linear_algebra_time_s", 1) << " s); "
+    << r["hessian"].get<std::string>() << "; MUMPS ordering "
     << r.value("linear_solver_ordering", std::string("?"))
     << (r.value("reproducible", false) ? " (reproducible)" : " (not reproducible from run to run)") << "; guess: "
     << r["guess"].get<std::string>() << ".\n\n";

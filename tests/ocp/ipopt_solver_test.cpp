@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
+
+#include <unistd.h>
 
 #include "ocp/progress.hpp"
 #include "collocated_ode.hpp"
@@ -317,6 +321,90 @@ TEST(IpoptSolver, AResumedSolveContinuesFromItsSavedMultipliers) {
   wrong.lambda.pop_back();
   resume.resume_from = &wrong;
   EXPECT_THROW((void)solve_with_ipopt(problem, resume), std::invalid_argument);
+}
+
+// A problem whose constraint Jacobian takes a set time to evaluate, so that evaluation time that
+// leaked into the linear-system time would show.
+class SlowJacobian : public ForwardingNlp {
+ public:
+  using ForwardingNlp::ForwardingNlp;
+  static constexpr auto kDelay = std::chrono::milliseconds(2);
+  void jacobian_values(std::span<const double> x, std::span<double> v) override {
+    std::this_thread::sleep_for(kDelay);
+    inner_.jacobian_values(x, v);
+  }
+};
+
+// IPOPT's own timing report (print_timing_statistics in its output file): the wall time of one
+// of its timers ("PDSystemSolverTotal.....:  0.123 (sys:  0.001 wall:  0.124)"); -1 if absent.
+double ipopt_reported_wall_time(const std::filesystem::path& output, const std::string& timer) {
+  std::ifstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(timer + ".", 0) != 0) continue;
+    const std::size_t at = line.find("wall:");
+    if (at != std::string::npos) return std::stod(line.substr(at + 5));
+  }
+  return -1;
+}
+
+// SolveResult::linear_algebra_time_s is IPOPT's time in its primal-dual linear systems: the
+// wall time IPOPT reports for its PDSystemSolverTotal timer (printed to 1 ms), a part of IPOPT's
+// own time, not of the evaluations (each Jacobian here takes 2 ms more: 14 or more evaluations
+// would add more than IPOPT's whole time of this solve), and rising from iteration to iteration
+// to its final value. A solve that starts in the restoration phase (start_with_resto) spends
+// linear-system time in the restoration phase's own IpoptData, which IPOPT's report of the main
+// problem leaves out and footbench adds: more than the report, still within IPOPT's own time.
+TEST(IpoptSolver, TheLinearSystemTimeIsIpoptsOwnAndAddsTheRestorationPhase) {
+  DoubleIntegrator inner(400);
+  SlowJacobian problem(inner);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("footbench_ipopt_timing_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto solve = [&](bool start_in_restoration, std::vector<IterationInfo>& seen) {
+    IpoptOptions o = tight(HessianMode::kLimitedMemory);
+    o.output_file = (dir / (start_in_restoration ? "resto.txt" : "plain.txt")).string();
+    o.file_print_level = 5;
+    o.extra.emplace_back("print_timing_statistics", std::string("yes"));
+    if (start_in_restoration) o.extra.emplace_back("start_with_resto", std::string("yes"));
+    o.on_iteration = [&seen](const IterationInfo& info) {
+      seen.push_back(info);
+      seen.back().x = {};
+      return true;
+    };
+    return solve_with_ipopt(problem, o);
+  };
+
+  std::vector<IterationInfo> plain_seen, resto_seen;
+  const SolveResult plain = solve(false, plain_seen);
+  ASSERT_TRUE(plain.converged) << plain.status;
+  const double reported = ipopt_reported_wall_time(dir / "plain.txt", "PDSystemSolverTotal");
+  ASSERT_GE(reported, 0) << "no PDSystemSolverTotal line in IPOPT's output";
+  EXPECT_NEAR(plain.linear_algebra_time_s, reported, 6e-4);
+  EXPECT_GT(plain.linear_algebra_time_s, 0);
+  EXPECT_LE(plain.linear_algebra_time_s, plain.ipopt_time_s);
+  EXPECT_GE(plain.evaluation_time_s, 2e-3 * plain.evaluations.jacobian.calls);
+  ASSERT_FALSE(plain_seen.empty());
+  for (std::size_t i = 1; i < plain_seen.size(); ++i)
+    EXPECT_GE(plain_seen[i].linear_algebra_s, plain_seen[i - 1].linear_algebra_s) << "iteration " << i;
+  EXPECT_LE(plain_seen.back().linear_algebra_s, plain.linear_algebra_time_s);
+
+  const SolveResult resto = solve(true, resto_seen);
+  ASSERT_TRUE(resto.converged) << resto.status;
+  const int restoration_iterations = static_cast<int>(
+      std::count_if(resto_seen.begin(), resto_seen.end(), [](const IterationInfo& i) { return i.restoration; }));
+  ASSERT_GT(restoration_iterations, 0);
+  const double resto_reported = ipopt_reported_wall_time(dir / "resto.txt", "PDSystemSolverTotal");
+  ASSERT_GE(resto_reported, 0);
+  EXPECT_GT(resto.linear_algebra_time_s, resto_reported + 1e-3);
+  EXPECT_LE(resto.linear_algebra_time_s, resto.ipopt_time_s);
+  for (std::size_t i = 1; i < resto_seen.size(); ++i)
+    EXPECT_GE(resto_seen[i].linear_algebra_s, resto_seen[i - 1].linear_algebra_s) << "iteration " << i;
+  std::cout << "double integrator, 400 intervals: linear systems " << plain.linear_algebra_time_s
+            << " s (IPOPT's report " << reported << " s) of IPOPT's " << plain.ipopt_time_s
+            << " s; starting in the restoration phase (" << restoration_iterations << " iterations): "
+            << resto.linear_algebra_time_s << " s, IPOPT's report of the main problem " << resto_reported
+            << " s, of IPOPT's " << resto.ipopt_time_s << " s\n";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

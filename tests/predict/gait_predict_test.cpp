@@ -82,6 +82,11 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
   EXPECT_GT(r["stance_percent_r"].get<double>(), 40.0);
   EXPECT_LT(r["stance_percent_r"].get<double>(), 80.0);
   EXPECT_GT(r["cost_of_transport_J_per_kg_m"].get<double>(), 0.0);
+  // The time split: the linear systems are a part of IPOPT's own time (ocp's IpoptSolver tests
+  // check them against IPOPT's timing report).
+  EXPECT_GT(r["linear_algebra_time_s"].get<double>(), 0.0);
+  EXPECT_LE(r["linear_algebra_time_s"].get<double>(), r["ipopt_time_s"].get<double>());
+  EXPECT_NE(text(dir / "report.md").find("of which linear systems"), std::string::npos);
   // gait.mot: OpenSim's layout, degrees, every coordinate.
   const StorageTable mot = read_storage(dir / "gait.mot");
   ASSERT_TRUE(mot.in_degrees.has_value());
