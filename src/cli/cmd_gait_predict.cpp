@@ -248,8 +248,9 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "auto (SCOTCH in Debian's MUMPS, but depend on MUMPS's build)")
       ->check(CLI::IsMember(ocp::mumps_orderings()));
   cmd->add_option("--hessian", r->hessian,
-                  "limited_memory (L-BFGS, as PredSim) or finite_difference (the exact Jacobian "
-                  "differenced along the problem's structure); the case's otherwise")
+                  "limited_memory (L-BFGS, as PredSim), limited_memory_nonlinear (L-BFGS over the variables "
+                  "that enter nonlinearly) or finite_difference (the exact Jacobian differenced along the "
+                  "problem's structure); the case's otherwise")
       ->check(CLI::IsMember(gait_hessians()));
   cmd->add_option("--ipopt", r->ipopt_options,
                   "an IPOPT option NAME=VALUE after the case's (e.g. limited_memory_max_history=20); repeatable")

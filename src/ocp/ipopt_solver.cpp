@@ -114,6 +114,18 @@ class Adapter : public Ipopt::TNLP {
       if (hessian_.rows.size() != hessian_.cols.size())
         throw std::invalid_argument("Nlp::hessian_pattern: rows and cols differ in length");
     }
+    if (options.hessian == HessianMode::kLimitedMemoryNonlinear) {
+      const std::optional<std::vector<int>> nonlinear = nlp.nonlinear_variables();
+      if (!nonlinear)
+        throw std::invalid_argument(
+            "IPOPT L-BFGS over the nonlinear variables: the problem does not name them (Nlp::nonlinear_variables)");
+      for (std::size_t i = 0; i < nonlinear->size(); ++i)
+        if ((*nonlinear)[i] < 0 || (*nonlinear)[i] >= n_ || (i > 0 && (*nonlinear)[i] <= (*nonlinear)[i - 1]))
+          throw std::invalid_argument("Nlp::nonlinear_variables: entry " + std::to_string(i) + " (" +
+                                      std::to_string((*nonlinear)[i]) + ") is not an ascending index below " +
+                                      std::to_string(n_));
+      nonlinear_ = *nonlinear;
+    }
     last_x_.resize(static_cast<std::size_t>(n_));
     nlp.starting_point(last_x_);
     if (const SolverState* r = options.resume_from) {
@@ -163,6 +175,18 @@ class Adapter : public Ipopt::TNLP {
     nnz_jac_g = static_cast<Ipopt::Index>(jacobian_.size());
     nnz_h_lag = static_cast<Ipopt::Index>(hessian_.size());
     index_style = C_STYLE;
+    return true;
+  }
+
+  // The nonlinear variables, for L-BFGS in their space (HessianMode::kLimitedMemoryNonlinear);
+  // -1: all variables (IPOPT's default).
+  Ipopt::Index get_number_of_nonlinear_variables() override {
+    return options_.hessian == HessianMode::kLimitedMemoryNonlinear ? static_cast<Ipopt::Index>(nonlinear_.size())
+                                                                     : -1;
+  }
+  bool get_list_of_nonlinear_variables(Ipopt::Index count, Ipopt::Index* variables) override {
+    if (static_cast<std::size_t>(count) != nonlinear_.size()) return false;
+    std::copy(nonlinear_.begin(), nonlinear_.end(), variables);
     return true;
   }
 
@@ -493,6 +517,7 @@ class Adapter : public Ipopt::TNLP {
   Ipopt::Index n_ = 0, m_ = 0;
   std::vector<double> x_lo_, x_hi_, g_lo_, g_hi_;
   SparsityPattern jacobian_, hessian_;
+  std::vector<int> nonlinear_;  // Nlp::nonlinear_variables() for kLimitedMemoryNonlinear
   std::vector<double> last_x_;  // the starting point, then the last accepted iterate
   std::vector<double> grad_lag_x_, grad_lag_s_;  // at the last accepted iterate
   std::vector<double> z_lower_, z_upper_, lambda_;  // at the last accepted iterate (capture_state)
@@ -568,7 +593,8 @@ const std::vector<std::string>& ipopt_options_set_by_fields() {
   // Those with a footbench setting of their own (a study key or a command-line option), and the
   // linear solver: the build has MUMPS.
   static const std::vector<std::string> names = {"tol", "max_iter", "hessian_approximation",
-                                                 "mumps_pivot_order", "linear_solver", "sb"};
+                                                 "hessian_approximation_space", "mumps_pivot_order",
+                                                 "linear_solver", "sb"};
   return names;
 }
 
@@ -706,6 +732,8 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   list.SetStringValue("sb", "yes");  // no banner
   set_option(list, "hessian_approximation",
              std::string(options.hessian == HessianMode::kExact ? "exact" : "limited-memory"));
+  if (options.hessian == HessianMode::kLimitedMemoryNonlinear)
+    set_option(list, "hessian_approximation_space", std::string("nonlinear-variables"));
   set_option(list, "mu_strategy", options.mu_strategy);
   set_option(list, "linear_solver", options.linear_solver);
   if (options.linear_solver == "mumps") set_option(list, "mumps_pivot_order", mumps_ordering(options.ordering).code);

@@ -34,6 +34,11 @@ namespace footbench::ocp {
 enum class HessianMode {
   kLimitedMemory,  // L-BFGS (IPOPT hessian_approximation limited-memory), as PredSim
   kExact,          // the problem's hessian_values (Nlp::has_hessian() must be true)
+  // L-BFGS in the space of Nlp::nonlinear_variables() only (IPOPT's hessian_approximation_space
+  // nonlinear-variables, given the problem's list): the Hessian approximation is exactly zero in
+  // the rows and columns of the variables that enter linearly, where kLimitedMemory puts its
+  // sigma I. The problem must know its nonlinear variables.
+  kLimitedMemoryNonlinear,
 };
 
 struct IpoptOptions {

@@ -20,6 +20,7 @@
 // exception ends the solve and is rethrown by the solver.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,11 @@ class Nlp {
     (void)x, (void)objective_factor, (void)multipliers, (void)values;
     throw std::logic_error("Nlp::hessian_values: this problem has no Hessian");
   }
+
+  // The variables that enter the objective or a constraint nonlinearly, ascending: every second
+  // derivative of the Lagrangian lies in their rows and columns. Empty optional: not known (all
+  // are taken as nonlinear). Used to keep L-BFGS to them (HessianMode::kLimitedMemoryNonlinear).
+  virtual std::optional<std::vector<int>> nonlinear_variables() const { return std::nullopt; }
 
   // Called once per accepted iteration (iteration 0 included), before the convergence test;
   // return false to stop the solve (status "stopped by the problem"). A place to write the

@@ -325,7 +325,9 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   opt.max_iter = o.max_iterations.value_or(c.max_iterations);
   if (o.max_wall_time_s) opt.max_wall_time_s = *o.max_wall_time_s;
   else if (c.max_wall_time_s > 0) opt.max_wall_time_s = c.max_wall_time_s;
-  opt.hessian = p.ocp->has_hessian() ? ocp::HessianMode::kExact : ocp::HessianMode::kLimitedMemory;
+  opt.hessian = p.ocp->has_hessian()                      ? ocp::HessianMode::kExact
+                : hessian == "limited_memory_nonlinear" ? ocp::HessianMode::kLimitedMemoryNonlinear
+                                                        : ocp::HessianMode::kLimitedMemory;
   opt.ordering = o.ordering.value_or(c.ordering);
   const auto option_text = [](const std::variant<std::string, int, double>& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);

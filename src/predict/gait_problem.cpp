@@ -876,6 +876,29 @@ ocp::HessianRecovery GaitOcp::hessian_recovery() const {
   return b.finish();
 }
 
+// Every variable enters nonlinearly except the states at the mesh points (q, qdot, a, F~_T and the
+// arm activations at k = 0..N): those appear only in the collocation rows' polynomial sums, the
+// continuity and the periodicity rows, all linear; the dynamics, Hill, distance and metabolic
+// terms, and t_f times the rates, are evaluated at the collocation points. The exceptions are
+// pelvis_tx at mesh points 0 and N, the distance walked: the speed row and the objective divide by
+// it. (hessian_recovery() pairs the globals with every variable, which is more than there is, for
+// one direction each; tests/predict/gait_problem_test.cpp differences the Lagrangian's gradient
+// along every mesh state to check that its column of the Hessian is zero.)
+std::optional<std::vector<int>> GaitOcp::nonlinear_variables() const {
+  std::vector<char> linear(static_cast<std::size_t>(n_vars_), 0);
+  for (int k = 0; k <= N_; ++k) {
+    for (int c = 0; c < nq_; ++c) linear[static_cast<std::size_t>(i_q(c, k))] = linear[static_cast<std::size_t>(i_qd(c, k))] = 1;
+    for (int m = 0; m < nm_; ++m) linear[static_cast<std::size_t>(i_a(m, k))] = linear[static_cast<std::size_t>(i_f(m, k))] = 1;
+    for (int a = 0; a < na_; ++a) linear[static_cast<std::size_t>(i_aa(a, k))] = 1;
+  }
+  const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
+  linear[static_cast<std::size_t>(i_q(tx, 0))] = linear[static_cast<std::size_t>(i_q(tx, N_))] = 0;
+  std::vector<int> list;
+  for (int i = 0; i < n_vars_; ++i)
+    if (!linear[static_cast<std::size_t>(i)]) list.push_back(i);
+  return list;
+}
+
 ocp::SparsityPattern GaitOcp::hessian_pattern() const {
   if (!hessian_) throw std::logic_error("GaitOcp::hessian_pattern: the settings ask for no Hessian");
   return hessian_->pattern();

@@ -127,6 +127,8 @@ class GaitOcp : public ocp::Nlp {
   // one more with actuators
   // (see the .cpp). Built whether or not the settings ask for the Hessian (for the tests).
   ocp::HessianRecovery hessian_recovery() const;
+  // All but the states at the mesh points (ocp::Nlp; see the .cpp).
+  std::optional<std::vector<int>> nonlinear_variables() const override;
   int hessian_directions() const { return hessian_ ? hessian_->num_directions() : 0; }
 
   // Decoding.

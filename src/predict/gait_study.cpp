@@ -108,7 +108,7 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
     p.hessian = r.get_string("hessian");
     const auto& known = gait_hessians();
     if (std::find(known.begin(), known.end(), *p.hessian) == known.end())
-      r.fail("hessian", "must be \"limited_memory\", \"finite_difference\" or \"exact\"");
+      r.fail("hessian", "must be \"limited_memory\", \"limited_memory_nonlinear\", \"finite_difference\" or \"exact\"");
   }
   if (r.has("ordering")) {
     p.ordering = r.get_string("ordering");

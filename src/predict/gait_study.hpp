@@ -28,7 +28,8 @@ namespace footbench {
 
 // The values of the study key `hessian` and of --hessian.
 inline const std::vector<std::string>& gait_hessians() {
-  static const std::vector<std::string> names{"limited_memory", "finite_difference", "exact"};
+  static const std::vector<std::string> names{"limited_memory", "limited_memory_nonlinear", "finite_difference",
+                                              "exact"};
   return names;
 }
 
@@ -60,7 +61,8 @@ struct GaitCase {
   double tolerance = 1e-4;
   int max_iterations = 10000;
   double max_wall_time_s = 0;  // 0: none
-  // "limited_memory" (L-BFGS, as PredSim), "finite_difference" (GaitOcpSettings::
+  // "limited_memory" (L-BFGS, as PredSim), "limited_memory_nonlinear" (L-BFGS over the variables
+  // that enter nonlinearly, GaitOcp::nonlinear_variables), "finite_difference" (GaitOcpSettings::
   // differenced_hessian) or "exact" (second derivatives by AD: not available, refused by name).
   std::string hessian = "limited_memory";
   std::string ordering = "scotch";  // MUMPS ordering (ocp/ipopt_solver.hpp: scotch is the fastest reproducible one)

@@ -123,7 +123,10 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
         {"hessian_s", s.evaluations.hessian.seconds}}},
       {"hessian", s.hessian == ocp::HessianMode::kExact
                       ? "finite_difference (exact Jacobian differenced along the structure)"
-                      : "limited-memory (L-BFGS)"},
+                  : s.hessian == ocp::HessianMode::kLimitedMemoryNonlinear
+                      ? "limited-memory (L-BFGS) over the " + std::to_string(p.ocp->nonlinear_variables()->size()) +
+                            " variables that enter nonlinearly"
+                      : std::string("limited-memory (L-BFGS)")},
       {"largest_dual_infeasibility", named_values(s.largest_dual_infeasibility)},
       {"largest_constraint_violation", named_values(s.largest_constraint_violation)},
       {"linear_solver_ordering", s.ordering},

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -321,6 +322,51 @@ TEST(IpoptSolver, AResumedSolveContinuesFromItsSavedMultipliers) {
   wrong.lambda.pop_back();
   resume.resume_from = &wrong;
   EXPECT_THROW((void)solve_with_ipopt(problem, resume), std::invalid_argument);
+}
+
+// The double integrator's objective, the integral of u^2, is its only nonlinear term: the
+// collocation rows are linear in the states and controls. Told so, IPOPT's L-BFGS works in the
+// space of the controls (HessianMode::kLimitedMemoryNonlinear), where the Lagrangian's Hessian is
+// the constant 2 B_j h: the optimum (J = 12) is the same, in fewer iterations than L-BFGS over all
+// variables, whose initial sigma I also stands in the states' rows, where the Hessian is 0. A
+// problem that does not name its nonlinear variables, or names them out of order, is refused.
+class DoubleIntegratorControlsNonlinear : public ForwardingNlp {
+ public:
+  DoubleIntegratorControlsNonlinear(DoubleIntegrator& inner, int intervals)
+      : ForwardingNlp(inner), integrator_(inner), intervals_(intervals) {}
+  std::optional<std::vector<int>> nonlinear_variables() const override {
+    if (!list.empty()) return list;
+    std::vector<int> controls;
+    for (int k = 0; k < intervals_; ++k)
+      for (int j = 1; j <= 3; ++j) controls.push_back(integrator_.control(k, j, 0));
+    std::sort(controls.begin(), controls.end());
+    return controls;
+  }
+  std::vector<int> list;  // if set, given instead
+
+ private:
+  DoubleIntegrator& integrator_;
+  int intervals_;
+};
+
+TEST(IpoptSolver, LbfgsOverTheNonlinearVariablesReachesTheSameOptimumSooner) {
+  DoubleIntegrator inner(10);
+  DoubleIntegratorControlsNonlinear problem(inner, 10);
+  const SolveResult all = solve_with_ipopt(problem, tight(HessianMode::kLimitedMemory));
+  const SolveResult nonlinear = solve_with_ipopt(problem, tight(HessianMode::kLimitedMemoryNonlinear));
+  ASSERT_TRUE(all.converged && nonlinear.converged) << all.status << " / " << nonlinear.status;
+  EXPECT_NEAR(nonlinear.objective, 12.0, 12.0 * 1e-6);
+  EXPECT_LT(nonlinear.iterations, all.iterations);
+  EXPECT_EQ(nonlinear.hessian, HessianMode::kLimitedMemoryNonlinear);
+  std::cout << "double integrator: L-BFGS over all " << problem.num_variables() << " variables "
+            << all.iterations << " iterations, over the " << problem.nonlinear_variables()->size() << " controls "
+            << nonlinear.iterations << "\n";
+
+  EXPECT_THROW((void)solve_with_ipopt(inner, tight(HessianMode::kLimitedMemoryNonlinear)), std::invalid_argument);
+  problem.list = {3, 2};
+  EXPECT_THROW((void)solve_with_ipopt(problem, tight(HessianMode::kLimitedMemoryNonlinear)), std::invalid_argument);
+  problem.list = {0, problem.num_variables()};
+  EXPECT_THROW((void)solve_with_ipopt(problem, tight(HessianMode::kLimitedMemoryNonlinear)), std::invalid_argument);
 }
 
 // A problem whose constraint Jacobian takes a set time to evaluate, so that evaluation time that

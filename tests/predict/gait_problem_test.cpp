@@ -20,6 +20,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -260,6 +261,84 @@ TEST(GaitOcpHessian, SagittalFourSegmentSampleMatchesFiniteDifferences) {
   expect_hessian_agrees("sagittal_4seg", 2, 6);
 }
 
+// GaitOcp::nonlinear_variables, the space of L-BFGS under hessian = "limited_memory_nonlinear",
+// leaves out the states at the mesh points (but pelvis_tx at 0 and N). Each left-out variable's
+// column of the Lagrangian's Hessian (objective factor 1, random multipliers in [-1, 1]) must be
+// zero: the gradient of the Lagrangian, from the exact Jacobian and objective gradient, is the
+// same at x +- h e_v. Linear in v, nothing in it depends on v, so the two agree to the bit
+// (measured: 0 for every column); a term nonlinear in v would change it by ~h |d2L| (t_f, a
+// variable on the list and the control here: 0.13 on gait1018, 1.7e-3 on sagittal_4seg).
+// Allowed: rounding, 1e-14 of the gradient's largest entry; the control must exceed that 1000-fold.
+void expect_mesh_states_enter_linearly(const std::string& case_name, int mesh, int stride) {
+  Problem p = make_problem(case_name, mesh);
+  const int n = p.ocp->num_variables(), m = p.ocp->num_constraints();
+  const std::vector<double> x = random_point(*p.ocp, 11);
+  const std::optional<std::vector<int>> listed = p.ocp->nonlinear_variables();
+  ASSERT_TRUE(listed.has_value());
+  std::vector<char> nonlinear(static_cast<std::size_t>(n), 0);
+  for (int v : *listed) nonlinear[static_cast<std::size_t>(v)] = 1;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> lambda(static_cast<std::size_t>(m));
+  for (double& l : lambda) l = unit(rng);
+  const ocp::SparsityPattern pattern = p.ocp->jacobian_pattern();
+  const auto lagrangian_gradient = [&](const std::vector<double>& at) {
+    std::vector<double> g(static_cast<std::size_t>(n)), values(pattern.size());
+    p.ocp->new_point(at);
+    p.ocp->objective_gradient(at, g);
+    p.ocp->jacobian_values(at, values);
+    for (std::size_t e = 0; e < pattern.size(); ++e)
+      g[static_cast<std::size_t>(pattern.cols[e])] += lambda[static_cast<std::size_t>(pattern.rows[e])] * values[e];
+    return g;
+  };
+  const std::vector<double> g0 = lagrangian_gradient(x);
+  double scale = 1;
+  for (double v : g0) scale = std::max(scale, std::abs(v));
+  // The largest change of the gradient over x +- h e_v, and where.
+  const auto column = [&](int v, int& worst_row) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[static_cast<std::size_t>(v)]));
+    std::vector<double> up = x, down = x;
+    up[static_cast<std::size_t>(v)] += h;
+    down[static_cast<std::size_t>(v)] -= h;
+    const std::vector<double> gu = lagrangian_gradient(up), gd = lagrangian_gradient(down);
+    double worst = 0;
+    for (int i = 0; i < n; ++i)
+      if (const double d = std::abs(gu[static_cast<std::size_t>(i)] - gd[static_cast<std::size_t>(i)]); d > worst) {
+        worst = d;
+        worst_row = i;
+      }
+    return worst;
+  };
+  int checked = 0, left_out = 0;
+  double worst_linear = 0;
+  for (int v = 0; v < n; ++v) {
+    if (nonlinear[static_cast<std::size_t>(v)]) continue;
+    if (left_out++ % stride != 0) continue;
+    int row = -1;
+    const double change = column(v, row);
+    worst_linear = std::max(worst_linear, change);
+    EXPECT_LE(change, 1e-14 * scale) << p.ocp->variable_name(v) << ": changes the gradient of the Lagrangian at "
+                                    << p.ocp->variable_name(row);
+    ++checked;
+  }
+  int row = -1;
+  const double tf_change = column(0, row);
+  EXPECT_TRUE(nonlinear[0]);
+  EXPECT_GT(tf_change, 1e3 * 1e-14 * scale) << "t_f: the control of this check";
+  std::cout << case_name << " at " << mesh << " intervals: " << listed->size() << " of " << n
+            << " variables enter nonlinearly; " << checked << " of the other " << left_out
+            << " differenced: largest change of the Lagrangian's gradient " << worst_linear << " (t_f's: " << tf_change
+            << ", gradient up to " << scale << ")\n";
+  EXPECT_GT(checked, 0);
+}
+
+TEST(GaitOcpNonlinearVariables, PlanarModelMeshStatesEnterLinearly) {
+  expect_mesh_states_enter_linearly("gait1018", 3, 1);
+}
+TEST(GaitOcpNonlinearVariables, SagittalFourSegmentSampleOfMeshStatesEntersLinearly) {
+  expect_mesh_states_enter_linearly("sagittal_4seg", 2, 7);
+}
+
 // Every value the solver asks for is written at every call and depends on x alone: the
 // Jacobian values, gradient and constraints filled over NaN buffers are finite, and a second
 // evaluation at the same x (after another point) is bit-identical.
@@ -378,7 +457,7 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { max_soc = 4294967297 }\n").find("cases.a.ipopt.max_soc = 4294967297: must fit in a 32-bit integer"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nipopt = { mu_init = [1] }\n").find("cases.a.ipopt.mu_init: must be a string, an integer or a number"), std::string::npos);
   EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nguess = \"case:zz\"\n").find("unknown case to warm-start from"), std::string::npos);
-  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nhessian = \"newton\"\n").find("cases.a.hessian = \"newton\": must be \"limited_memory\", \"finite_difference\" or \"exact\""), std::string::npos);
+  EXPECT_NE(study_error("[cases.a]\ndescription = \"a\"\nhessian = \"newton\"\n").find("cases.a.hessian = \"newton\": must be \"limited_memory\", \"limited_memory_nonlinear\", \"finite_difference\" or \"exact\""), std::string::npos);
   {  // "exact" is read, and refused by the prediction before any work, by name.
     write(dir / "s.toml", head + "[cases.a]\ndescription = \"a\"\nhessian = \"exact\"\n");
     const GaitStudy st = read_gait_study(dir / "s.toml");
