@@ -1,5 +1,5 @@
 // footbench gait predict STUDY/CASE [--model FILE] [--set KEY=VALUE ...] [--law PART=LAW ...]
-//   [--guess FILE] [--mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O] [--hessian H]
+//   [--guess FILE] [--mesh N] [--coarse-mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O] [--hessian H]
 //   [--ipopt NAME=VALUE ...] [--threads N|all] [--compare FILE.mot] [--out DIR]
 // A predictive gait simulation (predict/gait_prediction.hpp) of a case of a gait study
 // (experiments/gait2024.toml), written to DIR/<study>/<case>/ (report/gait_prediction_report.hpp)
@@ -157,7 +157,58 @@ ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_p
   return g;
 }
 
+const std::vector<std::string>& warm_start_ipopt_options() {
+  // IPOPT's start from a point near an optimum, without its multipliers: x pushed into its bounds
+  // by as little as IPOPT allows (its default, 1e-2 of the range, moves a converged point far),
+  // a small barrier parameter, bound multipliers mu / slack (complementarity = mu from the start,
+  // not 1), and the least-squares constraint multipliers kept however large (IPOPT sets them to 0
+  // above 1e3, which the gait problems' are).
+  static const std::vector<std::string> options{"bound_push=1e-8", "bound_frac=1e-8", "mu_init=1e-4",
+                                                "bound_mult_init_method=mu-based", "constr_mult_init_max=1e20"};
+  return options;
+}
+
 GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
+  if (r.coarse_mesh) {
+    // Two solves: at the coarse mesh from the request's guess, into <case>.mesh<N>/, then at the
+    // request's mesh from that solution, carried across (predict/mesh_resampling.hpp) and started
+    // with warm_start_ipopt_options() (the request's own --ipopt after them).
+    const GaitCase c = find_gait_case(r.case_path);
+    const int fine = r.mesh.value_or(c.ocp.mesh_intervals);
+    if (*r.coarse_mesh >= fine)
+      throw InputError("command line", "--coarse-mesh", std::to_string(*r.coarse_mesh),
+                       "must be below the mesh of the solve (" + std::to_string(fine) + ")");
+    GaitPredictionOptions where;
+    where.out_root = r.out_root;
+    where.out_dir = r.out_dir;
+    const std::filesystem::path target = gait_case_dir(c, where);
+    GaitPredictRequest first = r;
+    first.coarse_mesh.reset();
+    first.mesh = *r.coarse_mesh;
+    first.out_dir = target.string() + ".mesh" + std::to_string(*r.coarse_mesh);
+    first.compare.clear();
+    first.compare_gaits.clear();
+    if (r.progress) *r.progress << "gait predict: first at " << *r.coarse_mesh << " mesh intervals, then at " << fine << "\n";
+    const GaitPredictCommandResult coarse = run_gait_predict(first);
+    if (r.progress)
+      *r.progress << ocp::format_summary(coarse.prediction.solve) << "\nthen at " << fine
+                  << " mesh intervals from that solution (" << coarse.out_dir.string() << ")\n";
+    GaitPredictRequest second = r;
+    second.coarse_mesh.reset();
+    second.guess = coarse.out_dir.string();
+    second.ipopt_options = warm_start_ipopt_options();
+    second.ipopt_options.insert(second.ipopt_options.end(), r.ipopt_options.begin(), r.ipopt_options.end());
+    CoarseStage stage;
+    stage.mesh_intervals = *r.coarse_mesh;
+    stage.converged = coarse.prediction.converged();
+    stage.status = coarse.prediction.solve.status;
+    stage.iterations = coarse.prediction.solve.iterations;
+    stage.solve_time_s = coarse.prediction.solve.solve_time_s;
+    stage.objective = coarse.prediction.solve.objective;
+    stage.folder = coarse.out_dir;
+    second.coarse_stage = stage;
+    return run_gait_predict(second);
+  }
   GaitCase c = find_gait_case(r.case_path);
   if (!r.model.empty()) c.model_file = r.model;
   GaitPredictionOptions o;
@@ -207,6 +258,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   run.model_overrides = o.model_overrides;
   run.laws = r.laws;
   run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.coarse_stage = r.coarse_stage;
   result.report = write_gait_prediction(out.path(), p, run);
   std::vector<ComparedGait> compare = r.compare_gaits;
   if (!r.compare.empty()) compare.push_back(read_compared_gait(r.compare, p.model, ""));
@@ -240,6 +292,9 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "model's default, as PredSim holds mtj at 0)")
       ->capture_default_str();
   cmd->add_option("--mesh", r->mesh, "mesh intervals (the case's otherwise)");
+  cmd->add_option("--coarse-mesh", r->coarse_mesh,
+                  "solve first at this many mesh intervals (into <case>.mesh<N>/), then at --mesh from that "
+                  "solution, carried across, with IPOPT's warm-start options");
   cmd->add_option("--tol", r->tolerance, "IPOPT tolerance (the case's otherwise)")->check(positive_number());
   cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit");
   cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(positive_number());
@@ -266,6 +321,8 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
     r->guess_hold_missing = *missing == "default";
     if (r->mesh && (*r->mesh < 2 || *r->mesh > 1000))
       throw InputError("command line", "--mesh", std::to_string(*r->mesh), "must be from 2 to 1000");
+    if (r->coarse_mesh && (*r->coarse_mesh < 2 || *r->coarse_mesh > 1000))
+      throw InputError("command line", "--coarse-mesh", std::to_string(*r->coarse_mesh), "must be from 2 to 1000");
     if (r->max_iterations && *r->max_iterations < 1)
       throw InputError("command line", "--max-iter", std::to_string(*r->max_iterations), "must be >= 1");
     r->progress = &std::cout;

@@ -17,6 +17,7 @@
 #include "cli/exit_status.hpp"
 #include "gait/trajectory.hpp"
 #include "predict/gait_prediction.hpp"
+#include "report/gait_prediction_report.hpp"
 
 namespace footbench::cli {
 
@@ -41,6 +42,10 @@ struct GaitPredictRequest {
   std::string guess;
   bool guess_hold_missing = false;
   std::optional<int> mesh, max_iterations;
+  // Solve first at this mesh, then at `mesh` (the case's otherwise) from that solution
+  // (--coarse-mesh; run_gait_predict).
+  std::optional<int> coarse_mesh;
+  std::optional<CoarseStage> coarse_stage;  // set by run_gait_predict for the second solve
   std::optional<double> tolerance, max_time_s;
   std::optional<std::string> ordering, hessian;
   std::vector<std::string> ipopt_options;  // --ipopt NAME=VALUE

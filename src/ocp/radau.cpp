@@ -83,4 +83,10 @@ const CollocationScheme& radau3() {
   return scheme;
 }
 
+std::vector<double> lagrange_weights(std::span<const double> tau, double t) {
+  std::vector<double> w(tau.size());
+  for (std::size_t i = 0; i < tau.size(); ++i) w[i] = lagrange_value(tau, i, t);
+  return w;
+}
+
 }  // namespace footbench::ocp

@@ -39,4 +39,8 @@ CollocationScheme make_collocation_scheme(std::span<const double> tau);
 // Radau IIA, degree 3 (computed once).
 const CollocationScheme& radau3();
 
+// The Lagrange basis through the points tau at t: l_i(t) for each i (they sum to 1; at a point
+// tau_j, exactly the unit vector j). For evaluating a collocation polynomial between its points.
+std::vector<double> lagrange_weights(std::span<const double> tau, double t);
+
 }  // namespace footbench::ocp

@@ -11,6 +11,7 @@
 #include "laws/activation_degroote2016.hpp"
 #include "model/load_model.hpp"
 #include "ocp/iterate_file.hpp"
+#include "predict/mesh_resampling.hpp"
 
 namespace footbench {
 namespace {
@@ -172,6 +173,26 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   // A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
   // state resumes the solve that wrote it.
   const auto from_iterate = [&](const fs::path& file, const std::string& what, bool resume) {
+    // A solution of the same case at another mesh: carried over to this one (mesh_resampling.hpp).
+    std::vector<double> x = ocp::read_iterate(file);
+    if (static_cast<int>(x.size()) != ocp.num_variables()) {
+      const int mesh = ocp.mesh_with_variables(static_cast<int>(x.size()));
+      if (mesh < 1)
+        throw InputError(file.string(), "n", std::to_string(x.size()),
+                         "is the size of no mesh of this problem (" + std::to_string(ocp.num_variables()) +
+                             " variables at " + std::to_string(ocp.mesh_intervals()) +
+                             " intervals): an iterate of another case or model?");
+      GaitOcpSettings settings = ocp.settings();
+      settings.mesh_intervals = mesh;
+      settings.differenced_hessian = false;
+      settings.threads = 1;
+      const GaitOcp other(ocp.model(), settings);
+      ocp::NlpIterate it;
+      it.x = ocp.scaled_from(resample_mesh(other.trajectories(x), ocp.mesh_intervals()));
+      description = what + " at " + std::to_string(mesh) + " mesh intervals, carried to " +
+                    std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")";
+      return it;
+    }
     ocp::NlpIterate it = ocp::read_iterate_file(file, ocp.num_variables(), ocp.num_constraints());
     if (resume && it.has_state) {
       description = "resumed from a stopped solve's state (" + file.string() +

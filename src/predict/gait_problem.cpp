@@ -876,6 +876,14 @@ ocp::HessianRecovery GaitOcp::hessian_recovery() const {
   return b.finish();
 }
 
+int GaitOcp::mesh_with_variables(int n) const {
+  // t_f and the states at mesh point 0, then the same count of variables for every interval.
+  const int fixed = 1 + 2 * nm_ + 2 * nq_ + na_;
+  const int per_interval = (n_vars_ - fixed) / N_;
+  if (n <= fixed || (n - fixed) % per_interval != 0) return -1;
+  return (n - fixed) / per_interval;
+}
+
 // Every variable enters nonlinearly except the states at the mesh points (q, qdot, a, F~_T and the
 // arm activations at k = 0..N): those appear only in the collocation rows' polynomial sums, the
 // continuity and the periodicity rows, all linear; the dynamics, Hill, distance and metabolic

@@ -127,6 +127,8 @@ class GaitOcp : public ocp::Nlp {
   // one more with actuators
   // (see the .cpp). Built whether or not the settings ask for the Hessian (for the tests).
   ocp::HessianRecovery hessian_recovery() const;
+  // The mesh whose problem (this model and these settings otherwise) has n variables; -1 if none.
+  int mesh_with_variables(int n) const;
   // All but the states at the mesh points (ocp::Nlp; see the .cpp).
   std::optional<std::vector<int>> nonlinear_variables() const override;
   int hessian_directions() const { return hessian_ ? hessian_->num_directions() : 0; }

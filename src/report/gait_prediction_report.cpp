@@ -171,6 +171,15 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"model_overrides", run.model_overrides},
       {"laws", run.laws},
       {"git_revision", git_revision()}};
+  // Solved first at a coarser mesh: that stage, and the whole from the guess.
+  if (const std::optional<CoarseStage>& st = run.coarse_stage) {
+    j["coarse_stage"] = {{"mesh_intervals", st->mesh_intervals}, {"converged", st->converged},
+                         {"ipopt_status", st->status},       {"iterations", st->iterations},
+                         {"solve_time_s", st->solve_time_s},  {"objective", st->objective},
+                         {"folder", st->folder.string()}};
+    j["total_iterations"] = st->iterations + s.iterations;
+    j["total_solve_time_s"] = st->solve_time_s + s.solve_time_s;
+  }
   return j;
 }
 
@@ -194,6 +203,19 @@ std::string gait_prediction_markdown(const json& r) {
     << r.value("linear_solver_ordering", std::string("?"))
     << (r.value("reproducible", false) ? " (reproducible)" : " (not reproducible from run to run)") << "; guess: "
     << r["guess"].get<std::string>() << ".\n\n";
+  if (r.contains("coarse_stage")) {
+    const json& st = r["coarse_stage"];
+    const auto seconds = [](double v) {
+      std::ostringstream t;
+      t << std::fixed << std::setprecision(1) << v;
+      return t.str();
+    };
+    s << "Started from the solution at " << st["mesh_intervals"].get<int>() << " mesh intervals ("
+      << (st["converged"].get<bool>() ? "converged" : "NOT converged") << ", " << st["iterations"].get<int>()
+      << " iterations, " << seconds(st["solve_time_s"].get<double>()) << " s, in `"
+      << st["folder"].get<std::string>() << "`): from the guess, " << r["total_iterations"].get<int>()
+      << " iterations and " << seconds(r["total_solve_time_s"].get<double>()) << " s in all.\n\n";
+  }
   if (r.contains("ipopt_options") && !r["ipopt_options"].empty())
     s << "IPOPT options beyond footbench's: `" << r["ipopt_options"].dump() << "`.\n\n";
   s << "| quantity | value |\n|---|---|\n";

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,21 @@
 
 namespace footbench {
 
+// A solve at a coarser mesh whose solution started this one (gait predict --coarse-mesh).
+struct CoarseStage {
+  int mesh_intervals = 0;
+  bool converged = false;
+  std::string status;  // IPOPT's
+  int iterations = 0;
+  double solve_time_s = 0, objective = 0;
+  std::filesystem::path folder;  // its own outputs
+};
+
 struct GaitPredictionRun {
   std::string command_line;
   std::vector<std::string> model_overrides, laws;
   int threads = 1;
+  std::optional<CoarseStage> coarse_stage;
 };
 
 // report.json's content (spec gait.md §4.11; the keys listed in docs/gait-predict.md).

@@ -154,6 +154,51 @@ TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
   fs::remove_all(out);
 }
 
+// --coarse-mesh: gait1018 solved at 10 intervals from the quasi-random guess, then at 20 from that
+// solution, carried across (predict/mesh_resampling.hpp) with IPOPT's warm-start options. The
+// coarse solve keeps its own folder; the fine one converges (measured: 456 and 297 iterations,
+// to objective 1859.6, a walk where the quasi-random guess at 20 intervals gives a 21,908 hop), is
+// reported as started from the coarse solution with both stages' totals, and its iterate 0 is near
+// the coarse optimum (its objective within 5 % of the coarse one: the transcription at 20 intervals
+// of the same motion), where IPOPT's cold start from the quasi-random guess is at 7,503 (spec
+// §5.5) for the 3D model and here tens of thousands. A coarse mesh not below the fine one is refused.
+TEST(GaitPredict, ACoarseMeshSolutionStartsTheFineSolve) {
+  const fs::path out = test::process_temp_path("footbench_gait_predict_coarse_test");
+  fs::remove_all(out);
+  const fs::path log = test::process_temp_path("footbench_gait_predict_coarse_test", ".log");
+  const int rc = run("gait predict gait2024/gait1018 --coarse-mesh 10 --mesh 20 --tol 1e-3 --threads 1 --out " +
+                         out.string(), log);
+  ASSERT_EQ(rc, 0) << text(log);
+  const fs::path coarse_dir = out / "gait2024" / "gait1018.mesh10", dir = out / "gait2024" / "gait1018";
+  const nlohmann::json coarse = nlohmann::json::parse(text(coarse_dir / "report.json"));
+  const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
+  EXPECT_EQ(coarse["mesh_intervals"].get<int>(), 10);
+  EXPECT_TRUE(coarse["converged"].get<bool>());
+  EXPECT_EQ(r["mesh_intervals"].get<int>(), 20);
+  EXPECT_TRUE(r["converged"].get<bool>());
+  EXPECT_LE(r["constraint_violation"].get<double>(), 1e-6);
+  EXPECT_NE(r["guess"].get<std::string>().find("at 10 mesh intervals, carried to 20"), std::string::npos) << r["guess"];
+  ASSERT_TRUE(r.contains("coarse_stage"));
+  EXPECT_EQ(r["coarse_stage"]["iterations"].get<int>(), coarse["iterations"].get<int>());
+  EXPECT_EQ(r["total_iterations"].get<int>(), coarse["iterations"].get<int>() + r["iterations"].get<int>());
+  EXPECT_NEAR(r["total_solve_time_s"].get<double>(),
+              coarse["solve_time_s"].get<double>() + r["solve_time_s"].get<double>(), 1e-9);
+  EXPECT_EQ(r["ipopt_options"]["bound_mult_init_method"].get<std::string>(), "mu-based");
+  EXPECT_NE(text(dir / "report.md").find("Started from the solution at 10 mesh intervals"), std::string::npos);
+  // Iteration 0 of the fine solve, from its progress lines (the second table in the log).
+  const std::string t = text(log);
+  const std::size_t second = t.find("iter ", t.find("then at 20 mesh intervals"));
+  ASSERT_NE(second, std::string::npos) << t;
+  const std::size_t line = t.find("\n", second) + 1;
+  const double objective0 = std::stod(t.substr(line + 6, 16));
+  EXPECT_NEAR(objective0, coarse["objective"].get<double>(), 0.05 * coarse["objective"].get<double>()) << t.substr(line, 80);
+  std::cout << "gait1018: " << coarse["iterations"] << " iterations at 10 intervals (objective " << coarse["objective"]
+            << "), then " << r["iterations"] << " at 20 from objective " << objective0 << " to " << r["objective"] << "\n";
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --coarse-mesh 20 --mesh 20 --out " + out.string(), log), 2);
+  EXPECT_NE(text(log).find("--coarse-mesh = 20: must be below the mesh of the solve (20)"), std::string::npos) << text(log);
+  fs::remove_all(out);
+}
+
 // A solve that cannot converge in its budget exits 3, says so, and still writes its last
 // iterate marked as not converged.
 TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
