@@ -13,6 +13,9 @@
 # GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
 # §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
 # results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
+# COARSE=N solves each run at N mesh intervals first and then at its own mesh from that solution
+# (gait predict --coarse-mesh; docs/gait.md "Starting from a coarser mesh"), into
+# results/gait_paper/<mesh>_coarse<N>/ and docs/gait-paper/<case>_N<mesh>_coarse<N>/.
 #   scripts/gait_paper.sh                 # all three
 #   scripts/gait_paper.sh sagittal_4seg:50
 #   GUESS=ik scripts/gait_paper.sh nominal_4seg:50
@@ -29,6 +32,12 @@ case "${GUESS:-}" in
   ik) guess_file=../shared/reference_data/gait/IK_Guess_Full_GC.mot; suffix=_ik ;;
   *) guess_file=$GUESS; suffix=_$(basename "${GUESS%.*}") ;;
 esac
+coarse=()
+if [ -n "${COARSE:-}" ]; then
+  case "$COARSE" in *[!0-9]*|"") echo "gait_paper: COARSE=$COARSE: not a mesh interval count" >&2; exit 2 ;; esac
+  suffix=${suffix}_coarse$COARSE
+  coarse=(--coarse-mesh "$COARSE")
+fi
 if [ -n "$guess_file" ] && [ ! -f "$guess_file" ]; then
   echo "gait_paper: GUESS=$GUESS: no file $guess_file" >&2
   exit 2
@@ -60,8 +69,10 @@ for run in "${runs[@]}"; do
   timer=()
   [ -x /usr/bin/time ] && timer=(/usr/bin/time -v)
   set +e
+  stage=()
+  [ $resumed = 0 ] && stage=("${coarse[@]}")
   "${timer[@]}" build/footbench gait predict "gait2024/$case_name" --mesh "$mesh" --tol 1e-4 \
-    --out "$root" "${guess[@]}" >"$log" 2>&1
+    --out "$root" "${guess[@]}" "${stage[@]}" >"$log" 2>&1
   rc=$?
   set -e
   grep -E "IPOPT:|Maximum resident" "$log" || true
