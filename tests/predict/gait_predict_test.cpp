@@ -420,6 +420,18 @@ TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   EXPECT_NE(text(log).find("is set by footbench's own options"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --ipopt tol", log), 2);
   EXPECT_NE(text(log).find("must be NAME=VALUE"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --coarse-mesh 1", log), 2);
+  EXPECT_NE(text(log).find("--coarse-mesh = 1: must be from 2 to 1000"), std::string::npos) << text(log);
+  // An iterate whose size is that of no mesh of the case (3 values).
+  const fs::path odd = test::process_temp_path("footbench_gait_predict_bad", ".iterate");
+  {
+    std::ofstream f(odd);
+    f << "# footbench NLP iterate\nn = 3\n1\n2\n3\n";
+  }
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --guess " + odd.string(), log), 2);
+  EXPECT_NE(text(log).find(odd.string() + ": n = 3: is the size of no mesh of this problem"), std::string::npos)
+      << text(log);
+  fs::remove(odd);
 }
 
 }  // namespace
