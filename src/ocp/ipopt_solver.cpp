@@ -635,6 +635,17 @@ void make_scotch_single_threaded() {
   std::call_once(once, [] { setenv(kScotchThreads, "1", /*overwrite=*/0); });
 }
 
+// SCOTCH's nested dissection draws from one pseudo-random generator per process, seeded once: a
+// second solve in the same process (validate --gait's candidate after its nominal, the fine stage
+// of --coarse-mesh) went on with the first solve's sequence, got another ordering and so other
+// rounding (gait1018 at 10 intervals: the candidate's objective 29884.270386353593 in validate
+// against 29884.270383006904 from `gait predict` alone, 2026-12-24). Each solve therefore starts
+// the generator afresh (SCOTCH_randomReset, looked up in the running process: nothing to do
+// without SCOTCH), and every solve orders as the first one of a process does.
+void reset_scotch_random_state() {
+  if (void* reset = dlsym(RTLD_DEFAULT, "SCOTCH_randomReset")) reinterpret_cast<void (*)()>(reset)();
+}
+
 bool scotch_is_single_threaded() {
   const char* n = std::getenv(kScotchThreads);
   return n == nullptr || std::string(n) == "1";  // unset: the first solve will set it
@@ -761,7 +772,10 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
     throw std::invalid_argument("IPOPT: initialisation failed (options or output file " +
                                 options.output_file + ")");
 
-  if (options.linear_solver == "mumps") make_scotch_single_threaded();
+  if (options.linear_solver == "mumps") {
+    make_scotch_single_threaded();
+    reset_scotch_random_state();
+  }
   make_openblas_single_threaded();
   keep_freed_memory_for_reuse();
   Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, options, result, start);

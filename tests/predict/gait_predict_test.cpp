@@ -32,6 +32,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/storage.hpp"
+#include "predict/gait_prediction.hpp"
+#include "predict/gait_study.hpp"
 #include "../temp_path.hpp"
 
 extern char** environ;
@@ -156,7 +158,7 @@ TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
 
 // --coarse-mesh: gait1018 solved at 10 intervals from the quasi-random guess, then at 20 from that
 // solution, carried across (predict/mesh_resampling.hpp) with IPOPT's warm-start options. The
-// coarse solve keeps its own folder; the fine one converges (measured: 456 and 297 iterations,
+// coarse solve keeps its own folder; the fine one converges (measured: 456 and 321 iterations,
 // to objective 1859.6, a walk where the quasi-random guess at 20 intervals gives a 21,908 hop), is
 // reported as started from the coarse solution with both stages' totals, and its iterate 0 is near
 // the coarse optimum (its objective within 5 % of the coarse one: the transcription at 20 intervals
@@ -250,6 +252,29 @@ void expect_the_same_iterates_in_two_processes(const std::string& ordering_optio
 
 TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
   expect_the_same_iterates_in_two_processes("", "scotch");
+}
+
+// A second solve in the same process (validate --gait's candidate after its nominal, the fine
+// stage of --coarse-mesh) orders as the first: SCOTCH's generator is reset before each solve.
+// Without that reset it went on from the first solve's draws, and these two differed after 15
+// iterations in 6,677 of their 6,678 variables (objective 61,194.751 against 61,194.746; measured
+// 2026-12-24), as did validate --gait's candidate from `gait predict` (tests/cli/validate_gait_test.cpp).
+TEST(GaitPredict, ASecondSolveInTheSameProcessGivesTheSameIterates) {
+  GaitPredictionOptions o;
+  o.mesh_intervals = 20;
+  o.tolerance = 1e-3;
+  o.max_iterations = 15;
+  o.threads = 1;
+  const GaitCase c = find_gait_case("gait2024/gait1018");
+  ASSERT_EQ(c.ordering, "scotch");
+  const GaitPrediction first = predict_gait(c, o);
+  const GaitPrediction second = predict_gait(c, o);
+  ASSERT_EQ(first.solve.iterations, 15);
+  ASSERT_EQ(second.solve.iterations, 15);
+  ASSERT_EQ(first.solve.x.size(), second.solve.x.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < first.solve.x.size(); ++i) differ += first.solve.x[i] != second.solve.x[i];
+  EXPECT_EQ(differ, 0u) << "objectives " << first.solve.objective << " and " << second.solve.objective;
 }
 
 TEST(GaitPredict, TheAmfOrderingIsReproducibleToo) {
