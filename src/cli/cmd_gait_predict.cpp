@@ -1,5 +1,5 @@
 // footbench gait predict STUDY/CASE [--model FILE] [--set KEY=VALUE ...] [--law PART=LAW ...]
-//   [--guess FILE] [--mesh N] [--coarse-mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O] [--hessian H]
+//   [--guess FILE [--warm-start]] [--mesh N] [--coarse-mesh N] [--tol X] [--max-iter N] [--max-time S] [--ordering O] [--hessian H]
 //   [--ipopt NAME=VALUE ...] [--threads N|all] [--compare FILE.mot] [--out DIR]
 // A predictive gait simulation (predict/gait_prediction.hpp) of a case of a gait study
 // (experiments/gait2024.toml), written to DIR/<study>/<case>/ (report/gait_prediction_report.hpp)
@@ -157,22 +157,12 @@ ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_p
   return g;
 }
 
-const std::vector<std::string>& warm_start_ipopt_options() {
-  // IPOPT's start from a point near an optimum, without its multipliers: x pushed into its bounds
-  // by as little as IPOPT allows (its default, 1e-2 of the range, moves a converged point far),
-  // a small barrier parameter, bound multipliers mu / slack (complementarity = mu from the start,
-  // not 1), and the least-squares constraint multipliers kept however large (IPOPT sets them to 0
-  // above 1e3, which the gait problems' are).
-  static const std::vector<std::string> options{"bound_push=1e-8", "bound_frac=1e-8", "mu_init=1e-4",
-                                                "bound_mult_init_method=mu-based", "constr_mult_init_max=1e20"};
-  return options;
-}
-
 GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (r.coarse_mesh) {
     // Two solves: at the coarse mesh from the request's guess, into <case>.mesh<N>/, then at the
     // request's mesh from that solution, carried across (predict/mesh_resampling.hpp) and started
-    // with warm_start_ipopt_options() (the request's own --ipopt after them).
+    // with warm_start_ipopt_options() (predict/gait_prediction.hpp; the request's own --ipopt
+    // after them).
     const GaitCase c = find_gait_case(r.case_path);
     const int fine = r.mesh.value_or(c.ocp.mesh_intervals);
     if (*r.coarse_mesh >= fine)
@@ -196,8 +186,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
     GaitPredictRequest second = r;
     second.coarse_mesh.reset();
     second.guess = coarse.out_dir.string();
-    second.ipopt_options = warm_start_ipopt_options();
-    second.ipopt_options.insert(second.ipopt_options.end(), r.ipopt_options.begin(), r.ipopt_options.end());
+    second.warm_start = true;
     CoarseStage stage;
     stage.mesh_intervals = *r.coarse_mesh;
     stage.converged = coarse.prediction.converged();
@@ -229,6 +218,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   for (const std::string& option : r.ipopt_options) o.ipopt_options.push_back(parse_ipopt_option(option));
   o.guess = r.guess;
   o.guess_hold_missing = r.guess_hold_missing;
+  o.warm_start = r.warm_start;
   o.out_root = r.out_root;
   o.out_dir = r.out_dir;
   o.threads = r.threads;
@@ -286,6 +276,9 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--guess", r->guess,
                   "initial guess: a .mot/.sto of coordinates, or a previous solution (its folder or "
                   "solution.iterate); a stopped solve's .last_iterate resumes it (its multipliers and mu)");
+  cmd->add_flag("--warm-start", r->warm_start,
+               "start IPOPT near the --guess, a previous solution: bounds pushed in by 1e-8, mu_init 1e-4, "
+               "multipliers from mu (as --coarse-mesh's second solve)");
   auto missing = std::make_shared<std::string>("error");
   cmd->add_option("--guess-missing", *missing,
                   "coordinates without a column in a .mot guess: error, or default (held at the "

@@ -41,6 +41,7 @@ struct GaitPredictRequest {
   std::vector<std::string> overrides, laws;
   std::string guess;
   bool guess_hold_missing = false;
+  bool warm_start = false;  // --warm-start (GaitPredictionOptions::warm_start)
   std::optional<int> mesh, max_iterations;
   // Solve first at this mesh, then at `mesh` (the case's otherwise) from that solution
   // (--coarse-mesh; run_gait_predict).

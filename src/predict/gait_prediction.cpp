@@ -320,6 +320,16 @@ void decode_prediction(GaitPrediction& p, std::span<const double> x) {
   p.cost_of_transport_predsim = MD > 0 ? trap / MD : 0.0;
 }
 
+const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& warm_start_ipopt_options() {
+  static const std::vector<std::pair<std::string, std::variant<std::string, int, double>>> options{
+      {"bound_push", 1e-8},
+      {"bound_frac", 1e-8},
+      {"mu_init", 1e-4},
+      {"bound_mult_init_method", std::string("mu-based")},
+      {"constr_mult_init_max", 1e20}};
+  return options;
+}
+
 GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   GaitPrediction p;
@@ -339,6 +349,21 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
   p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
   const ocp::NlpIterate start = starting_point_for(*p.ocp, c, o, p.guess_description);
+  if (o.warm_start) {
+    const std::string ext = o.guess.extension().string();
+    const bool from_solution = o.guess.empty() ? c.guess.kind == GuessKind::kCase
+                                               : std::filesystem::is_directory(o.guess) || ext == ".iterate" ||
+                                                     ext == ".last_iterate";
+    if (!from_solution)
+      throw InputError("command line", "--warm-start", o.guess.empty() ? quote(c.guess.text()) : o.guess.string(),
+                       "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
+                       "solution.iterate), not the quasi-random guess or a .mot");
+    if (start.has_state)
+      throw InputError("command line", "--warm-start", o.guess.string(),
+                       "is a stopped solve's state, resumed with its multipliers and barrier parameter; "
+                       "leave out --warm-start, or give the solve's folder to start from its x alone");
+    p.guess_description += "; IPOPT started near it (warm-start options)";
+  }
   p.ocp->set_starting_point(start.x);
 
   ocp::IpoptOptions opt;
@@ -362,6 +387,7 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
     if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
       throw InputError("command line", "--ipopt", name + "=" + option_text(value), why);
   opt.extra = c.ipopt_options;
+  if (o.warm_start) opt.extra.insert(opt.extra.end(), warm_start_ipopt_options().begin(), warm_start_ipopt_options().end());
   opt.extra.insert(opt.extra.end(), o.ipopt_options.begin(), o.ipopt_options.end());
   p.gait_case.ipopt_options = opt.extra;  // as run (reported)
   opt.progress = o.progress;

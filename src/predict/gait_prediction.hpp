@@ -42,6 +42,10 @@ struct GaitPredictionOptions {
   // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate, or
   // the .last_iterate of a stopped solve (resumed with its multipliers if it has them).
   std::filesystem::path guess;
+  // --warm-start: IPOPT starts near the guess, a solution (or an x-only iterate) near an optimum,
+  // with warm_start_ipopt_options() after the case's options and before ipopt_options. Refused for
+  // a guess that is no solution (the quasi-random guess, a .mot) and for a resumed solve's state.
+  bool warm_start = false;
   // A trajectory guess without a column for a free coordinate: an error (false), or the
   // coordinate at its default (true; spec §4.8.2 holds e.g. mtj at 0).
   bool guess_hold_missing = false;
@@ -53,6 +57,14 @@ struct GaitPredictionOptions {
   // Where the last iterate is kept during the solve (empty: not kept).
   std::filesystem::path iterate_file;
 };
+
+// IPOPT's options for a start from a point near an optimum without its multipliers (--warm-start,
+// the fine stage of --coarse-mesh): x pushed into its bounds by as little as IPOPT allows (its
+// default, 1e-2 of the range, moves a converged point far), a small barrier parameter, bound
+// multipliers mu / slack (complementarity mu from the start, not 1), and the least-squares
+// constraint multipliers kept however large (IPOPT sets them to 0 above 1e3, which the gait
+// problems' are). docs/gait.md "Starting from a coarser mesh" has the measurements.
+const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& warm_start_ipopt_options();
 
 // The full gait cycle rebuilt from a half-cycle solution (spec §4.10), 2N rows.
 struct GaitCycle {

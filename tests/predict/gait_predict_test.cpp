@@ -413,13 +413,33 @@ TEST(GaitPredict, AStoppedSolveResumesFromItsLastIterate) {
   ASSERT_TRUE(restarted["converged"].get<bool>()) << restarted["log"];
   EXPECT_EQ(restarted["guess"].get<std::string>().find("resumed"), std::string::npos) << restarted["guess"];
   EXPECT_GT(restarted["iterations"].get<int>(), resumed["iterations"].get<int>());
+
+  // --warm-start: from x alone with IPOPT's options for a start near an optimum, reported as such;
+  // refused for a state, which resumes.
+  const nlohmann::json warm = predict_report("footbench_gait_resume_warm", "--guess " + x_only.string() + " --warm-start");
+  ASSERT_TRUE(warm["converged"].get<bool>()) << warm["log"];
+  EXPECT_NE(warm["guess"].get<std::string>().find("; IPOPT started near it (warm-start options)"), std::string::npos)
+      << warm["guess"];
+  EXPECT_EQ(warm["ipopt_options"]["bound_push"].get<double>(), 1e-8) << warm["ipopt_options"];
+  EXPECT_EQ(warm["ipopt_options"]["mu_init"].get<double>(), 1e-4) << warm["ipopt_options"];
+  EXPECT_EQ(restarted["ipopt_options"].find("bound_push"), restarted["ipopt_options"].end());
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 4 --threads 1 --guess " + state.string() + " --warm-start --out " +
+                    test::process_temp_path("footbench_gait_resume_warm_state").string(),
+                log),
+            2);
+  EXPECT_NE(text(log).find("command line: --warm-start = " + state.string() + ": is a stopped solve's state"),
+            std::string::npos)
+      << text(log);
+  std::cout << "gait1018 at 4 intervals, from x alone with --warm-start: " << warm["iterations"] << " iterations (objective "
+            << warm["objective"] << ")\n";
   std::cout << "gait1018 at 4 intervals: " << full["iterations"] << " iterations in one go; stopped at " << stop_at
             << ", resumed with the state in " << resumed["iterations"] << " (objective " << resumed["objective"]
             << " against " << full["objective"] << "), from x alone in " << restarted["iterations"] << " (objective "
             << restarted["objective"] << ")\n";
   fs::remove(state);
   fs::remove(x_only);
-  for (const char* stem : {"footbench_gait_resume_full", "footbench_gait_resume_state", "footbench_gait_resume_x"})
+  for (const char* stem : {"footbench_gait_resume_full", "footbench_gait_resume_state", "footbench_gait_resume_x",
+                           "footbench_gait_resume_warm", "footbench_gait_resume_warm_state"})
     fs::remove_all(test::process_temp_path(stem));
 }
 
@@ -445,6 +465,10 @@ TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   EXPECT_NE(text(log).find("is set by footbench's own options"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --ipopt tol", log), 2);
   EXPECT_NE(text(log).find("must be NAME=VALUE"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 4 --warm-start", log), 2);
+  EXPECT_NE(text(log).find("command line: --warm-start = \"quasi_random\": starts IPOPT near its guess"),
+            std::string::npos)
+      << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --coarse-mesh 1", log), 2);
   EXPECT_NE(text(log).find("--coarse-mesh = 1: must be from 2 to 1000"), std::string::npos) << text(log);
   // An iterate whose size is that of no mesh of the case (3 values).
