@@ -7,9 +7,9 @@
 # present. A killed run keeps its last iterate, with IPOPT's multipliers, barrier parameter and
 # scaling, in results/gait_paper/<mesh>/gait2024/<case>.last_iterate (every 10 iterations); rerun
 # with RESUME=1 to resume the solve from it (docs/gait.md "Resuming"). An iterate of x alone (from
-# before 2026-12-24) is a warm start; RESUME=warm then also makes IPOPT's bound pushes and initial
-# barrier parameter small (bound_push=bound_frac=1e-8, mu_init=1e-4), for one that got close to
-# the optimum (with the defaults it is pushed away from it).
+# before 2026-12-24) is a warm start; RESUME=warm then also starts IPOPT near it (gait predict
+# --warm-start: bound pushes of 1e-8, mu_init 1e-4, multipliers from mu), for one that got close
+# to the optimum (with IPOPT's defaults it is pushed away from it).
 # GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
 # §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
 # results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
@@ -55,7 +55,7 @@ for run in "${runs[@]}"; do
     guess=(--guess "$root/gait2024/$case_name.last_iterate")
     resumed=1
     if [ "$RESUME" = warm ] && ! grep -q '^mu = ' "$root/gait2024/$case_name.last_iterate"; then
-      guess+=(--ipopt bound_push=1e-8 --ipopt bound_frac=1e-8 --ipopt mu_init=1e-4)
+      guess+=(--warm-start)
     fi
   fi
   log=$root/$case_name.log
