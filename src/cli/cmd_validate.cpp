@@ -82,6 +82,10 @@ void run_gait_validation(const GaitValidateOptions& g, const std::vector<std::st
   GaitPredictRequest r = base;
   r.laws = laws;
   r.guess = (nominal / "solution.iterate").string();
+  // Started near the nominal optimum (predict::warm_start_ipopt_options): with IPOPT's defaults the
+  // bound pushes and mu = 0.1 move it far (docs/gait.md "Resuming": sagittal_4seg with the Gefen
+  // 2002 fascia).
+  r.warm_start = true;
   r.out_dir = out / "gait_candidate";
   r.command_line = "footbench validate --gait " + g.gait_case + " (candidate)";
   r.compare_gaits.push_back(read_compared_gait(nominal / "gait.mot",

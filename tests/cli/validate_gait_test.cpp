@@ -4,12 +4,15 @@
 // nominal one.
 //   * The nominal gait is solved first (no case folder is used when --gait-mesh is given) from the
 //     quasi-random guess, into OUT/gait_nominal; the candidate starts from its solution.iterate, in
-//     OUT/gait_candidate, with the law's edits on every contact sphere.
-//   * The candidate is the same prediction as `gait predict` with the same law, guess, mesh and
-//     tolerance: its objective is the same to the last bit (both runs are reproducible, docs/gait.md).
+//     OUT/gait_candidate, with IPOPT's warm-start options and the law's edits on every contact
+//     sphere.
+//   * The candidate is the same prediction as `gait predict --warm-start` with the same law, guess,
+//     mesh and tolerance: its objective is the same to the last bit (both runs are reproducible,
+//     and the second solve of a process as the first, docs/gait.md).
 //   * gait_comparison.json holds each report's figures side by side, as the reports have them.
 //   * The warm start pays: the candidate takes fewer iterations than the nominal from its guess
-//     (measured 52 against 463), and the law changes the gait (objective 29,884 against 35,381).
+//     (measured 51 against 456; 46 with IPOPT's defaults), and the law changes the gait (objective
+//     29,884 against 35,381).
 //   * --gait-nominal reuses a nominal folder (nothing solved again); a folder that is not one is a
 //     named error with exit status 2.
 #include <gtest/gtest.h>
@@ -50,6 +53,9 @@ TEST(ValidateGait, ACandidateLawIsPredictedFromTheNominalGaitAndComparedWithIt) 
   EXPECT_NE(nominal["guess"].get<std::string>().find("quasi-random"), std::string::npos) << nominal["guess"];
   const std::string start = (out / "gait_nominal" / "solution.iterate").string();
   EXPECT_NE(candidate["guess"].get<std::string>().find(start), std::string::npos) << candidate["guess"];
+  EXPECT_NE(candidate["guess"].get<std::string>().find("IPOPT started near it (warm-start options)"), std::string::npos)
+      << candidate["guess"];
+  EXPECT_EQ(candidate["ipopt_options"]["bound_push"].get<double>(), 1e-8) << candidate["ipopt_options"];
   EXPECT_TRUE(nominal["model_overrides"].empty()) << nominal["model_overrides"];
   // The law on each of gait1018's four contact spheres.
   int edited = 0;
@@ -79,7 +85,8 @@ TEST(ValidateGait, ACandidateLawIsPredictedFromTheNominalGaitAndComparedWithIt) 
 
   // The same prediction as gait predict's.
   const CliRun g = run_footbench(std::string("gait predict gait2024/gait1018 --law ") + kLaw + " --guess " +
-                                     (out / "gait_nominal").string() + " --mesh 10 --tol 1e-3 --threads 1 --out " +
+                                     (out / "gait_nominal").string() +
+                                     " --warm-start --mesh 10 --tol 1e-3 --threads 1 --out " +
                                      d.str("predict"),
                                  d.path(), 600);
   ASSERT_EQ(g.status, 0) << g.err;
