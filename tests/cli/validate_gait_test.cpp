@@ -17,6 +17,7 @@
 //     named error with exit status 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
