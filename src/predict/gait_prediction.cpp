@@ -170,6 +170,9 @@ std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptio
 ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
                                    const GaitPredictionOptions& o, std::string& description) {
   namespace fs = std::filesystem;
+  // --warm-start (IPOPT's options for a start near an optimum) needs a guess that is a solution.
+  const std::string warm_note = o.warm_start ? "; IPOPT started near it (warm-start options)" : "";
+  const std::string guess_text = o.guess.empty() ? quote(c.guess.text()) : o.guess.string();
   // A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
   // state resumes the solve that wrote it.
   const auto from_iterate = [&](const fs::path& file, const std::string& what, bool resume) {
@@ -190,11 +193,15 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       ocp::NlpIterate it;
       it.x = ocp.scaled_from(resample_mesh(other.trajectories(x), ocp.mesh_intervals()));
       description = what + " at " + std::to_string(mesh) + " mesh intervals, carried to " +
-                    std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")";
+                    std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")" + warm_note;
       return it;
     }
     ocp::NlpIterate it = ocp::read_iterate_file(file, ocp.num_variables(), ocp.num_constraints());
     if (resume && it.has_state) {
+      if (o.warm_start)
+        throw InputError("command line", "--warm-start", guess_text,
+                         "is a stopped solve's state, resumed with its multipliers and barrier parameter; "
+                         "leave out --warm-start, or give the solve's folder to start from its x alone");
       description = "resumed from a stopped solve's state (" + file.string() +
                     ": x, the multipliers, IPOPT's scaling and the barrier parameter mu = " +
                     number_text(it.state.mu) + ")";
@@ -202,10 +209,15 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     }
     it.has_state = false;
     it.state = {};
-    description = what + " (" + file.string() + ")";
+    description = what + " (" + file.string() + ")" + warm_note;
     return it;
   };
-  const auto x_only = [](std::vector<double> x) {
+  // A start that is no solution: the quasi-random guess, a trajectory.
+  const auto cold_start = [&](std::vector<double> x) {
+    if (o.warm_start)
+      throw InputError("command line", "--warm-start", guess_text,
+                       "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
+                       "solution.iterate), not the quasi-random guess or a .mot");
     ocp::NlpIterate it;
     it.x = std::move(x);
     return it;
@@ -220,7 +232,7 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
     description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
                   (held.empty() ? "" : "; held at their defaults: " + held) + ")";
-    return x_only(ocp.guess_from_trajectory(t));
+    return cold_start(ocp.guess_from_trajectory(t));
   };
   if (!o.guess.empty()) {
     const fs::path g = o.guess;
@@ -241,10 +253,10 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   switch (c.guess.kind) {
     case GuessKind::kQuasiRandom:
       description = "quasi-random (spec gait.md §4.8.1)";
-      return x_only(ocp.quasi_random_guess());
+      return cold_start(ocp.quasi_random_guess());
     case GuessKind::kAntiphase:
       description = "quasi-random (spec gait.md §4.8.1) with the hips in antiphase, +-0.3 rad";
-      return x_only(ocp.antiphase_guess(0.3));
+      return cold_start(ocp.antiphase_guess(0.3));
     case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
     case GuessKind::kCase: {
       GaitCase other = c;
@@ -260,7 +272,7 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       return from_iterate(file, "warm start from case " + c.guess.case_name, false);
     }
   }
-  return x_only(ocp.quasi_random_guess());
+  return cold_start(ocp.quasi_random_guess());
 }
 
 void decode_prediction(GaitPrediction& p, std::span<const double> x) {
@@ -349,21 +361,6 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
   p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
   const ocp::NlpIterate start = starting_point_for(*p.ocp, c, o, p.guess_description);
-  if (o.warm_start) {
-    const std::string ext = o.guess.extension().string();
-    const bool from_solution = o.guess.empty() ? c.guess.kind == GuessKind::kCase
-                                               : std::filesystem::is_directory(o.guess) || ext == ".iterate" ||
-                                                     ext == ".last_iterate";
-    if (!from_solution)
-      throw InputError("command line", "--warm-start", o.guess.empty() ? quote(c.guess.text()) : o.guess.string(),
-                       "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
-                       "solution.iterate), not the quasi-random guess or a .mot");
-    if (start.has_state)
-      throw InputError("command line", "--warm-start", o.guess.string(),
-                       "is a stopped solve's state, resumed with its multipliers and barrier parameter; "
-                       "leave out --warm-start, or give the solve's folder to start from its x alone");
-    p.guess_description += "; IPOPT started near it (warm-start options)";
-  }
   p.ocp->set_starting_point(start.x);
 
   ocp::IpoptOptions opt;

@@ -103,7 +103,8 @@ struct GaitPrediction {
 // Resolves the case's guess: `o.guess` (--guess) wins, then the case's; a warm start from another
 // case reads <out_root>/<study>/<case>/solution.iterate. A .last_iterate that carries IPOPT's
 // state (written during a solve) comes back with it (has_state), to resume that solve; every other
-// guess is x only. InputError naming what is missing.
+// guess is x only; with o.warm_start the description says so, and a guess that is no solution or
+// that resumes a state is refused. InputError naming what is missing.
 ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
                                    const GaitPredictionOptions& o, std::string& description);
 
