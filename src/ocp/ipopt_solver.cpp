@@ -745,6 +745,8 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
              std::string(options.hessian == HessianMode::kExact ? "exact" : "limited-memory"));
   if (options.hessian == HessianMode::kLimitedMemoryNonlinear)
     set_option(list, "hessian_approximation_space", std::string("nonlinear-variables"));
+  if (options.hessian != HessianMode::kExact)
+    set_option(list, "limited_memory_aug_solver", options.limited_memory_aug_solver);
   set_option(list, "mu_strategy", options.mu_strategy);
   set_option(list, "linear_solver", options.linear_solver);
   if (options.linear_solver == "mumps") set_option(list, "mumps_pivot_order", mumps_ordering(options.ordering).code);
@@ -768,6 +770,8 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
       set_option(list, push, 1e-9);
   }
   for (const auto& [name, value] : options.extra) set_option(list, name, value);
+  if (options.hessian != HessianMode::kExact)
+    list.GetStringValue("limited_memory_aug_solver", result.limited_memory_aug_solver, "");
   if (app->Initialize("") != Ipopt::Solve_Succeeded)
     throw std::invalid_argument("IPOPT: initialisation failed (options or output file " +
                                 options.output_file + ")");

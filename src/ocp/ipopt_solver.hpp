@@ -55,6 +55,13 @@ struct IpoptOptions {
   // (ipopt_solver.cpp). Debian's MUMPS has no METIS: "metis" and "auto" fall back to SCOTCH there,
   // but count as not reproducible, as that depends on how MUMPS was built.
   std::string ordering = "amf";
+  // How IPOPT solves its linear systems when the Hessian is L-BFGS's sigma I + V V^T (IPOPT
+  // limited_memory_aug_solver): "sherman-morrison" (IPOPT's default) factorises the system with
+  // sigma I and adds the low-rank part by back-solves with each of V's up to 2 x 6 columns, at
+  // every iteration; "extended" puts V's columns into the one factorised system as extra rows and
+  // columns instead. The same steps in exact arithmetic. On the gait problems, once the L-BFGS
+  // memory holds its 6 pairs, "extended" costs a third less (predict/gait_prediction.cpp).
+  std::string limited_memory_aug_solver = "sherman-morrison";
   double tol = 1e-4;              // IPOPT tol (scaled overall optimality error)
   double constr_viol_tol = 1e-6;  // IPOPT constr_viol_tol (unscaled)
   int max_iter = 10000;
@@ -143,6 +150,9 @@ struct SolveResult {
   // variable's bounds, signed: below the lower bound negative), largest first.
   std::vector<NamedValue> largest_constraint_violation;
   std::string ordering;              // MUMPS ordering used (IpoptOptions::ordering)
+  // With an L-BFGS Hessian: IPOPT's limited_memory_aug_solver as run (IpoptOptions's, or its
+  // `extra`'s if it sets it); empty with an exact Hessian.
+  std::string limited_memory_aug_solver;
   double objective = 0;              // f(x)
   double constraint_violation = 0;   // max over rows and bounds of the distance outside, unscaled
   int iterations = 0;

@@ -183,7 +183,7 @@ NlpIterate read_iterate_file(const std::filesystem::path& path, int expected_siz
   };
   it.state.z_lower = block("z_lower", n, "variables");
   it.state.z_upper = block("z_upper", n, "variables");
-  it.state.lambda = block("lambda", expected_constraints, "constraints");
+  it.state.lambda = block("lambda", -1, "constraints");  // counted against the problem at the end
   if (!in.next()) throw missing("objective_scaling");
   it.state.objective_scaling = positive("objective_scaling");
   it.state.constraint_scaling =
@@ -201,7 +201,14 @@ NlpIterate read_iterate_file(const std::filesystem::path& path, int expected_siz
     throw InputError(file, in.key(), in.line(),
                      "more values than constraint_scaling = " + std::to_string(it.state.constraint_scaling.size()));
   it.has_state = true;
+  if (expected_constraints >= 0) check_constraint_count(it, path, expected_constraints);
   return it;
+}
+
+void check_constraint_count(const NlpIterate& iterate, const std::filesystem::path& path, int constraints) {
+  if (iterate.has_state && static_cast<long>(iterate.state.lambda.size()) != constraints)
+    throw InputError(path.string(), "lambda", std::to_string(iterate.state.lambda.size()),
+                     "the problem has " + std::to_string(constraints) + " constraints");
 }
 
 std::vector<double> read_iterate(const std::filesystem::path& path, int expected_size) {

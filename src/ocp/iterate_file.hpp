@@ -55,6 +55,10 @@ void write_iterate(const std::filesystem::path& path, std::span<const double> x,
 // positive.
 NlpIterate read_iterate_file(const std::filesystem::path& path, int expected_size = -1,
                              int expected_constraints = -1);
+// For an iterate read without its problem's constraint count (read_iterate_file with
+// expected_constraints < 0): throws the InputError read_iterate_file would have thrown if it holds
+// a solver state whose lambda has another count than `constraints`.
+void check_constraint_count(const NlpIterate& iterate, const std::filesystem::path& path, int constraints);
 // x only (any state in the file is read and checked, then dropped).
 std::vector<double> read_iterate(const std::filesystem::path& path, int expected_size = -1);
 

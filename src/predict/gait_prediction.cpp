@@ -176,12 +176,13 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   // A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
   // state resumes the solve that wrote it.
   const auto from_iterate = [&](const fs::path& file, const std::string& what, bool resume) {
-    // A solution of the same case at another mesh: carried over to this one (mesh_resampling.hpp).
-    std::vector<double> x = ocp::read_iterate(file);
-    if (static_cast<int>(x.size()) != ocp.num_variables()) {
-      const int mesh = ocp.mesh_with_variables(static_cast<int>(x.size()));
+    // Read once, whatever its size: a solution of the same case at another mesh is carried over to
+    // this one (mesh_resampling.hpp), without its state.
+    ocp::NlpIterate it = ocp::read_iterate_file(file);
+    if (static_cast<int>(it.x.size()) != ocp.num_variables()) {
+      const int mesh = ocp.mesh_with_variables(static_cast<int>(it.x.size()));
       if (mesh < 1)
-        throw InputError(file.string(), "n", std::to_string(x.size()),
+        throw InputError(file.string(), "n", std::to_string(it.x.size()),
                          "is the size of no mesh of this problem (" + std::to_string(ocp.num_variables()) +
                              " variables at " + std::to_string(ocp.mesh_intervals()) +
                              " intervals): an iterate of another case or model?");
@@ -190,13 +191,13 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       settings.differenced_hessian = false;
       settings.threads = 1;
       const GaitOcp other(ocp.model(), settings);
-      ocp::NlpIterate it;
-      it.x = ocp.scaled_from(resample_mesh(other.trajectories(x), ocp.mesh_intervals()));
+      ocp::NlpIterate carried;
+      carried.x = ocp.scaled_from(resample_mesh(other.trajectories(it.x), ocp.mesh_intervals()));
       description = what + " at " + std::to_string(mesh) + " mesh intervals, carried to " +
                     std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")" + warm_note;
-      return it;
+      return carried;
     }
-    ocp::NlpIterate it = ocp::read_iterate_file(file, ocp.num_variables(), ocp.num_constraints());
+    ocp::check_constraint_count(it, file, ocp.num_constraints());
     if (resume && it.has_state) {
       if (o.warm_start)
         throw InputError("command line", "--warm-start", guess_text,
@@ -212,17 +213,21 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     description = what + " (" + file.string() + ")" + warm_note;
     return it;
   };
-  // A start that is no solution: the quasi-random guess, a trajectory.
-  const auto cold_start = [&](std::vector<double> x) {
+  // A start that is no solution: the quasi-random guess, a trajectory (refused before it is read).
+  const auto refuse_warm_start = [&] {
     if (o.warm_start)
       throw InputError("command line", "--warm-start", guess_text,
                        "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
                        "solution.iterate), not the quasi-random guess or a .mot");
+  };
+  const auto cold_start = [&](std::vector<double> x) {
+    refuse_warm_start();
     ocp::NlpIterate it;
     it.x = std::move(x);
     return it;
   };
   const auto from_trajectory = [&](const fs::path& file) {
+    refuse_warm_start();
     TrajectoryOptions opt;
     opt.hold_missing_at_default = o.guess_hold_missing;  // spec §4.8.2 holds e.g. mtj at 0
     opt.periodic = Periodicity::kNo;
@@ -372,6 +377,16 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
                 : hessian == "limited_memory_nonlinear" ? ocp::HessianMode::kLimitedMemoryNonlinear
                                                         : ocp::HessianMode::kLimitedMemory;
   opt.ordering = o.ordering.value_or(c.ordering);
+  // L-BFGS's low-rank part inside the factorised system, not by back-solves (ocp/ipopt_solver.hpp):
+  // the same steps, computed faster once the memory is full. sagittal_4seg at 50 intervals from
+  // the quasi-random guess, alone on the 2 cores (2026-12-24): IPOPT's linear systems take 0.45 s
+  // an iteration for the first 265 iterations, while L-BFGS skips and resets its updates, then
+  // 0.9 s with Sherman-Morrison, of which about 0.4 s back-solves; 40 iterations from iteration
+  // 330 took IPOPT 31.6 s that way and 20.9 s extended, the whole solve 748 s (927 iterations)
+  // and 590 s (1,024). nominal_4seg at 100 intervals, 20 iterations: 83.8 s and 74.4 s; gait1018
+  // at 20 intervals: even (13.0 s both). --ipopt limited_memory_aug_solver=sherman-morrison
+  // restores IPOPT's default; the report names the one used.
+  opt.limited_memory_aug_solver = "extended";
   const auto option_text = [](const std::variant<std::string, int, double>& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);
     if (const auto* i = std::get_if<int>(&v)) return std::to_string(*i);

@@ -110,26 +110,12 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
         if (free_slot_[c] >= 0) cs.insert(free_slot_[c]);
     distance_coords_.emplace_back(cs.begin(), cs.end());
   }
-  // Layout of the variables.
-  int o = 1;  // t_f
-  auto block = [&](int& off, int size) {
-    off = o;
-    o += size;
-  };
-  block(off_a_, nm_ * (N_ + 1));
-  block(off_ac_, nm_ * 3 * N_);
-  block(off_f_, nm_ * (N_ + 1));
-  block(off_fc_, nm_ * 3 * N_);
-  block(off_q_, nq_ * (N_ + 1));
-  block(off_qc_, nq_ * 3 * N_);
-  block(off_qd_, nq_ * (N_ + 1));
-  block(off_qdc_, nq_ * 3 * N_);
-  block(off_aa_, na_ * (N_ + 1));
-  block(off_aac_, na_ * 3 * N_);
-  block(off_va_, nm_ * N_);
-  block(off_ea_, na_ * N_);
-  block(off_df_, nm_ * 3 * N_);
-  block(off_qdd_, nq_ * 3 * N_);
+  // Layout of the variables: t_f, then the blocks of variable_layout().
+  int o = 1;
+  for (const VariableBlock& b : variable_layout()) {
+    this->*b.offset = o;
+    o += b.per_mesh_point * (N_ + 1) + b.per_interval * N_;
+  }
   n_vars_ = o;
   scale_.assign(n_vars_, 1.0);
   for (int k = 0; k <= N_; ++k) {
@@ -876,10 +862,34 @@ ocp::HessianRecovery GaitOcp::hessian_recovery() const {
   return b.finish();
 }
 
+// The variables after t_f, block by block in their order: a block holds per_mesh_point values at
+// each of the N + 1 mesh points and per_interval values in each of the N intervals (3 collocation
+// points, or one value for the interval). The constructor lays the vector out from this list, and
+// mesh_with_variables inverts it.
+std::array<GaitOcp::VariableBlock, 14> GaitOcp::variable_layout() const {
+  return {{{&GaitOcp::off_a_, nm_, 0},
+           {&GaitOcp::off_ac_, 0, 3 * nm_},
+           {&GaitOcp::off_f_, nm_, 0},
+           {&GaitOcp::off_fc_, 0, 3 * nm_},
+           {&GaitOcp::off_q_, nq_, 0},
+           {&GaitOcp::off_qc_, 0, 3 * nq_},
+           {&GaitOcp::off_qd_, nq_, 0},
+           {&GaitOcp::off_qdc_, 0, 3 * nq_},
+           {&GaitOcp::off_aa_, na_, 0},
+           {&GaitOcp::off_aac_, 0, 3 * na_},
+           {&GaitOcp::off_va_, 0, nm_},
+           {&GaitOcp::off_ea_, 0, na_},
+           {&GaitOcp::off_df_, 0, 3 * nm_},
+           {&GaitOcp::off_qdd_, 0, 3 * nq_}}};
+}
+
 int GaitOcp::mesh_with_variables(int n) const {
-  // t_f and the states at mesh point 0, then the same count of variables for every interval.
-  const int fixed = 1 + 2 * nm_ + 2 * nq_ + na_;
-  const int per_interval = (n_vars_ - fixed) / N_;
+  // n = fixed + N * per_interval: t_f and the values at mesh point 0, then as many per interval.
+  int fixed = 1, per_interval = 0;
+  for (const VariableBlock& b : variable_layout()) {
+    fixed += b.per_mesh_point;
+    per_interval += b.per_mesh_point + b.per_interval;
+  }
   if (n <= fixed || (n - fixed) % per_interval != 0) return -1;
   return (n - fixed) / per_interval;
 }

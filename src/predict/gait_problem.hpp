@@ -17,6 +17,7 @@
 // the structure (which coordinates share a kinematic chain, which coordinates each path spans).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -182,6 +183,11 @@ class GaitOcp : public ocp::Nlp {
   int off_a_ = 0, off_ac_ = 0, off_f_ = 0, off_fc_ = 0, off_q_ = 0, off_qc_ = 0, off_qd_ = 0,
       off_qdc_ = 0, off_aa_ = 0, off_aac_ = 0, off_va_ = 0, off_ea_ = 0, off_df_ = 0, off_qdd_ = 0;
   int rows_per_point_ = 0, rows_per_interval_ = 0, off_sym_ = 0, row_speed_ = 0;
+  struct VariableBlock {
+    int GaitOcp::*offset;
+    int per_mesh_point, per_interval;
+  };
+  std::array<VariableBlock, 14> variable_layout() const;  // (see the .cpp)
   std::vector<double> scale_;
   std::vector<double> x0_;
   // Evaluation cache.

@@ -130,6 +130,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"largest_dual_infeasibility", named_values(s.largest_dual_infeasibility)},
       {"largest_constraint_violation", named_values(s.largest_constraint_violation)},
       {"linear_solver_ordering", s.ordering},
+      {"limited_memory_aug_solver", s.limited_memory_aug_solver},
       {"ipopt_options", ipopt_options_json(p.gait_case.ipopt_options)},
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
       {"threads", run.threads},
@@ -199,7 +200,11 @@ std::string gait_prediction_markdown(const json& r) {
     << r["ipopt_status"].get<std::string>() << ", " << r["iterations"].get<int>() << " iterations, "
     << num("solve_time_s", 1) << " s (evaluations " << num("evaluation_time_s", 1) << " s, IPOPT "
     << num("ipopt_time_s", 1) << " s, of which linear systems " << num("linear_algebra_time_s", 1) << " s); "
-    << r["hessian"].get<std::string>() << "; MUMPS ordering "
+    << r["hessian"].get<std::string>()
+    << (r.value("limited_memory_aug_solver", std::string()).empty()
+            ? std::string()
+            : " (its linear systems: " + r["limited_memory_aug_solver"].get<std::string>() + ")")
+    << "; MUMPS ordering "
     << r.value("linear_solver_ordering", std::string("?"))
     << (r.value("reproducible", false) ? " (reproducible)" : " (not reproducible from run to run)") << "; guess: "
     << r["guess"].get<std::string>() << ".\n\n";

@@ -101,6 +101,36 @@ TEST(IpoptSolver, BrachistochroneReachesCycloidTime) {
   EXPECT_LT(worst_theta, 1e-4);
 }
 
+// L-BFGS's low-rank part solved inside the factorised system ("extended") or by back-solves
+// (Sherman-Morrison, IPOPT's default) gives the same steps in exact arithmetic: both reach the
+// cycloid's time, and the result names the one that ran, also when `extra` overrides the field.
+TEST(IpoptSolver, BothLinearSystemsOfLbfgsReachTheCycloidTime) {
+  Brachistochrone problem(20, 10.0, 10.0, 9.81);
+  const double cycloid = problem.cycloid().time;
+  IpoptOptions sm = tight(HessianMode::kLimitedMemory);
+  EXPECT_EQ(sm.limited_memory_aug_solver, "sherman-morrison");  // IPOPT's default
+  IpoptOptions extended = sm;
+  extended.limited_memory_aug_solver = "extended";
+  const SolveResult a = solve_with_ipopt(problem, sm);
+  const SolveResult b = solve_with_ipopt(problem, extended);
+  ASSERT_TRUE(a.converged && b.converged) << a.status << " / " << b.status;
+  EXPECT_NEAR(a.x[0], cycloid, 1e-6);
+  EXPECT_NEAR(b.x[0], cycloid, 1e-6);
+  EXPECT_EQ(a.limited_memory_aug_solver, "sherman-morrison");
+  EXPECT_EQ(b.limited_memory_aug_solver, "extended");
+  std::cout << "brachistochrone, L-BFGS: Sherman-Morrison " << a.iterations << " iterations, extended "
+            << b.iterations << "\n";
+  IpoptOptions overridden = extended;
+  overridden.extra = {{"limited_memory_aug_solver", std::string("sherman-morrison")}};
+  overridden.max_iter = 3;
+  EXPECT_EQ(solve_with_ipopt(problem, overridden).limited_memory_aug_solver, "sherman-morrison");
+  IpoptOptions bad = extended;
+  bad.limited_memory_aug_solver = "woodbury";
+  EXPECT_THROW((void)solve_with_ipopt(problem, bad), std::invalid_argument);
+  // With an exact Hessian there is no low-rank part: nothing to report.
+  EXPECT_EQ(solve_with_ipopt(problem, tight(HessianMode::kExact)).limited_memory_aug_solver, "");
+}
+
 // (d) The exact Hessian takes fewer iterations than L-BFGS to the same optimum.
 TEST(IpoptSolver, ExactHessianNeedsFewerIterationsThanLbfgs) {
   {

@@ -89,6 +89,9 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
   EXPECT_GT(r["linear_algebra_time_s"].get<double>(), 0.0);
   EXPECT_LE(r["linear_algebra_time_s"].get<double>(), r["ipopt_time_s"].get<double>());
   EXPECT_NE(text(dir / "report.md").find("of which linear systems"), std::string::npos);
+  // L-BFGS's low-rank part in the factorised system, footbench's default for gait (named).
+  EXPECT_EQ(r["limited_memory_aug_solver"].get<std::string>(), "extended");
+  EXPECT_NE(text(dir / "report.md").find("limited-memory (L-BFGS) (its linear systems: extended)"), std::string::npos);
   // gait.mot: OpenSim's layout, degrees, every coordinate.
   const StorageTable mot = read_storage(dir / "gait.mot");
   ASSERT_TRUE(mot.in_degrees.has_value());
@@ -467,6 +470,12 @@ TEST(GaitPredict, BadCommandLinesGetNamedErrors) {
   EXPECT_NE(text(log).find("must be NAME=VALUE"), std::string::npos) << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 4 --warm-start", log), 2);
   EXPECT_NE(text(log).find("command line: --warm-start = \"quasi_random\": starts IPOPT near its guess"),
+            std::string::npos)
+      << text(log);
+  // A .mot with --warm-start is refused before it is read: a file that does not exist gets the
+  // --warm-start error, not the reader's.
+  EXPECT_EQ(run("gait predict gait2024/gait1018 --mesh 4 --warm-start --guess /nonexistent/guess.mot", log), 2);
+  EXPECT_NE(text(log).find("command line: --warm-start = /nonexistent/guess.mot: starts IPOPT near its guess"),
             std::string::npos)
       << text(log);
   EXPECT_EQ(run("gait predict gait2024/gait1018 --coarse-mesh 1", log), 2);
