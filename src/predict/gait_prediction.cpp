@@ -379,13 +379,14 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   opt.ordering = o.ordering.value_or(c.ordering);
   // L-BFGS's low-rank part inside the factorised system, not by back-solves (ocp/ipopt_solver.hpp):
   // the same steps, computed faster once the memory is full. sagittal_4seg at 50 intervals from
-  // the quasi-random guess, alone on the 2 cores (2026-12-24): IPOPT's linear systems take 0.45 s
-  // an iteration for the first 265 iterations, while L-BFGS skips and resets its updates, then
-  // 0.9 s with Sherman-Morrison, of which about 0.4 s back-solves; 40 iterations from iteration
-  // 330 took IPOPT 31.6 s that way and 20.9 s extended, the whole solve 748 s (927 iterations)
-  // and 590 s (1,024). nominal_4seg at 100 intervals, 20 iterations: 83.8 s and 74.4 s; gait1018
-  // at 20 intervals: even (13.0 s both). --ipopt limited_memory_aug_solver=sherman-morrison
-  // restores IPOPT's default; the report names the one used.
+  // the quasi-random guess, alone on the 2 cores (2026-12-24): 0.5 s an iteration while L-BFGS
+  // resets its memory (to iteration ~265), then 0.9 s with Sherman-Morrison, MUMPS's factor
+  // unchanged (12 million doubles), so the difference is the low-rank part's back-solves.
+  // 40 iterations from iteration 330 took IPOPT 31.6 s that way and 20.9 s extended; the whole
+  // solve 748 s (927 iterations) and 590 s (1,024). nominal_4seg at 100 intervals, 20 iterations:
+  // 83.8 s and 74.4 s; gait1018 at 20 intervals: even (13.0 s both). docs/gait.md has the table.
+  // --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's default; the report names
+  // the one used.
   opt.limited_memory_aug_solver = "extended";
   const auto option_text = [](const std::variant<std::string, int, double>& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);
