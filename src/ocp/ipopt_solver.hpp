@@ -60,7 +60,8 @@ struct IpoptOptions {
   // sigma I and adds the low-rank part by back-solves with each of V's up to 2 x 6 columns, at
   // every iteration; "extended" puts V's columns into the one factorised system as extra rows and
   // columns instead. The same steps in exact arithmetic. On the gait problems, once the L-BFGS
-  // memory holds its 6 pairs, "extended" costs a third less (predict/gait_prediction.cpp).
+  // memory holds its 6 pairs, an iteration of "extended" costs IPOPT a third less on
+  // sagittal_4seg and 8-11 % less in 3D (predict/gait_prediction.cpp, docs/gait.md).
   std::string limited_memory_aug_solver = "sherman-morrison";
   double tol = 1e-4;              // IPOPT tol (scaled overall optimality error)
   double constr_viol_tol = 1e-6;  // IPOPT constr_viol_tol (unscaled)
