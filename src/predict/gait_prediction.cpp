@@ -213,31 +213,30 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
     description = what + " (" + file.string() + ")" + warm_note;
     return it;
   };
-  // A start that is no solution: the quasi-random guess, a trajectory (refused before it is read).
-  const auto refuse_warm_start = [&] {
+  // A start that is no solution (the quasi-random guess, a trajectory): --warm-start is refused
+  // before the guess is made or its file read.
+  const auto cold_start = [&](const auto& make_guess) {
     if (o.warm_start)
       throw InputError("command line", "--warm-start", guess_text,
                        "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
                        "solution.iterate), not the quasi-random guess or a .mot");
-  };
-  const auto cold_start = [&](std::vector<double> x) {
-    refuse_warm_start();
     ocp::NlpIterate it;
-    it.x = std::move(x);
+    it.x = make_guess();
     return it;
   };
   const auto from_trajectory = [&](const fs::path& file) {
-    refuse_warm_start();
-    TrajectoryOptions opt;
-    opt.hold_missing_at_default = o.guess_hold_missing;  // spec §4.8.2 holds e.g. mtj at 0
-    opt.periodic = Periodicity::kNo;
-    CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
-    differentiate(t, ocp.model(), opt);
-    std::string held;
-    for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
-    description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
-                  (held.empty() ? "" : "; held at their defaults: " + held) + ")";
-    return cold_start(ocp.guess_from_trajectory(t));
+    return cold_start([&] {
+      TrajectoryOptions opt;
+      opt.hold_missing_at_default = o.guess_hold_missing;  // spec §4.8.2 holds e.g. mtj at 0
+      opt.periodic = Periodicity::kNo;
+      CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
+      differentiate(t, ocp.model(), opt);
+      std::string held;
+      for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
+      description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
+                    (held.empty() ? "" : "; held at their defaults: " + held) + ")";
+      return ocp.guess_from_trajectory(t);
+    });
   };
   if (!o.guess.empty()) {
     const fs::path g = o.guess;
@@ -258,10 +257,10 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   switch (c.guess.kind) {
     case GuessKind::kQuasiRandom:
       description = "quasi-random (spec gait.md §4.8.1)";
-      return cold_start(ocp.quasi_random_guess());
+      return cold_start([&] { return ocp.quasi_random_guess(); });
     case GuessKind::kAntiphase:
       description = "quasi-random (spec gait.md §4.8.1) with the hips in antiphase, +-0.3 rad";
-      return cold_start(ocp.antiphase_guess(0.3));
+      return cold_start([&] { return ocp.antiphase_guess(0.3); });
     case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
     case GuessKind::kCase: {
       GaitCase other = c;
@@ -277,7 +276,7 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       return from_iterate(file, "warm start from case " + c.guess.case_name, false);
     }
   }
-  return cold_start(ocp.quasi_random_guess());
+  return cold_start([&] { return ocp.quasi_random_guess(); });
 }
 
 void decode_prediction(GaitPrediction& p, std::span<const double> x) {
