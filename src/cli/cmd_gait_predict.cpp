@@ -322,6 +322,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
     r->command_line = "footbench gait predict " + r->case_path;
     const GaitPredictCommandResult res = run_gait_predict(*r);
     std::cout << "\n" << ocp::format_summary(res.prediction.solve) << "\n";
+    if (!res.prediction.converged() && !res.prediction.solve.termination_tests.empty())
+      std::cout << "IPOPT's termination tests at the last iterate (objective scaling "
+                << res.prediction.solve.objective_scaling << "):\n"
+                << ocp::format_termination_tests(res.prediction.solve);
     if (!res.prediction.converged() && !res.prediction.solve.largest_dual_infeasibility.empty())
       std::cout << "largest dual infeasibility at the last iteration (IPOPT's scaled problem):\n"
                 << ocp::format_named_values(res.prediction.solve.largest_dual_infeasibility);

@@ -155,6 +155,7 @@ class Adapter : public Ipopt::TNLP {
   bool have_iterate() const { return have_iterate_; }
   bool finalized() const { return finalized_; }
   int last_iteration() const { return last_iteration_; }
+  double objective_scaling() const { return objective_scaling_; }
   // IPOPT's wall time in its primal-dual linear systems over the whole solve, given its main
   // IpoptData at the end (IpoptApplication::IpoptDataObject; null if there is none).
   double linear_algebra_time(const Ipopt::IpoptData* main_data) const {
@@ -296,6 +297,8 @@ class Adapter : public Ipopt::TNLP {
     info.evaluation_s = result_.evaluations.seconds();
     info.linear_algebra_s = note_linear_algebra_time(mode == Ipopt::RestorationPhaseMode, ip_data);
     last_iteration_ = iter;
+    if (Ipopt::OrigIpoptNLP* orig = ipopt_nlp(ip_cq).first; orig != nullptr)
+      objective_scaling_ = orig->NLP_scaling()->apply_obj_scaling(1.0);
     if (!info.restoration && fetch_current_x(ip_data, ip_cq)) {
       have_iterate_ = true;
       info.x = last_x_;
@@ -800,6 +803,22 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
     result.iterations = std::max(0, adapter->last_iteration());
 
   result.largest_dual_infeasibility = adapter->largest_dual_entries(5);
+  result.objective_scaling = adapter->objective_scaling();
+  if (Ipopt::IsValid(app->Statistics())) {
+    double dual = 0, constr = 0, compl_ = 0, overall_unscaled = 0;
+    double dual_scaled = 0, constr_scaled = 0, compl_scaled = 0, overall = 0;
+    app->Statistics()->Infeasibilities(dual, constr, compl_, overall_unscaled);
+    app->Statistics()->ScaledInfeasibilities(dual_scaled, constr_scaled, compl_scaled, overall);
+    const auto test = [&](const char* option, const char* measure, double value) {
+      double tolerance = 0;
+      list.GetNumericValue(option, tolerance, "");  // IPOPT's default if not set
+      result.termination_tests.push_back({option, measure, value, tolerance, value <= tolerance});
+    };
+    test("tol", "overall NLP error (scaled)", overall);
+    test("dual_inf_tol", "dual infeasibility (unscaled)", dual);
+    test("constr_viol_tol", "constraint violation (unscaled)", constr);
+    test("compl_inf_tol", "complementarity (unscaled)", compl_);
+  }
   if (adapter->finalized()) {
     result.x_source = "final";
   } else {

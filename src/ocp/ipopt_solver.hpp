@@ -150,6 +150,23 @@ struct SolveResult {
   // The largest violations of the returned iterate (unscaled distance outside the row's or the
   // variable's bounds, signed: below the lower bound negative), largest first.
   std::vector<NamedValue> largest_constraint_violation;
+  // IPOPT's four termination tests at the returned iterate (its SolveStatistics): the scaled
+  // overall NLP error against `tol`, and the unscaled dual infeasibility, constraint violation and
+  // complementarity against `dual_inf_tol`, `constr_viol_tol` and `compl_inf_tol`. IPOPT stops
+  // as converged only when all four are met, so a solve that does not stop although its printed
+  // (scaled) inf_pr and inf_du are below tolerance is held by one of the unscaled tests. The
+  // unscaled dual infeasibility and complementarity are the scaled ones over objective_scaling.
+  // Empty if IPOPT returned no statistics.
+  struct TerminationTest {
+    std::string option;   // "tol", "dual_inf_tol", "constr_viol_tol", "compl_inf_tol"
+    std::string measure;  // "overall NLP error (scaled)", "dual infeasibility (unscaled)", ...
+    double value = 0, tolerance = 0;
+    bool met = false;     // value <= tolerance
+  };
+  std::vector<TerminationTest> termination_tests;
+  // IPOPT's factor on the objective (its gradient-based scaling: 100 over the largest gradient
+  // entry at the start, if that is above 100; or the resumed solve's saved one); 1 if unknown.
+  double objective_scaling = 1;
   std::string ordering;              // MUMPS ordering used (IpoptOptions::ordering)
   // With an L-BFGS Hessian: IPOPT's limited_memory_aug_solver as run (IpoptOptions's, or its
   // `extra`'s if it sets it); empty with an exact Hessian.

@@ -41,4 +41,17 @@ std::string format_named_values(const std::vector<SolveResult::NamedValue>& entr
   return text;
 }
 
+std::string format_termination_tests(const SolveResult& r) {
+  std::string text;
+  for (const bool met : {false, true})
+    for (const SolveResult::TerminationTest& t : r.termination_tests) {
+      if (t.met != met) continue;
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-16s  %-32s  %10.3e %s %9.3e  %s\n", t.option.c_str(),
+                    t.measure.c_str(), t.value, t.met ? "<=" : "> ", t.tolerance, t.met ? "met" : "NOT met");
+      text += line;
+    }
+  return text;
+}
+
 }  // namespace footbench::ocp

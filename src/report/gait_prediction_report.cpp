@@ -54,6 +54,14 @@ json named_values(const std::vector<ocp::SolveResult::NamedValue>& values) {
   return list;
 }
 
+json termination_tests(const std::vector<ocp::SolveResult::TerminationTest>& tests) {
+  json list = json::array();
+  for (const ocp::SolveResult::TerminationTest& t : tests)
+    list.push_back({{"option", t.option}, {"measure", t.measure}, {"value", t.value},
+                    {"tolerance", t.tolerance}, {"met", t.met}});
+  return list;
+}
+
 std::string now_utc() {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
@@ -129,6 +137,8 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
                       : std::string("limited-memory (L-BFGS)")},
       {"largest_dual_infeasibility", named_values(s.largest_dual_infeasibility)},
       {"largest_constraint_violation", named_values(s.largest_constraint_violation)},
+      {"termination_tests", termination_tests(s.termination_tests)},
+      {"objective_scaling", s.objective_scaling},
       {"linear_solver_ordering", s.ordering},
       {"limited_memory_aug_solver", s.limited_memory_aug_solver},
       {"ipopt_options", ipopt_options_json(p.gait_case.ipopt_options)},
@@ -246,6 +256,17 @@ std::string gait_prediction_markdown(const json& r) {
       s << "| " << std::setprecision(4) << e["value"].get<double>() << " | " << e["where"].get<std::string>()
         << " |\n";
   };
+  if (!r["converged"].get<bool>() && r.contains("termination_tests") && !r["termination_tests"].empty()) {
+    s << "\n## IPOPT's termination tests at the last iterate\n\nIPOPT stops as converged only when all "
+         "four are met; the unscaled dual infeasibility and complementarity are the scaled ones over "
+         "the objective's scaling factor, "
+      << std::setprecision(4) << r.value("objective_scaling", 1.0)
+      << ".\n\n| option | measure | value | tolerance | met |\n|---|---|---|---|---|\n";
+    for (const json& t : r["termination_tests"])
+      s << "| `" << t["option"].get<std::string>() << "` | " << t["measure"].get<std::string>() << " | "
+        << std::setprecision(4) << t["value"].get<double>() << " | " << t["tolerance"].get<double>() << " | "
+        << (t["met"].get<bool>() ? "yes" : "**no**") << " |\n";
+  }
   named("largest_dual_infeasibility", "Largest dual infeasibility at the last iteration (IPOPT's scaled problem)");
   named("largest_constraint_violation", "Largest constraint violations (unscaled)");
   s << "\nNLP: " << r["variables"].get<int>() << " variables, " << r["equalities"].get<int>()

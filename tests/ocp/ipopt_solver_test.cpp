@@ -200,6 +200,91 @@ TEST(IpoptSolver, AnUnconvergedSolveNamesWhereTheDualInfeasibilityIsLargest) {
   EXPECT_NE(text.find("-1.000e+02  variable beta\n"), std::string::npos) << text;
 }
 
+// f = 1000 (x + 1)^2 over x >= 0, from x = 1 (the optimum is the bound, with multiplier 2000).
+class BoundedParabola : public Nlp {
+ public:
+  int num_variables() const override { return 1; }
+  int num_constraints() const override { return 0; }
+  void variable_bounds(std::span<double> lo, std::span<double> hi) const override {
+    lo[0] = 0;
+    hi[0] = 1e20;
+  }
+  void constraint_bounds(std::span<double>, std::span<double>) const override {}
+  void starting_point(std::span<double> x) const override { x[0] = 1; }
+  double objective(std::span<const double> x) override { return 1000 * (x[0] + 1) * (x[0] + 1); }
+  void objective_gradient(std::span<const double> x, std::span<double> g) override { g[0] = 2000 * (x[0] + 1); }
+  void constraints(std::span<const double>, std::span<double>) override {}
+  SparsityPattern jacobian_pattern() const override { return {}; }
+  void jacobian_values(std::span<const double>, std::span<double>) override {}
+};
+
+const SolveResult::TerminationTest& termination_test(const SolveResult& r, const std::string& option) {
+  for (const SolveResult::TerminationTest& t : r.termination_tests)
+    if (t.option == option) return t;
+  throw std::logic_error("no termination test " + option);
+}
+
+// IPOPT's termination tests at the starting point (max_iter 0), by hand.
+// - TwoParabolas: grad f = (-2, -400); the objective scaling is 100/400 = 0.25; no multipliers, so
+//   the overall error is the scaled dual infeasibility, 100; unscaled it is 400. No constraints and
+//   no bounds: violation and complementarity 0.
+// - BoundedParabola: grad f = 4000 at x = 1, so the objective scaling is 100/4000 = 0.025; IPOPT
+//   starts the bound multiplier at 1 (bound_mult_init_val) in its scaled problem and relaxes the
+//   bound to -1e-8 (bound_relax_factor). Complementarity (x + 1e-8) z = 1 + 1e-8 scaled, 40 (1 +
+//   1e-8) unscaled: above compl_inf_tol (1e-4). Dual infeasibility
+//   0.025 * 4000 - 1 = 99 scaled, 99/0.025 = 3960 unscaled. Overall error 99 (IPOPT's s_d and
+//   s_c are 1: one multiplier of size 1, under s_max 100).
+// - A converged solve meets all four, with the tolerances it was given.
+TEST(IpoptSolver, TheTerminationTestsAreIpoptsUnscaledMeasuresAgainstItsTolerances) {
+  IpoptOptions o;
+  o.max_iter = 0;
+  {
+    TwoParabolas problem;
+    const SolveResult r = solve_with_ipopt(problem, o);
+    ASSERT_FALSE(r.converged);
+    ASSERT_EQ(r.termination_tests.size(), 4u);
+    EXPECT_DOUBLE_EQ(r.objective_scaling, 0.25);
+    EXPECT_NEAR(termination_test(r, "tol").value, 100, 1e-9);
+    EXPECT_EQ(termination_test(r, "tol").tolerance, o.tol);
+    EXPECT_FALSE(termination_test(r, "tol").met);
+    EXPECT_NEAR(termination_test(r, "dual_inf_tol").value, 400, 1e-9);
+    EXPECT_EQ(termination_test(r, "dual_inf_tol").tolerance, 1.0);  // IPOPT's default
+    EXPECT_EQ(termination_test(r, "constr_viol_tol").value, 0);
+    EXPECT_EQ(termination_test(r, "constr_viol_tol").tolerance, o.constr_viol_tol);
+    EXPECT_TRUE(termination_test(r, "constr_viol_tol").met);
+    EXPECT_EQ(termination_test(r, "compl_inf_tol").value, 0);
+    EXPECT_EQ(termination_test(r, "compl_inf_tol").tolerance, 1e-4);  // IPOPT's default
+  }
+  {
+    BoundedParabola problem;
+    const SolveResult r = solve_with_ipopt(problem, o);
+    ASSERT_FALSE(r.converged);
+    EXPECT_DOUBLE_EQ(r.objective_scaling, 0.025);
+    EXPECT_NEAR(termination_test(r, "tol").value, 99, 1e-9);
+    EXPECT_NEAR(termination_test(r, "dual_inf_tol").value, 3960, 1e-7);
+    EXPECT_NEAR(termination_test(r, "compl_inf_tol").value, 40 * (1 + 1e-8), 1e-10);
+    EXPECT_FALSE(termination_test(r, "compl_inf_tol").met);
+    EXPECT_TRUE(termination_test(r, "constr_viol_tol").met);
+    const std::string text = format_termination_tests(r);
+    // The unmet first: the overall error, the dual infeasibility, the complementarity; then the met.
+    EXPECT_LT(text.find("compl_inf_tol"), text.find("constr_viol_tol")) << text;
+    EXPECT_NE(text.find("complementarity (unscaled)         4.000e+01 >  1.000e-04  NOT met\n"),
+              std::string::npos)
+        << text;
+  }
+  {
+    BoundedParabola problem;
+    IpoptOptions tight_options = tight(HessianMode::kLimitedMemory);
+    const SolveResult r = solve_with_ipopt(problem, tight_options);
+    ASSERT_TRUE(r.converged) << r.status;
+    EXPECT_NEAR(r.x[0], 0, 1e-8);
+    ASSERT_EQ(r.termination_tests.size(), 4u);
+    for (const SolveResult::TerminationTest& t : r.termination_tests) EXPECT_TRUE(t.met) << t.option;
+    EXPECT_EQ(termination_test(r, "tol").tolerance, 1e-10);
+    EXPECT_EQ(termination_test(r, "constr_viol_tol").tolerance, 1e-10);
+  }
+}
+
 // Hock-Schittkowski problem 71 (an inequality, an equality, bounds on every variable), with the
 // objective and the inequality multiplied by 1e4 and 1e3 so that IPOPT's gradient-based scaling
 // (largest gradient to 100) scales the objective and both kinds of rows: the case in which the

@@ -219,6 +219,21 @@ TEST(GaitPredict, ASolveStoppedByItsIterationLimitIsReportedFailed) {
   EXPECT_FALSE(r["converged"].get<bool>());
   EXPECT_NE(r["iterate"].get<std::string>().find("NOT converged"), std::string::npos);
   EXPECT_NE(text(dir / "gait.mot").find("NOT CONVERGED"), std::string::npos);
+  // Which of IPOPT's termination tests held it: in the log, report.json and report.md. After 3
+  // iterations from the quasi-random guess the overall error is far above tol (1e-4 here: the
+  // case's), so that test is unmet. IPOPT scales the objective down, never up (0 < factor <= 1).
+  EXPECT_NE(text(log).find("IPOPT's termination tests at the last iterate"), std::string::npos) << text(log);
+  ASSERT_EQ(r["termination_tests"].size(), 4u);
+  const nlohmann::json& overall = r["termination_tests"][0];
+  EXPECT_EQ(overall["option"].get<std::string>(), "tol");
+  EXPECT_DOUBLE_EQ(overall["tolerance"].get<double>(), 1e-4);
+  EXPECT_FALSE(overall["met"].get<bool>());
+  EXPECT_GT(overall["value"].get<double>(), 1e-4);
+  const double scaling = r["objective_scaling"].get<double>();
+  EXPECT_GT(scaling, 0);
+  EXPECT_LE(scaling, 1);
+  EXPECT_NE(text(dir / "report.md").find("| `tol` | overall NLP error (scaled) |"), std::string::npos)
+      << text(dir / "report.md");
   fs::remove_all(out);
 }
 
