@@ -410,6 +410,36 @@ TEST(GaitOcpObjective, QuasiRandomGuessMatchesPredSimsIterationZero) {
   EXPECT_NEAR(t.total(), 7503.0403, 7503.0403 * 3e-3);
 }
 
+// The 3D cases' floor on IPOPT's barrier parameter (`mu_min` in experiments/gait2024.toml) must
+// stay below compl_inf_tol (IPOPT's default 1e-4) times the objective scaling that IPOPT's
+// gradient-based scaling sets at the guess, 100 over the largest gradient entry
+// (nlp_scaling_max_gradient 100): IPOPT's unscaled complementarity is the scaled one, about
+// mu_min, over that factor, and must be under 1e-4 to stop. Kept with a margin of 2. For
+// nominal_4seg at 100 intervals IPOPT printed "objective scaling factor = 0.00581919" on
+// 2026-12-24, which this reproduces; with 1e-7 the converged solve ended at 2.5e-5 unscaled.
+TEST(GaitStudy, TheBarrierFloorLetsTheUnscaledComplementarityTestPass) {
+  for (const char* name : {"nominal_4seg", "nominal_3seg"}) {
+    const GaitCase& c = study().at(name);
+    double mu_min = 1e-11;  // IPOPT's default
+    for (const auto& [key, value] : c.ipopt_options)
+      if (key == "mu_min") mu_min = std::get<double>(value);
+    Problem p = make_problem(name, c.ocp.mesh_intervals);
+    std::vector<double> x(p.ocp->num_variables()), g(p.ocp->num_variables());
+    p.ocp->starting_point(x);
+    p.ocp->new_point(x);
+    p.ocp->objective_gradient(x, g);
+    double largest = 0;
+    for (double e : g) largest = std::max(largest, std::abs(e));
+    const double scaling = std::min(1.0, 100 / largest);
+    std::cout << name << ": objective scaling " << scaling << ", mu_min " << mu_min << "\n";
+    if (std::string(name) == "nominal_4seg") {
+      EXPECT_NEAR(scaling, 0.00581919, 1e-7);
+    }
+    EXPECT_GT(mu_min, 1e-11) << name << ": the 3D cases have a floor";
+    EXPECT_LT(mu_min, 0.5 * 1e-4 * scaling) << name;
+  }
+}
+
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 std::string error_of(const std::function<void()>& f) {
