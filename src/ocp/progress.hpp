@@ -24,7 +24,7 @@ std::string format_summary(const SolveResult& result);
 // each: "   1.234e+01  variable qddot[ankle_angle_r] at collocation point 2 of interval 7\n".
 std::string format_named_values(const std::vector<SolveResult::NamedValue>& values);
 // IPOPT's termination tests (SolveResult::termination_tests), one line each, the unmet first
-// marked: "  compl_inf_tol     complementarity (unscaled)       1.720e-04 > 1.000e-04  NOT met\n".
+// marked: "  compl_inf_tol     complementarity (unscaled)         1.720e-04 >  1.000e-04  NOT met\n".
 std::string format_termination_tests(const SolveResult& result);
 
 }  // namespace footbench::ocp
