@@ -483,8 +483,7 @@ class Adapter : public Ipopt::TNLP {
     lambda_.assign(static_cast<std::size_t>(m_), 0.0);
     adapter->ResortG(*expanded(y_c), *expanded(y_d), lambda_.data());
     for (std::vector<double>* v : {&z_lower_, &z_upper_, &lambda_})
-      for (double& e : *v) e /= objective_scale;
-    objective_scaling_ = objective_scale;
+      for (double& e : *v) e /= objective_scale;  // objective_scaling_: set by the callback
     if (!constraint_scaling_.empty()) return true;  // fixed for the solve: taken once
     Ipopt::SmartPtr<Ipopt::Vector> ones_c = ip_cq->curr_c()->MakeNew(), ones_d = ip_cq->curr_d()->MakeNew();
     ones_c->Set(1.0);
