@@ -12,8 +12,11 @@
 #include "io/storage.hpp"
 #include "ocp/iterate_file.hpp"
 #include "ocp/progress.hpp"
+#include "ocp/radau.hpp"
+#include "predict/gait_quantities.hpp"
 #include "report/gait_analysis_report.hpp"
 #include "report/git_revision.hpp"
+#include "report/opensim_export.hpp"
 
 namespace footbench {
 namespace {
@@ -70,6 +73,57 @@ std::string now_utc() {
 }
 
 }  // namespace
+
+CollocationCycle collocation_cycle(const GaitOcp& ocp, const GaitTrajectories& h, const GaitCycle& cycle) {
+  const Model& m = ocp.model();
+  const GaitSymmetry& sym = ocp.symmetry();
+  const int N = h.N;
+  const int fwd = m.coordinate_index(ocp.settings().bounds.forward_coordinate);
+  const double d = fwd >= 0 ? h.q_mesh(N, fwd) - h.q_mesh(0, fwd) : 0.0;
+  const Eigen::Index nq = h.q_mesh.cols(), na = h.a_mesh.cols(), rows = 6 * static_cast<Eigen::Index>(N);
+  const std::vector<double>& tau = ocp::radau3().tau;
+  const double step = h.final_time / N;
+  // Half cycle: per interval its mesh point and collocation points 1 and 2.
+  Eigen::MatrixXd q(rows, nq), a(rows, na);
+  Eigen::VectorXd time(rows);
+  for (int k = 0; k < N; ++k)
+    for (int r = 0; r < 3; ++r) {
+      const Eigen::Index i = 3 * k + r;
+      time[i] = step * (k + tau[static_cast<std::size_t>(r)]);
+      time[i + 3 * N] = time[i] + h.final_time;
+      q.row(i) = r == 0 ? h.q_mesh.row(k) : h.q_col.row(3 * k + r - 1);
+      a.row(i) = r == 0 ? h.a_mesh.row(k) : h.a_col.row(3 * k + r - 1);
+    }
+  // Second half: the mirror image (the rule of mirror_half_cycle, predict/gait_prediction.hpp).
+  for (Eigen::Index i = 0; i < 3 * N; ++i) {
+    for (Eigen::Index c = 0; c < nq; ++c) {
+      const int pc = sym.partner[static_cast<std::size_t>(c)];
+      switch (sym.kind[static_cast<std::size_t>(c)]) {
+        case Symmetry::kSwap: q(i + 3 * N, c) = q(i, pc); break;
+        case Symmetry::kSame: q(i + 3 * N, c) = q(i, c); break;
+        case Symmetry::kOpposite: q(i + 3 * N, c) = -q(i, c); break;
+        case Symmetry::kForward: q(i + 3 * N, c) = q(i, c) + (c == fwd ? d : 0.0); break;
+      }
+    }
+    for (Eigen::Index k = 0; k < na; ++k) a(i + 3 * N, k) = a(i, sym.muscle_partner[static_cast<std::size_t>(k)]);
+  }
+  // Started where the cycle starts (start_cycle_at): rotated by 3 rows per mesh row; the times
+  // repeat every interval, so they stay.
+  const Eigen::Index shift = 3 * static_cast<Eigen::Index>(cycle.shifted_by);
+  CollocationCycle out;
+  out.time = time;
+  out.q.resize(rows, nq);
+  out.a.resize(rows, na);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    out.q.row(i) = q.row((i + shift) % rows);
+    out.a.row(i) = a.row((i + shift) % rows);
+  }
+  if (fwd >= 0) {
+    for (Eigen::Index i = rows - shift; i < rows; ++i) out.q(i, fwd) += cycle.stride_length_m;
+    out.q.col(fwd).array() -= out.q(0, fwd);
+  }
+  return out;
+}
 
 json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run) {
   const Model& m = *p.model;
@@ -182,6 +236,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"model_overrides", run.model_overrides},
       {"laws", run.laws},
       {"git_revision", git_revision()}};
+  j["gait_quantities"] = gait_prediction_quantities(p);  // the paper's per-case quantities (gait/gait_metrics.hpp)
   // Solved first at a coarser mesh: that stage, and the whole from the guess.
   if (const std::optional<CoarseStage>& st = run.coarse_stage) {
     j["coarse_stage"] = {{"mesh_intervals", st->mesh_intervals}, {"converged", st->converged},
@@ -285,25 +340,37 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
   const Model& m = *p.model;
   const GaitCycle& c = p.cycle;
   const Eigen::Index rows = c.time.size();
-  // gait.mot: coordinates (degrees for rotations) and activations.
+  // gait.mot: coordinates (degrees for rotations) and activations at every collocation point.
   {
+    const CollocationCycle cc = collocation_cycle(*p.ocp, p.half, c);
     StorageTable t;
     t.name = p.gait_case.label();
     t.in_degrees = true;
     t.columns = {"time"};
     for (const Coordinate& co : m.coordinates) t.columns.push_back(co.name);
     for (const Muscle& mu : m.muscles) t.columns.push_back(mu.name + "/activation");
-    t.data.resize(rows, static_cast<Eigen::Index>(t.columns.size()));
-    t.data.col(0) = c.time;
+    t.data.resize(cc.time.size(), static_cast<Eigen::Index>(t.columns.size()));
+    t.data.col(0) = cc.time;
     for (std::size_t k = 0; k < m.coordinates.size(); ++k)
       t.data.col(static_cast<Eigen::Index>(k + 1)) =
-          c.q.col(static_cast<Eigen::Index>(k)) * (m.coordinates[k].is_translation ? 1.0 : kDeg);
+          cc.q.col(static_cast<Eigen::Index>(k)) * (m.coordinates[k].is_translation ? 1.0 : kDeg);
     for (std::size_t k = 0; k < m.muscles.size(); ++k)
-      t.data.col(static_cast<Eigen::Index>(1 + m.coordinates.size() + k)) = c.a.col(static_cast<Eigen::Index>(k));
+      t.data.col(static_cast<Eigen::Index>(1 + m.coordinates.size() + k)) = cc.a.col(static_cast<Eigen::Index>(k));
     t.description.push_back(std::string("footbench gait predict: ") +
                             (p.converged() ? "converged solution" : "NOT CONVERGED (last iterate)") +
-                            "; full cycle from right initial contact");
+                            "; full cycle from right initial contact, at every mesh and Radau collocation point");
     write_storage(dir / "gait.mot", t);
+  }
+  {
+    InverseDynamicsSetup setup;
+    const std::optional<OsimSource> osim = osim_source_of(p.gait_case.model_file);
+    setup.model_file = osim ? osim->file_name() : p.gait_case.model_file.filename().replace_extension(".osim").string();
+    if (osim) setup.forces_to_exclude = osim->forces_to_exclude;
+    setup.coordinates_file = "gait.mot";
+    setup.external_loads_file = "grf_external_loads.xml";
+    setup.start_time = c.time.size() ? c.time[0] : 0.0;
+    setup.end_time = c.time.size() ? c.time[c.time.size() - 1] : 0.0;
+    write_output_file(dir / "opensim_id_setup.xml", inverse_dynamics_setup_xml(setup));
   }
   write_gait_analysis_tables(dir, m, p.analysis);
   {
@@ -385,6 +452,10 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
                    {"laws", run.laws},
                    {"ipopt_version", ocp::ipopt_version()},
                    {"finished_utc", now_utc()}};
+  // The OpenSim model to open gait.mot with (docs/opensim-export.md); the case's model edits and
+  // overrides above are not in it.
+  if (const std::optional<OsimSource> osim = osim_source_of(p.gait_case.model_file))
+    manifest["opensim_model"] = {{"file", osim->file_name()}, {"imported_from", osim->path}, {"sha256", osim->sha256}};
   write_output_file(dir / "manifest.json", manifest.dump(2) + "\n");
   return report;
 }

@@ -1,0 +1,101 @@
+// The per-case quantities' pure functions (gait/gait_metrics.hpp) on constructed paths whose
+// values are computed by hand:
+//   * the quasi-stiffness of a known moment-angle line M = 40 + 120 theta is 120 N m/rad exactly,
+//     and of noisy points the least-squares slope of the normal equations;
+//   * a tendon stretched and released along F = k (l - l0) stores and returns k (dl)^2 / 2 (the
+//     trapezoidal rule is exact for a linear force), and a loop with a lower return path returns
+//     less than it stores by the loop's area;
+//   * positive work of a sampled power: dt times the sum of its positive samples;
+//   * the phases of a constructed stance pattern.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "gait/gait_metrics.hpp"
+
+namespace footbench {
+namespace {
+
+TEST(GaitMetrics, QuasiStiffnessOfAKnownMomentAngleLine) {
+  std::vector<double> angle, moment;
+  for (int i = 0; i < 11; ++i) {
+    angle.push_back(0.05 * i);
+    moment.push_back(40.0 + 120.0 * angle.back());
+  }
+  ASSERT_TRUE(least_squares_slope(angle, moment).has_value());
+  EXPECT_NEAR(*least_squares_slope(angle, moment), 120.0, 1e-12);
+  // Four points off the line by +-1: x = 0,1,2,3, y = 1,2,5,6: mean x 1.5, y 3.5;
+  // sxy = (-1.5)(-2.5) + (-0.5)(-1.5) + (0.5)(1.5) + (1.5)(2.5) = 9, sxx = 5 -> 1.8.
+  EXPECT_NEAR(*least_squares_slope(std::vector<double>{0, 1, 2, 3}, std::vector<double>{1, 2, 5, 6}), 1.8, 1e-12);
+  // Too few points, or a constant angle: no slope.
+  EXPECT_FALSE(least_squares_slope(std::vector<double>{0, 1}, std::vector<double>{0, 1}).has_value());
+  EXPECT_FALSE(least_squares_slope(std::vector<double>{2, 2, 2}, std::vector<double>{0, 1, 2}).has_value());
+}
+
+TEST(GaitMetrics, TendonEnergyOfAKnownForceLengthPath) {
+  // F = k (l - l0), k = 2e5 N/m, stretched 4 mm in 8 steps and released along the same line.
+  const double k = 2e5, l0 = 0.25;
+  std::vector<double> f, l;
+  for (int i = 0; i <= 8; ++i) l.push_back(l0 + 0.0005 * i);
+  for (int i = 7; i >= 1; --i) l.push_back(l0 + 0.0005 * i);
+  for (double x : l) f.push_back(k * (x - l0));
+  const ElasticEnergy e = elastic_energy(f, l, true);  // the last step closes to l0
+  EXPECT_NEAR(e.stored_J, 0.5 * k * 0.004 * 0.004, 1e-12);  // 1.6 J
+  EXPECT_NEAR(e.returned_J, 1.6, 1e-12);
+  // A loop: out along F = k (l - l0), back along F = k (l - l0) - 100 N at the inner points.
+  std::vector<double> f2, l2;
+  for (int i = 0; i <= 8; ++i) {
+    l2.push_back(l0 + 0.0005 * i);
+    f2.push_back(k * 0.0005 * i);
+  }
+  for (int i = 7; i >= 1; --i) {
+    l2.push_back(l0 + 0.0005 * i);
+    f2.push_back(k * 0.0005 * i - 100.0);
+  }
+  const ElasticEnergy loop = elastic_energy(f2, l2, true);
+  EXPECT_NEAR(loop.stored_J, 1.6, 1e-12);
+  // Returned: 1.6 minus 100 N over the 6 inner steps (3 mm = 0.3 J), minus 50 N over the first
+  // step down (from the peak, on the upper line, to the lower one) and the last (to (l0, 0)):
+  // 2 x 50 N x 0.5 mm = 0.05 J; 1.6 - 0.35 = 1.25 J.
+  EXPECT_NEAR(loop.returned_J, 1.25, 1e-12);
+  // An open path (no closing step): stretched only.
+  const ElasticEnergy open = elastic_energy(std::vector<double>{0, 100, 200}, std::vector<double>{0, 0.001, 0.002}, false);
+  EXPECT_NEAR(open.stored_J, 0.2, 1e-15);  // (0+100)/2 * 1 mm + (100+200)/2 * 1 mm
+  EXPECT_EQ(open.returned_J, 0.0);
+}
+
+TEST(GaitMetrics, PositiveWorkOfASampledPower) {
+  // 0.01 s steps: 10, -5, 20, 0, -30 W -> (10 + 20) x 0.01 = 0.3 J.
+  EXPECT_NEAR(positive_work_J(std::vector<double>{10, -5, 20, 0, -30}, 0.01), 0.3, 1e-15);
+  // P = sin over one period, 1000 samples: integral of the positive half is T / pi.
+  const int n = 1000;
+  const double T = 1.2, dt = T / n;
+  std::vector<double> p;
+  for (int i = 0; i < n; ++i) p.push_back(std::sin(2 * M_PI * i / n));
+  EXPECT_NEAR(positive_work_J(p, dt), T / M_PI, 1e-5);
+}
+
+TEST(GaitMetrics, PhasesOfAConstructedStancePattern) {
+  // 10 rows: right stance rows 0-5, left stance rows 0-1 and 5-9.
+  const std::vector<bool> r{true, true, true, true, true, true, false, false, false, false};
+  const std::vector<bool> l{true, true, false, false, false, true, true, true, true, true};
+  const GaitPhases p = gait_phases(r, l);
+  EXPECT_TRUE(p.starts_in_stance);
+  EXPECT_EQ(p.stance_end, 6);
+  EXPECT_EQ(p.initial_double_support_end(), 2);
+  EXPECT_TRUE(p.first_half(2));
+  EXPECT_FALSE(p.first_half(3));
+  EXPECT_TRUE(p.second_half(3));
+  EXPECT_FALSE(p.second_half(6));
+  int single = 0;
+  for (int i = 0; i < 10; ++i) single += p.single_support(i);
+  EXPECT_EQ(single, 3);  // rows 2, 3, 4
+  // A cycle that does not start in right stance has no right phases.
+  const GaitPhases q = gait_phases(std::vector<bool>{false, true}, std::vector<bool>{true, false});
+  EXPECT_FALSE(q.starts_in_stance);
+  EXPECT_EQ(q.stance_end, 0);
+}
+
+}  // namespace
+}  // namespace footbench
