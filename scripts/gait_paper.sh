@@ -6,8 +6,8 @@
 # gait.png are copied to docs/gait-paper/<case>_N<mesh>/. Peak memory from /usr/bin/time when
 # present. A killed run keeps its last iterate, with IPOPT's multipliers, barrier parameter and
 # scaling, in results/gait_paper/<mesh>/gait2024/<case>.last_iterate (every 10 iterations); rerun
-# with RESUME=1 to resume the solve from it (docs/gait.md "Resuming"). An iterate of x alone (from
-# before 2026-12-24) is a warm start; RESUME=warm then also starts IPOPT near it (gait predict
+# with RESUME=1 to resume the solve from it (docs/gait.md "Resuming"). An iterate of x alone (the
+# older format, without multipliers) is a warm start; RESUME=warm then also starts IPOPT near it (gait predict
 # --warm-start: bound pushes of 1e-8, mu_init 1e-4, multipliers from mu), for one that got close
 # to the optimum (with IPOPT's defaults it is pushed away from it).
 # GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec

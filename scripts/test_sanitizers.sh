@@ -16,7 +16,7 @@ FUZZ_TARGETS=(fuzz_model fuzz_experiment fuzz_reference fuzz_law_table fuzz_osim
 # The tests that solve cases in parallel, in threads or processes.
 TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;fit/cli_test.cpp;cli/verbs_exit_status_test.cpp;sweep/round_trip_test.cpp"
 # Not under ASan: the slow tier (suites or tests named Slow*), and for time the four longest fast
-# tests (45-110 s each there; measured 2026-12-15), whose code the shorter tests also run: the
+# tests (45-110 s each there), whose code the shorter tests also run: the
 # one-second energy integrations of the forward dynamics and the Fig 2 layout renderings.
 # GaitPredict: planar gait predictions through the (instrumented) CLI, 1-2 min each uninstrumented;
 # the NLP they solve is covered under ASan by tests/predict/gait_problem_test.cpp (evaluations,

@@ -1,12 +1,12 @@
 // Everything one time point of a gait simulation evaluates (a collocation point of the optimal
-// control problem, spec gait.md §1.10, §2, §3), and its exact Jacobian.
+// control problem, Falisse et al. 2019, generalised-force balance; De Groote et al. 2016; Bhargava et al. 2004), and its exact Jacobian.
 //
 // Inputs at the point: coordinates q, speeds qdot, accelerations qddot (n each), normalised
 // tendon forces fT, their rates dfT/dt and activations a (one per muscle), actuator activations
 // a_act (one per actuator).
 // Outputs:
 //   dynamics_i = inertial_i(q, qdot, qddot) - Q_i(q, qdot, fT, a_act)  [N m or N], one per
-//     coordinate: the generalized-force balance (spec §1.10) with every applied force of the gait
+//     coordinate: the generalized-force balance (Falisse et al. 2019, generalised-force balance) with every applied force of the gait
 //     selection (forces/applied_forces.hpp): gravity, contact, ligaments, fasciae, muscles
 //     F_T = fT Fmax along their paths, coordinate moments, actuators T_max a_act;
 //   hill_m = Hill residual (laws/muscle_degroote2016_dynamics.hpp) at (a, fT, dfT, l_MT, v_MT);
@@ -59,7 +59,7 @@ struct GaitPointModel {
   std::vector<int> muscle_group;  // per muscle: its group, -1 if its length depends on nothing
   std::vector<std::vector<int>> muscle_span;  // per muscle: the coordinates its length depends on
   std::vector<Bhargava2004Muscle> metabolics;  // per muscle
-  double metabolic_smoothing = 100;  // tanh_b of spec §3 (100 for the D'Hondt models, 10 gait1018)
+  double metabolic_smoothing = 100;  // tanh_b of Bhargava et al. 2004 (100 for the D'Hondt models, 10 gait1018)
 };
 
 // Groups and spans from the path geometry: a path depends on the coordinates that move some but

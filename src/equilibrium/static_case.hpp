@@ -10,13 +10,13 @@
 
 namespace footbench {
 
-// How the toes are held (spec §3, §11.1).
+// How the toes are held (D'Hondt et al. 2024 static tests; docs/decisions.md).
 enum class ToeHold {
   kCoupled,           // paper: q_mtp = theta_toe - c * q_mtj, c = static_test.mtp_coupling
   kFixedOrientation,  // exact: the toes segment pitched at theta_toe relative to the ground
 };
 
-// The two horizontal conditions that replace the paper's objective (experiments.md §1.5).
+// The two horizontal conditions that replace the paper's objective (D'Hondt et al. 2024 static tests).
 enum class HorizontalCondition {
   kPaper,          // ankle centre below the knee if activation = 0, midtarsal centre if > 0
   kAnkleBelowKnee,
@@ -24,7 +24,7 @@ enum class HorizontalCondition {
   kTibiaVertical,  // tilt = list = 0
 };
 
-// Lower bound of the normalised tendon forces (spec §11.8).
+// Lower bound of the normalised tendon forces (docs/decisions.md).
 enum class TendonForceBound {
   kHillDomain,  // default: fT > sT - 0.25 (the tendon law's domain), so Hill holds exactly
   kZero,        // paper: fT >= 0 (can leave a slack muscle's Hill equation unsatisfied)

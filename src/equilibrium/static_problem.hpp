@@ -1,4 +1,4 @@
-// The static equilibrium of the tibia and foot under a vertical tibia load (experiments.md §1),
+// The static equilibrium of the tibia and foot under a vertical tibia load (D'Hondt et al. 2024 static tests),
 // written once over the scalar type so that Ceres differentiates it and plain evaluation reuses it.
 //
 // Unknowns x (layout in StaticLayout):
@@ -16,7 +16,7 @@
 // The generalized forces are the applied-force assembly (forces/applied_forces.hpp) at rest with
 // the case's selection (static_force_selection): gravity, the contact spheres of the static tests,
 // the present ligaments (or their lumped moment), the plantar fascia, the present muscles' tendon
-// forces and the coordinate moments active in the static tests (spec §8).
+// forces and the coordinate moments active in the static tests (Falisse et al. 2019, coordinate limit torques).
 #pragma once
 
 #include <cmath>

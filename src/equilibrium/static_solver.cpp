@@ -228,7 +228,7 @@ PointResult StaticSolver::solve(double load, const std::vector<double>& x0, int 
     cost = new ceres::AutoDiffCostFunction<StaticResidualFunctor, kMaxUnknowns, kMaxUnknowns>(
         new StaticResidualFunctor{&model_, &case_, &L, load});
   problem.AddResidualBlock(cost, nullptr, x);
-  // Bounds (spec §1.3; see lower_bounds()).
+  // Bounds (D'Hondt et al. 2024 static tests; see lower_bounds()).
   for (int i = 0; i < L.size; ++i) {
     if (std::isfinite(lower_[i])) problem.SetParameterLowerBound(x, i, lower_[i]);
     if (std::isfinite(upper_[i])) problem.SetParameterUpperBound(x, i, upper_[i]);

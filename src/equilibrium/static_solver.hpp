@@ -1,5 +1,5 @@
 // Ceres solve of the static equilibrium (static_problem.hpp): Levenberg-Marquardt on the square
-// residual system with the spec's bounds (spec §3), autodiff through the templated laws,
+// residual system with the spec's bounds (D'Hondt et al. 2024 static tests), autodiff through the templated laws,
 // warm-started along increasing loads, with automatic load sub-stepping when a step fails.
 // Every point is checked after the solve: converged means Ceres stopped normally AND every
 // residual is below its tolerance; anything else is reported as failed, with the reason.
@@ -94,7 +94,7 @@ class StaticSolver {
   // Residuals in double at x (for checks and reports).
   std::vector<double> residuals(double load, const std::vector<double>& x) const;
 
-  // Bounds of the unknowns (StaticLayout order): the static_test bounds (spec §1.3), else the
+  // Bounds of the unknowns (StaticLayout order): the static_test bounds (D'Hondt et al. 2024 static tests), else the
   // coordinate range; tendon forces [the tendon law's lower end (or 0), 5]; T_toe free.
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
@@ -113,7 +113,7 @@ class StaticSolver {
 
 // The lumped midtarsal ligament moment M(q_mtj) = sum_j r_j F_j of the present bundles, sampled on
 // `points` equispaced angles over [q_min, q_max] (the paper: 500 over +-30 deg) and interpolated
-// monotonically, extrapolated linearly (spec §6.3).
+// monotonically, extrapolated linearly (D'Hondt et al. 2024, lumped midtarsal moment).
 MonotoneCubicTable make_midtarsal_ligament_table(const Model& m, const StaticCase& c,
                                                  double q_min = -0.5235987755982988,
                                                  double q_max = 0.5235987755982988,

@@ -13,9 +13,9 @@
 namespace footbench {
 
 enum class Measure {
-  kElongation,    // Ker: (l_fa - L0), l_fa = |calcaneus origin - MTP centre| (spec §1.7)
-  kDisplacement,  // Yawar: ankle-centre drop from the highest ankle of a reference case (spec §3)
-  kCompression,   // Welte: navicular drop, normalised per group (spec §4)
+  kElongation,    // Ker: (l_fa - L0), l_fa = |calcaneus origin - MTP centre| (D'Hondt et al. 2024 static tests)
+  kDisplacement,  // Yawar: ankle-centre drop from the highest ankle of a reference case (Yawar et al. 2021; D'Hondt et al. 2024 Fig 2B)
+  kCompression,   // Welte: navicular drop, normalised per group (Welte et al. 2018; D'Hondt et al. 2024 Fig 2C)
 };
 const char* to_string(Measure m);
 

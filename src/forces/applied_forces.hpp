@@ -9,7 +9,7 @@
 //     force and point, path length and lengthening speed, tension, moment) and its generalized
 //     forces, summed in ws.Q (and per kind in ws.Q_part when ws.keep_parts is set).
 //
-// Contact (spec gait.md §1.4.2): indentation d of the sphere into the floor half-space, contact
+// Contact (Hunt & Crossley 1975; Serrancolí et al. 2019): indentation d of the sphere into the floor half-space, contact
 // point P midway through the overlap, v = velocity of P as a point of the sphere's body,
 // v_n = -v_y (positive into the floor), v_t = (v_x, 0, v_z); normal force f_HC(d, v_n) and
 // friction magnitude f_f(f_HC, |v_t|^2) from the sphere's contact law; the foot receives

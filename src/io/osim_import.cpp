@@ -390,7 +390,7 @@ Coord parse_coordinate_with_defaults(const Source& src, pugi::xml_node c, std::s
 }
 
 // ---------------------------------------------------------------------------------------------
-// Names of the expected D'Hondt subsystem (spec foot-model.md §4.1, §6.1, §7.1), for the checks.
+// Names of the expected D'Hondt subsystem (D'Hondt et al. 2024 contact spheres; D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model), for the checks.
 
 const std::vector<std::string> kExpectedMuscles = {
     "med_gas", "lat_gas",  "soleus",   "tib_post", "flex_dig", "flex_hal", "tib_ant",
@@ -405,7 +405,7 @@ const std::vector<std::string> kExpectedLigaments = {
 const std::vector<std::string> kExpectedSpheres = {"heel", "hindfoot_lat", "forefoot_lat",
                                                    "forefoot_med", "hallux"};
 
-// Ligament group from the bundle name (3D FootModel/fitPlantarLigamentMoment.m, spec §6.1).
+// Ligament group from the bundle name (3D FootModel/fitPlantarLigamentMoment.m, D'Hondt et al. 2024 midtarsal ligaments).
 std::string ligament_group(const std::string& name) {
   auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
   if (starts("LongPlantar")) return "long_plantar";
@@ -605,7 +605,7 @@ void Importer::import_bodies_and_joints() {
     report_.notes.push_back("visual geometry of the subsystem bodies (attached_geometry) is not "
                             "imported: " + list);
   }
-  // The rig replaces the root's parent joint (spec §2 notes, §3).
+  // The rig replaces the root's parent joint (D'Hondt et al. 2024 model; D'Hondt et al. 2024 static tests).
   const std::vector<std::string> rig = {"tibia_tilt", "tibia_list", "tibia_rotation",
                                         "tibia_tx",   "tibia_ty",   "tibia_tz"};
   toml::array rig_coords;
@@ -621,7 +621,7 @@ void Importer::import_bodies_and_joints() {
       {"source", "static-test rig replacing " + std::string(root_joint_->node.name()) + " " +
                      root_joint_->name + " of " + src_.file_name +
                      " (tibia root as in 3D Foot_Fal_s1_mtjcf3_sc_cspx10_cg9_o1x10.osim @a94adb19, "
-                     "spec foot-model.md §2 notes, §3)"}});
+                     "D'Hondt et al. 2024 model; D'Hondt et al. 2024 static tests)"}});
   for (std::size_t i = 0; i < rig.size(); ++i) {
     const bool translation = i >= 3;
     const double r = translation ? 1.0 : kPi / 2;
@@ -660,7 +660,7 @@ void Importer::import_bodies_and_joints() {
     frames_out_.push_back(toml::table{
         {"name", frame_},
         {"source", note_source(body_nodes_.at(frame_)) +
-                       " as a massless frame (carries the gastrocnemius origins, spec §7.3)"}});
+                       " as a massless frame (carries the gastrocnemius origins, D'Hondt et al. 2024 model)"}});
     joints_out_.push_back(toml::table{
         {"name", k.name},
         {"type", "pin"},
@@ -1082,7 +1082,7 @@ void Importer::import_muscle(pugi::xml_node f) {
                        "1, passive_scale 1, strength 1 (De Groote et al. 2016 without shifts)";
   if (whole_body_)
     source += "; read as the De Groote et al. (2016) model, the other " + std::string(f.name()) +
-              " properties (curve parameters, time constants) are not used (spec gait.md §1.5)";
+              " properties (curve parameters, time constants) are not used (De Groote et al. 2016; docs/gait.md)";
   m.insert("source", source);
   muscles_out_.push_back(std::move(m));
   muscle_names_.push_back(name);
@@ -1173,7 +1173,7 @@ void Importer::import_contact(pugi::xml_node f) {
     const char* name;
     double value;
   };
-  // OpenSim SmoothSphereHalfSpaceForce::constructProperties (spec §4.1, OS).
+  // OpenSim SmoothSphereHalfSpaceForce::constructProperties (OpenSim's defaults).
   const Default defaults[] = {
       {"constant_contact_force", 1e-5}, {"hertz_smoothing", 300.0}, {"hunt_crossley_smoothing", 50.0}};
   std::string absent;
@@ -1347,12 +1347,12 @@ ImportResult Importer::run() {
 
   const std::string& side = opt_.side;
   check_names(report_, "muscles with a path point on a foot body", kExpectedMuscles, muscle_names_,
-              side, "spec foot-model.md §7.1");
+              side, "D'Hondt et al. 2024 model");
   std::vector<std::string> ligs = kExpectedLigaments;
   ligs.push_back("PlantarFascia");
   check_names(report_, "ligaments (12 midtarsal bundles and the plantar fascia)", ligs,
-              ligament_names_, side, "spec §5.1, §6.1");
-  check_names(report_, "contact spheres", kExpectedSpheres, sphere_names_, side, "spec §4.1");
+              ligament_names_, side, "D'Hondt et al. 2024 plantar fascia; D'Hondt et al. 2024 midtarsal ligaments");
+  check_names(report_, "contact spheres", kExpectedSpheres, sphere_names_, side, "D'Hondt et al. 2024 contact spheres");
 
   ImportResult r;
   toml::table& d = r.document;

@@ -54,7 +54,7 @@ struct ImportReport {
   std::vector<std::string> unsupported;
   // Elements on the subsystem without a counterpart in the model format (markers, ...).
   std::vector<std::string> not_imported;
-  // Checks against the expected D'Hondt subsystem (spec §6.1, §7.1, §4.1): "ok: ..." or
+  // Checks against the expected D'Hondt subsystem (D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres): "ok: ..." or
   // "MISMATCH: ...".
   std::vector<std::string> checks;
   // Conversion notes (defaults applied, tolerances).

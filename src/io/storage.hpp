@@ -1,5 +1,5 @@
 // OpenSim storage files: .mot (motion) and .sto (storage), read strictly and written so that
-// they read back (spec gait.md §8; OpenSim Storage / STOFileAdapter layout):
+// they read back (docs/results-format.md; OpenSim Storage / STOFileAdapter layout):
 //
 //   IK_average.mot            <- name line (free text; further free lines are kept as description)
 //   version=1                 <- key=value metadata (any keys; these four are checked)

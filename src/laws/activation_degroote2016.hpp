@@ -1,5 +1,5 @@
 // Implicit activation dynamics of De Groote et al. (2016), Ann Biomed Eng 44:2922, as PredSim
-// poses it [PS OCP/OCP_formulation.m, OCP/getBounds.m @a50fb31; spec gait.md §2.1]. The
+// poses it [PS OCP/OCP_formulation.m, OCP/getBounds.m @a50fb31; De Groote et al. 2016, activation dynamics]. The
 // activation rate v_A = da/dt [1/s] is the control; the excitation is not a variable. Two linear
 // inequalities at every collocation point keep v_A between the rate at zero excitation,
 // -a/tau_deact, and the rate at full excitation, (1 - a)/tau_act:
@@ -16,7 +16,7 @@
 //              (the root of c1 e^2 + (c2 - c1 a) e - (c2 a + v_A) = 0 with e >= a).
 // The branches meet at v_A = 0 (e = a) with slopes tau_deact and 1/(c2 + c1 a): the excitation
 // is continuous, its derivative in v_A is not (unless a = 0). For v_A < 0 the linear branch is
-// not the inverse of Raasch's equation (spec gait.md §9 Q15: PS's formula, kept). With
+// not the inverse of Raasch's equation (docs/decisions.md: PS's formula, kept). With
 // tau_act = tau_deact (c1 = 0) the model is linear and e = a + tau v_A on both sides.
 #pragma once
 

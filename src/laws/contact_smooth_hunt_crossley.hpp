@@ -7,8 +7,8 @@
 //   f_HC = f_H (1 + 3/2 c v_n) * 1/2 (1 + tanh(bv (v_n + 2/(3 c))))                 [N]
 //   friction magnitude, slip speed v_s = sqrt(|v_t|^2 + cf) [m/s], v_r = v_s / v_t0:
 //   f_f  = f_HC [s(v_r) (mu_d + 2 (mu_s - mu_d) / (1 + v_r^2)) + mu_v v_s]            [N]
-// with the saturation s(v_r) chosen by the text parameter friction_saturation (spec gait.md
-// §1.4.3, §9 Q1):
+// with the saturation s(v_r) chosen by the text parameter friction_saturation (Simbody's smooth
+// sphere contact, Sherman et al. 2011; docs/laws.md; docs/decisions.md):
 //   "simbody_source" (default)  s = min(v_r, 1)  (SB SmoothSphereHalfSpaceForce.cpp @f312d0dd);
 //   "as_compiled"               s = v_r, no saturation: the function PredSim's generator records
 //                               at all-zero inputs (AD writeCppFile.m), where v_r < 1 picks the
@@ -32,7 +32,7 @@
 // Defaults: E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s
 // [PredSim DHondt_et_al_2024_4seg.osim]; cf = 1e-5, bd = 300 1/m, bv = 50 s/m [OpenSim
 // SmoothSphereHalfSpaceForce defaults]. The law divides by c: c <= 0 is rejected.
-// With v = 0 the friction is exactly 0 and the dissipation factor is 1 to 1e-14 (spec §4.2).
+// With v = 0 the friction is exactly 0 and the dissipation factor is 1 to 1e-14 (Hunt & Crossley 1975; Serrancolí et al. 2019).
 #pragma once
 
 #include <string>
@@ -41,7 +41,7 @@
 
 namespace footbench {
 
-// How the friction coefficient saturates above the transition velocity (spec gait.md §1.4.3).
+// How the friction coefficient saturates above the transition velocity (Simbody's smooth sphere contact, Sherman et al. 2011; docs/laws.md).
 enum class FrictionSaturation {
   kSimbodySource,  // min(v_rel, 1): Simbody's source (default)
   kAsCompiled,     // v_rel: no saturation, as PredSim's recorded function

@@ -1,5 +1,5 @@
 // The exponential fit of the Gefen (2002) ligament stress-stretch data that PredSim's foot model
-// uses (PS ModelComponents/ligamentGefen2002.m @a50fb31; spec foot-model.md §6.2):
+// uses (PS ModelComponents/ligamentGefen2002.m @a50fb31; Gefen 2002):
 //   sigma(lambda) = c1 (exp(c2 (lambda - c3)) - 1)                        [Pa]
 // lambda = l / l_s (stretch). Negative below lambda = c3. Written once here; the ligament laws
 // built on it (LigamentGefen2002Exponential, ...Smooth, ...Linear) differ only in what they do

@@ -1,5 +1,5 @@
 // Ligament, exponential fit of the Gefen (2002) data, as used by the model (PredSim
-// ModelComponents/ligamentGefen2002.m @a50fb31; spec foot-model.md §6.2):
+// ModelComponents/ligamentGefen2002.m @a50fb31; Gefen 2002):
 //   lambda = l / l_s
 //   sigma  = c1 (exp(c2 (lambda - c3)) - 1)                               [Pa]
 //   F      = max(sigma * A, 0)                                            [N]

@@ -1,5 +1,5 @@
 // Ligament law of the 3dpredictsim midtarsal lookup tables (3dpredictsim
-// FootModel/fitPlantarLigamentMoment.m @a94adb19; spec foot-model.md §6.3): the Gefen (2002)
+// FootModel/fitPlantarLigamentMoment.m @a94adb19; D'Hondt et al. 2024, lumped midtarsal moment): the Gefen (2002)
 // exponential fit between lambda = 1 and lambda_lin, continued linearly above.
 //   lambda = l / l_s
 //   sigma  = 0                                              lambda < 1

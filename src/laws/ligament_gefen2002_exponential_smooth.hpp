@@ -1,5 +1,5 @@
 // Ligament, exponential fit of the Gefen (2002) data with PredSim's smooth switch at slack, the
-// form PredSim evaluates for symbolic (CasADi) input (spec foot-model.md §6.2; PS
+// form PredSim evaluates for symbolic (CasADi) input (Gefen 2002; PS
 // ModelComponents/ligamentGefen2002.m and VariousFunctions/smoothIf.m @a50fb31):
 //   lambda = l / l_s
 //   sigma  = c1 (exp(c2 (lambda - c3)) - 1)                               [Pa]

@@ -1,6 +1,6 @@
 // Ligament, Gefen (2002) raw stress-stretch polynomial (the data curve the exponential fit replaced),
 // as in 3dpredictsim FootModel/fitPlantarLigamentMoment.m, local function getLigamentGefen2002
-// (spec foot-model.md §6.2):
+// (Gefen 2002):
 //   lambda = l / l_s
 //   sigma  = b1 lambda^5 + b2 lambda^4 + b3 lambda^3 + b4 lambda^2 + b5 lambda + b6   [Pa], lambda >= 1
 //   sigma  = 0                                                                        lambda <  1

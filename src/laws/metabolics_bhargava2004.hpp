@@ -1,6 +1,6 @@
 // Metabolic energy rate of one muscle, Bhargava et al. (2004), J Biomech 37:81, smoothed with tanh
 // as PredSim evaluates it [PS CasadiFunctions/getMetabolicEnergySmooth2004all.m @a50fb31, with
-// includeStrengthInEnergetics; spec gait.md §3]. All rates in W.
+// includeStrengthInEnergetics; Bhargava et al. 2004]. All rates in W.
 // Inputs: excitation e (PS passes the activation), activation a, normalised fibre length lM~,
 // fibre velocity v_M [m/s] (+ lengthening), contractile force F_ce [N] (incl. the damping term),
 // passive fibre force F_pass [N], F_iso = fL(lM~) [1], and per muscle F_max [N], mass m [kg],
@@ -19,8 +19,8 @@
 // Constants [W/kg]: 40/133 activation, 74/111 maintenance (slow/fast), shortening 0.16 (F_iso),
 // 0.18 (F_fib), lengthening 0.157 (F_fib), floor 1 W/kg [Bhargava 2004 via PS]. Whole body:
 // basal_metabolic_rate(M) = 1.2 W/kg * M (exponent 1, OpenSim default) plus the sum of Edot
-// (spec §3.2 item 9). Muscle mass: density * F_max * l_opt / specific tension (model.hpp
-// Muscle::mass, spec §3.3).
+// (Bhargava et al. 2004). Muscle mass: density * F_max * l_opt / specific tension (model.hpp
+// Muscle::mass, Falisse et al. 2019, muscle mass).
 // The smoothing leaves small deviations from the unsmoothed model near the switches: the floor
 // lets H fall to m (1 - 0.139/b W/kg) at most (max of x (1 - tanh(b x))/2 over x > 0), and
 // Wdot is slightly negative for small lengthening velocities (F_ce v_M (1 - S+(v_M)) > 0).
@@ -102,7 +102,7 @@ MetabolicRates<T> bhargava2004_metabolic_rate(const Bhargava2004Muscle& muscle, 
   return out;
 }
 
-// Basal rate of the whole body [W] for model mass M [kg]: 1.2 W/kg * M^1 (spec §3.2 item 9).
+// Basal rate of the whole body [W] for model mass M [kg]: 1.2 W/kg * M^1 (Bhargava et al. 2004).
 inline double basal_metabolic_rate(double model_mass) { return bhargava2004::kBasal * model_mass; }
 
 }  // namespace footbench

@@ -1,5 +1,5 @@
 // Arch-restricting insole as an extra moment on the midtarsal coordinate (D'Hondt et al. 2024,
-// the "insole" gait condition; spec gait.md §7 row 7 and its "Insole law" paragraph, §9 Q2).
+// the "insole" gait condition; D'Hondt et al. 2024 and its "Insole law" paragraph, docs/decisions.md).
 // Both laws switch on smoothly as the arch flattens (q_mtj > 0, the midtarsal dorsiflexion that
 // lowers the arch):
 //   S(q) = 1/2 [tanh(pi (400 q - 1)) + 1]                  (about 0 for q < 0, 1/2 at q = 2.5 mrad)
@@ -8,7 +8,7 @@
 // The step is what the paper's code adds (3D code insole_Stearne = 'FAI50'; 'FAI30', 'FAI80',
 // 'FAI' use 30, 80 and 100 N m), the spring what the paper's text describes ("a spring ... that
 // only engages when midtarsal joint angles are positive", 50 N m/rad). The step reproduces the
-// paper's results and is the study's default (spec §9 Q2 [decision]).
+// paper's results and is the study's default (docs/decisions.md).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Hill-type muscle-tendon unit of De Groote et al. (2016), Ann Biomed Eng 44:2922, as implemented
-// in PredSim CasadiFunctions/ForceEquilibrium_FtildeState_all_tendon.m (spec foot-model.md §7.2).
+// in PredSim CasadiFunctions/ForceEquilibrium_FtildeState_all_tendon.m (De Groote et al. 2016).
 // State: normalised tendon force fT (tendon force F_T = fT * Fmax).
 //   tendon     lT~ = ln(5 (fT + 0.25 - sT)) / kT + 0.995,  lT = lT~ * l_ts            [m]
 //   fibre      lM = sqrt((l_opt sin a0)^2 + (lMT - lT)^2), lM~ = lM / l_opt, cos a = (lMT - lT)/lM
@@ -8,7 +8,7 @@
 //   passive    fPE(l) = [(exp(kPE (l - sP) / (e0 / sk)) - 1) - p1] / p2
 //   balance    (s a fL(lM~) fV(v~) + d v~ + fPE(lM~)) cos a - fT = 0
 // Tendon shift sT = [exp(35*0.005)/5 - 0.25] - [exp(kT*0.005)/5 - 0.25] (PredSim getShift.m).
-// Coefficients: PredSim Faparam.mat, Fvparam.mat, Fpparam.mat (decoded in spec §7.2).
+// Coefficients: PredSim Faparam.mat, Fvparam.mat, Fpparam.mat (decoded in De Groote et al. 2016).
 // Units: lengths m, forces N, velocities m/s, angles rad; normalised quantities are 1.
 #pragma once
 
@@ -27,7 +27,7 @@ struct HillParameters {
   double pennation_at_optimal = 0;     // rad
   double max_contraction_velocity = 0; // m/s (10 l_opt/s, OpenSim default)
   double tendon_stiffness = 35;        // kT, normalised (17.5 for soleus and gastrocnemii)
-  double passive_shift = 0.9;          // sP: passive curve starts at lM~ = sP (spec §7.1)
+  double passive_shift = 0.9;          // sP: passive curve starts at lM~ = sP (D'Hondt et al. 2024 model)
   double passive_scale = 1.0;          // sk
   double strength = 1.0;               // s
   double damping = 0.01;               // d (zero effect in statics)

@@ -1,5 +1,5 @@
 // No path force: F = 0 for every length (the plantar fascia "released", 3dpredictsim
-// FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'none' @95f175f9; spec §5.3.9).
+// FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'none' @95f175f9; docs/laws.md).
 // No parameters; slack length and area are not used.
 #pragma once
 

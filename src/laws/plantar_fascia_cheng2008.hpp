@@ -1,6 +1,6 @@
 // Plantar fascia, second-order (5-parameter) Mooney-Rivlin law of Cheng et al. (2008), Foot Ankle
 // Int 29:845, as in 3dpredictsim FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m
-// 'Cheng2008' @95f175f9 (spec foot-model.md §5.3.6). Incompressible uniaxial tension:
+// 'Cheng2008' @95f175f9 (Cheng et al. 2008). Incompressible uniaxial tension:
 //   lambda = l / l_s,  I1 = lambda^2 + 2/lambda,  I2 = 2 lambda + lambda^-2
 //   W  = c10 (I1-3) + c01 (I2-3) + c11 (I1-3)(I2-3) + c20 (I1-3)^2 + c02 (I2-3)^2          [Pa]
 //   engineering stress  s = dW/dlambda (= l_s dW/dl)                                         [Pa]

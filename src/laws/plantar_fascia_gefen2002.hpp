@@ -1,7 +1,7 @@
 // Plantar fascia, Gefen (2002) fascia stress polynomial ("compliant" fascia of D'Hondt et al.
 // 2024), as in PredSim ModelComponents/plantarFasciaGefen2002.m @a50fb31 = 3dpredictsim
 // FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'Gefen2002' @95f175f9
-// (spec foot-model.md §5.3.2):
+// (Gefen 2002):
 //   lambda = l / l_s,  A = A0 * lambda^(-2 nu)                                (Poisson ratio nu)
 //   sigma  = a1 lambda^5 + a2 lambda^4 + a3 lambda^3 + a4 lambda^2 + a5 lambda + a6 - s0    [Pa]
 //   F      = sigma * A * 1/2 (tanh(g (l - l_s) - o) + 1)                                    [N]

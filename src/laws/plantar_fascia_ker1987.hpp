@@ -1,6 +1,6 @@
 // Plantar fascia force polynomial from Ker et al. (1987) data, as in 3dpredictsim
 // FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'Ker1987' @95f175f9
-// (spec foot-model.md §5.3.8; the source cites ligament_torques_Ker87.m):
+// (Ker et al. 1987; the source cites ligament_torques_Ker87.m):
 //   lambda = l / l_s
 //   F = (k0 + k1 lambda + k2 lambda^2 + ... + k6 lambda^6) * 1/2 (tanh(g (l - l_s) - o) + 1)  [N]
 // Defaults k0..k6 = 1190429209.9, -6723339025.14, 15825461895.6, -19872782816.5, 14042641491.4,

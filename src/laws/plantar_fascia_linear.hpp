@@ -1,6 +1,6 @@
 // Plantar fascia, linear elastic, as in 3dpredictsim
 // FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'linear' @95f175f9
-// (spec foot-model.md §5.3.4):
+// (docs/laws.md):
 //   dl = l - l_s,  k = E A0 / l_s
 //   F  = k dl * 1/2 (tanh(g dl - o) + 1)                                      [N]
 // Defaults E = 350 MPa, g = 5000 1/m, o = 1.2 [3dpredictsim]. A0 is the `area` argument [m^2];

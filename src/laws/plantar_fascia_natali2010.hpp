@@ -3,7 +3,7 @@
 //   sigma  = mu (lambda^2 - 1/lambda) + k/(2 alpha) (exp(alpha (lambda^2 - 1)) - 1) lambda^2   [Pa]
 //   F      = sigma * A * 1/2 (tanh(g (l - l_s) - o) + 1)                                     [N]
 // Defaults: mu = 14.449 MPa, k = 254.02 MPa, alpha = 10.397, nu = 0.4, g = 4000 1/m, o = 1.1
-// [PredSim ModelComponents/plantarFasciaNatali2010.m @a50fb31; spec foot-model.md §5.3.1].
+// [PredSim ModelComponents/plantarFasciaNatali2010.m @a50fb31; Natali et al. 2010].
 #pragma once
 
 #include "laws/law_common.hpp"

@@ -1,6 +1,6 @@
 // Plantar fascia, quadratic force-elongation law after Song et al. (2011), as in 3dpredictsim
 // FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'Song2011' @95f175f9
-// (spec foot-model.md §5.3.3):
+// (Song et al. 2011):
 //   dl = l - l_s
 //   F  = k dl^2 * 1/2 (tanh(g dl - o) + 1)                                    [N]
 // Defaults k = 5e6 N/m^2, g = 1e4 1/m, o = 1 [3dpredictsim].

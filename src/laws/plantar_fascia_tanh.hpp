@@ -1,6 +1,6 @@
 // Plantar fascia, linear with a tanh toe-in region, as in 3dpredictsim
 // FootModel/f_getPlantarFasciaStiffnessModelCasADiFunction.m 'tanh' @95f175f9
-// (spec foot-model.md §5.3.5):
+// (docs/laws.md):
 //   dl = l - l_s,  k = E A0 / l_s,  dl0 = f0 l_s
 //   F  = k (dl - dl0 tanh(dl / dl0)) * 1/2 (tanh(g dl - o) + 1)               [N]
 // Defaults E = 350 MPa (the source's default E, shared with 'linear'), f0 = 0.01 (dl0 = l_s/100),

@@ -55,7 +55,7 @@ struct TransformAxis {
   ScalarFunction function;  // value = function(q_coordinate); constant when coordinate < 0
 };
 
-// Pose of the child body (OpenSim joint semantics, spec gait.md §1.2):
+// Pose of the child body (OpenSim joint semantics, OpenSim's CustomJoint, Seth et al. 2018):
 //   X_W_child = X_W_parent * X_parent_F * X_FB(q) * inverse(X_child_B),
 //   X_parent_F = (R_parent_F, location_in_parent), X_child_B = (R_child_B, location_in_child),
 //   X_FB(q) = (R1 R2 R3, p), R_k = Rot(axis_k, f_k(q)) for the rotation axes in order (a
@@ -154,13 +154,13 @@ struct PathForceElement {
   PathForceLaw law;
 };
 
-// Activation dynamics of De Groote et al. (2016) (spec gait.md §2.1).
+// Activation dynamics of De Groote et al. (2016) (De Groote et al. 2016, activation dynamics).
 struct ActivationTimes {
   double activation = 0.015;    // s, tau_act
   double deactivation = 0.060;  // s, tau_deact
 };
 
-// Inputs of the Bhargava et al. (2004) metabolic model (spec gait.md §3).
+// Inputs of the Bhargava et al. (2004) metabolic model (Bhargava et al. 2004).
 struct MuscleMetabolics {
   double specific_tension = 0.25e6;  // Pa; muscle mass m = density Fmax l_opt / sigma
   double slow_twitch_ratio = 0.5;    // 1, fraction of slow-twitch fibres
@@ -174,7 +174,7 @@ struct Muscle {
   ActivationTimes activation;
   MuscleMetabolics metabolics;
   // Muscle mass [kg]: density * Fmax * l_opt / specific tension (PredSim GetMuscleMass.m; it
-  // follows a change of Fmax, spec gait.md §3.3).
+  // follows a change of Fmax, Falisse et al. 2019, muscle mass).
   double mass() const {
     return metabolics.density * hill.max_isometric_force * hill.optimal_fiber_length /
            metabolics.specific_tension;
@@ -196,7 +196,7 @@ struct ContactSphere {
   int body = kGround;
   Vec3 center_B{0, 0, 0};  // m
   double radius = 0;       // m
-  bool in_static_tests = true;  // the static tests leave out the hallux sphere (spec §3)
+  bool in_static_tests = true;  // the static tests leave out the hallux sphere (D'Hondt et al. 2024 static tests)
   LawSpec law_spec;
   ContactLaw law;
 };
@@ -211,20 +211,20 @@ struct Floor {
 struct CoordinateMoment {
   std::string name;
   int coordinate = -1;
-  bool in_static_tests = true;  // false: gait only (e.g. the MTP spring, spec §8)
+  bool in_static_tests = true;  // false: gait only (e.g. the MTP spring, Falisse et al. 2019, coordinate limit torques)
   bool in_gait = true;
   LawSpec law_spec;
   CoordinateMomentLaw law;
 };
 
-// Settings of the paper's static tests that are not in the .osim (spec §3, §11).
+// Settings of the paper's static tests that are not in the .osim (D'Hondt et al. 2024 static tests; docs/decisions.md).
 struct StaticTestSettings {
   double knee_angle = -1.5707963267948966;  // rad, knee held flexed 90 deg for gastrocnemius paths
   double mtp_coupling = 0.4751;             // q_mtp = theta_toe - c * q_mtj
   double body_mass = 62.0;                  // kg, for BW = body_mass * 9.81 (the paper's BW)
   double body_weight_gravity = 9.81;        // m/s^2 used for BW normalisation only
   // "individual": every midtarsal bundle acts as a path force; "table": their lumped moment about
-  // q_mtj, tabulated like the paper's lookup table (spec §6.3).
+  // q_mtj, tabulated like the paper's lookup table (D'Hondt et al. 2024, lumped midtarsal moment).
   std::string midtarsal_ligaments = "individual";
   // Solver bounds per coordinate index (rad or m); coordinates without an entry use their range.
   std::map<int, std::pair<double, double>> bounds;
@@ -232,15 +232,15 @@ struct StaticTestSettings {
   double body_weight() const { return body_mass * body_weight_gravity; }  // N
 };
 
-// Settings of the gait module that are not in the .osim (spec gait.md §1).
+// Settings of the gait module that are not in the .osim (D'Hondt et al. 2024 model).
 struct GaitSettings {
   // Coordinates on which muscle moments are not applied although their angle enters the muscle
-  // lengths (3-segment model: the MTPs, spec gait.md §1.5 "Exception").
+  // lengths (3-segment model: the MTPs, De Groote et al. 2016; docs/gait.md).
   std::vector<int> no_muscle_moment_coordinates;
   // "individual" (the 12 bundles of each foot as path forces) or "table" (their lumped moment).
   std::string midtarsal_ligaments = "individual";
   // Width [rad or m] of the blend of a conditional path point in and out of its range
-  // (spec gait.md §1.5 [decision]); 0 switches sharply as OpenSim does.
+  // (De Groote et al. 2016; docs/gait.md); 0 switches sharply as OpenSim does.
   double conditional_point_blend_width = 0.01;
 };
 

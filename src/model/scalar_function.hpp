@@ -7,7 +7,7 @@
 //                 Mathematical Computations", routine SPLINE (the third derivative at each end
 //                 matches that of the cubic through the four end knots); two knots give the
 //                 straight line; outside the knots s continues linearly with the end slope
-//                 (OpenSim SimmSpline::calcValue semantics, spec gait.md §1.5).
+//                 (OpenSim SimmSpline::calcValue semantics, De Groote et al. 2016; docs/gait.md).
 // Templated on the scalar (double, ceres::Jet). Units: those of the coordinate and the value.
 #pragma once
 

@@ -11,7 +11,7 @@
 //     length over the cylinder surface, so (envelope theorem) dl/dq equals the derivative with the
 //     tangent points held fixed in the cylinder body, and the helix length between two points fixed
 //     in one body is constant.
-//   moment_arms(model, kin, geom): r_j = -dl/dq_j (OpenSim sign convention, spec §0.2).
+//   moment_arms(model, kin, geom): r_j = -dl/dq_j (OpenSim sign convention, OpenSim's conventions).
 //   add_path_force_element(model, kin, element, Q, scratch): tension of a ligament / the plantar
 //     fascia from its law (laws/registry.hpp path_force) and its generalized forces.
 //
@@ -288,7 +288,7 @@ std::vector<T> moment_arms(const Model& model, const Kinematics<T>& kin,
 }
 
 // Length and generalized forces of a unit tension of a path, with the conditional points blended
-// in and out of their ranges (spec gait.md §1.5 [decision]): each group of conditional points with
+// in and out of their ranges (De Groote et al. 2016; docs/gait.md): each group of conditional points with
 // the same coordinate and range has the weight S(q) = s((q - min)/w) s((max - q)/w),
 // s(x) = (1 + tanh x)/2, and
 //   l = sum over the on/off combinations A of the groups of w_A(q) l_A(q),

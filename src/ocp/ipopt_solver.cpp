@@ -624,10 +624,10 @@ constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, tru
                                              {"auto", 7, false}};
 
 // SCOTCH, which MUMPS calls for the "scotch" ordering, orders with several threads by default, and
-// their work is shared differently from run to run: two processes then got different orderings, so
-// different rounding in every factorisation, and their iterates parted at iteration 5 of gait1018
-// (measured 2026-12-23). SCOTCH's pseudo-random generator is not the cause: with one thread the
-// iterates are identical to the last bit with or without a fixed seed. SCOTCH takes its thread count
+// their work is shared differently from run to run: two processes can then get different orderings,
+// so different rounding in every factorisation, and different iterates (docs/decisions.md). SCOTCH's
+// pseudo-random generator is not the cause: with one thread the iterates are identical to the last
+// bit with or without a fixed seed. SCOTCH takes its thread count
 // from the environment variable SCOTCH_PTHREAD_NUMBER when it orders; the first solve sets it to 1
 // unless the user has set it, and the ordering counts as reproducible only if it is 1.
 constexpr const char* kScotchThreads = "SCOTCH_PTHREAD_NUMBER";
@@ -639,9 +639,8 @@ void make_scotch_single_threaded() {
 
 // SCOTCH's nested dissection draws from one pseudo-random generator per process, seeded once: a
 // second solve in the same process (validate --gait's candidate after its nominal, the fine stage
-// of --coarse-mesh) went on with the first solve's sequence, got another ordering and so other
-// rounding (gait1018 at 10 intervals: the candidate's objective 29884.270386353593 in validate
-// against 29884.270383006904 from `gait predict` alone, 2026-12-24). Each solve therefore starts
+// of --coarse-mesh) would go on with the first solve's sequence, get another ordering and so other
+// rounding than the same solve alone (docs/decisions.md). Each solve therefore starts
 // the generator afresh (SCOTCH_randomReset, looked up in the running process: nothing to do
 // without SCOTCH), and every solve orders as the first one of a process does.
 void reset_scotch_random_state() {
@@ -655,10 +654,7 @@ bool scotch_is_single_threaded() {
 
 // OpenBLAS, which does MUMPS's dense work, starts one thread per core, and its idle threads wait by
 // spinning. On a machine where anything else runs (the evaluation threads, another job) they take
-// the cores from the work: 20 iterations of sagittal_4seg beside a compiler on the 2 cores took
-// IPOPT 69.3 s with OpenBLAS's two threads and 27.4 s with one; alone, 40 iterations took
-// 31.4 s and 31.8 s in all (IPOPT 25.6 and 27.0 s, evaluations 5.7 and 4.7 s; 2026-12-23).
-// The thread count also changes MUMPS's rounding, so with one thread the iterates no longer depend
+// the cores from the work; alone, one thread is as fast as two (docs/decisions.md). The thread count also changes MUMPS's rounding, so with one thread the iterates no longer depend
 // on the machine's core count. The solves therefore ask OpenBLAS for one thread
 // (openblas_set_num_threads, looked up in the running process: a BLAS other than OpenBLAS is left
 // as it is), unless the user has set OPENBLAS_NUM_THREADS.
@@ -676,12 +672,10 @@ void make_openblas_single_threaded() {
 // MUMPS takes its factorisation workspace from malloc at every factorisation and gives it back
 // after. glibc serves blocks that large with mmap and returns them with munmap, and it trims the
 // heap's top once more than 128 kB to 64 MB (it adapts) is free there, so every factorisation
-// faulted its workspace back in page by page, pages the kernel zeroes first: 6 iterations of nominal_4seg at
-// 100 intervals spent 9.5 s in the kernel and IPOPT 61.4 s; 40 of sagittal_4seg at 50, 5.6 s and
-// 28.4 s. Served from the heap (no mmap) and never trimmed, the workspace is reused from one
-// factorisation to the next: 1.1 s and IPOPT 45.3 s; 0.5 s and 17.7 s (2026-12-24, one evaluation
-// thread, the same iterates to the bit). The price is a peak resident memory that stays at its
-// high-water mark: 805 MB against 745 MB, and 303 against 270 MB. The solves set this once per
+// faulted its workspace back in page by page, pages the kernel zeroes first. Served from the heap
+// (no mmap) and never trimmed, the workspace is reused from one factorisation to the next, with the
+// same iterates to the bit and much less time in the kernel (docs/decisions.md). The price is a peak
+// resident memory that stays at its high-water mark (about a tenth more). The solves set this once per
 // process (glibc only), unless the user tunes glibc's malloc (GLIBC_TUNABLES with glibc.malloc.*,
 // MALLOC_MMAP_MAX_, MALLOC_TRIM_THRESHOLD_).
 bool heap_reuse_applied = false;

@@ -42,14 +42,13 @@ enum class HessianMode {
 };
 
 struct IpoptOptions {
-  // The options of spec gait.md §4.9 (PredSim's), by default.
+  // The options of Wächter & Biegler 2006; Falisse et al. 2019 (PredSim's), by default.
   HessianMode hessian = HessianMode::kLimitedMemory;
   std::string mu_strategy = "adaptive";
   std::string linear_solver = "mumps";
   // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order), one of mumps_orderings(). "amf"
   // (approximate minimum fill) suits small problems. On the gait problems "scotch" (nested
-  // dissection by SCOTCH) halves IPOPT's time (26.7 s against 51.9 s for 40 iterations of
-  // sagittal_4seg at 50 intervals, measured 2026-12-23), so the gait studies default to it
+  // dissection by SCOTCH) about halves IPOPT's time (docs/decisions.md), so the gait studies default to it
   // (predict/gait_study.hpp). Both are deterministic, the same problem giving the same iterates in
   // every process; SCOTCH only once it orders with one thread, which the solve arranges
   // (ipopt_solver.cpp). Debian's MUMPS has no METIS: "metis" and "auto" fall back to SCOTCH there,

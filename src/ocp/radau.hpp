@@ -1,4 +1,4 @@
-// Collocation schemes on the unit interval, computed from their definition (spec gait.md §4.2).
+// Collocation schemes on the unit interval, computed from their definition (Radau IIA, Hairer & Wanner 1996).
 //
 // Given points tau_0 = 0 < tau_1 < ... < tau_d = 1 (the mesh point and d collocation points), the
 // state on an interval [t_k, t_k + h] is the polynomial through its values x_{k,i} at t_k + h tau_i,
@@ -11,7 +11,7 @@
 // C, D and B are exact to rounding.
 //
 // Radau IIA of degree 3 (three collocation points, order 5 at the mesh points): tau_1,2 =
-// (4 -+ sqrt 6)/10, tau_3 = 1, with tau_0 = 0 [spec gait.md §4.2; PredSim
+// (4 -+ sqrt 6)/10, tau_3 = 1, with tau_0 = 0 [Radau IIA, Hairer & Wanner 1996; PredSim
 // OCP/CollocationScheme.m defines the same matrices]. Because tau_3 = 1, D = (0, 0, 0, 1) and
 // B_0 = 0: the mesh value enters only the derivatives.
 #pragma once

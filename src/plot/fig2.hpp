@@ -1,6 +1,6 @@
 // The paper's Fig 2 (D'Hondt, De Groote & Afschrift 2024) from the results of `footbench run`:
 //   A  Ker et al. 1987: force (kN) against arch elongation (mm), one colour per tissue condition,
-//      the condition table (spec experiments.md §2) beside it;
+//      the condition table (Ker et al. 1987; D'Hondt et al. 2024 Fig 2A) beside it;
 //   B  Yawar et al. 2021: force (BW) against ankle displacement (mm), toes 0° and 15°;
 //   C  Welte et al. 2018: force (BW) against normalised arch compression, toes −30° and +30°,
 //      activation 0.01 and 0 told apart by the marker.

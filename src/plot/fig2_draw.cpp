@@ -136,7 +136,7 @@ void emit_table(Script& s, const Panel& p, const Rect& r, const FigureSize& size
   auto row_y = [&](std::size_t i) { return r.top - (static_cast<double>(i) + 1.5) * row_h; };
   auto at = [](double x, double y) { return "at screen " + gp_number(x) + "," + gp_number(y); };
 
-  s << "# Condition table (spec experiments.md §2): columns = simulated cases, x = present";
+  s << "# Condition table (Ker et al. 1987; D'Hondt et al. 2024 Fig 2A): columns = simulated cases, x = present";
   s << "set label " + gp_quote("Structures in each simulated condition") + " " +
            at(r.left, r.top - 0.4 * row_h) + " left font ',8'";
   s << "set label " + gp_quote("symbol") + " " + at(r.left, row_y(0)) + " left font ',7'";

@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kMuscleName = "MuscleDeGroote2016";
 constexpr const char* kTendonName = "TendonDeGroote2016";
 
-// Parameters of the two Hill pseudo-laws (defaults: spec foot-model.md §7.2).
+// Parameters of the two Hill pseudo-laws (defaults: De Groote et al. 2016).
 constexpr ParamSpec kMuscleParams[] = {
     {"activation", 1.0, "1", 1.0, 0.0, 1.0},
     {"passive_shift", 0.9, "1", 10.0},

@@ -37,9 +37,9 @@ struct LawRequest {
 
 struct LawPlotOptions {
   std::optional<std::pair<double, double>> range;  // x range in the plotted unit
-  double slack_length = 0.146;  // m, path-force laws (spec foot-model.md §5.1)
+  double slack_length = 0.146;  // m, path-force laws (D'Hondt et al. 2024 plantar fascia)
   double area = 70e-6;          // m², path-force laws
-  double radius = 0.032;        // m, contact laws (heel sphere, spec §4.1)
+  double radius = 0.032;        // m, contact laws (heel sphere, D'Hondt et al. 2024 contact spheres)
   std::size_t samples = 301;
 };
 

@@ -81,7 +81,7 @@ GaitCycle mirror_half_cycle(const GaitOcp& ocp, const GaitTrajectories& h) {
   const double step = h.final_time / N;
   c.time = Eigen::VectorXd::LinSpaced(2 * N, 0.0, step * (2 * N - 1));
   // Accelerations and tendon force rates at mesh point k = 1..N: collocation point 3 of interval
-  // k - 1; mesh point 0 takes the mirror of mesh point N's (spec §4.10 step 2).
+  // k - 1; mesh point 0 takes the mirror of mesh point N's (docs/gait.md step 2).
   Eigen::MatrixXd qdd_mesh(N + 1, n), dfT_mesh(N + 1, nm);
   for (int k = 1; k <= N; ++k) {
     qdd_mesh.row(k) = h.qddot_col.row(3 * (k - 1) + 2);
@@ -227,13 +227,13 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   const auto from_trajectory = [&](const fs::path& file) {
     return cold_start([&] {
       TrajectoryOptions opt;
-      opt.hold_missing_at_default = o.guess_hold_missing;  // spec §4.8.2 holds e.g. mtj at 0
+      opt.hold_missing_at_default = o.guess_hold_missing;  // Falisse et al. 2019, data-informed guess holds e.g. mtj at 0
       opt.periodic = Periodicity::kNo;
       CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
       differentiate(t, ocp.model(), opt);
       std::string held;
       for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
-      description = "data-informed from " + file.string() + " (spec gait.md §4.8.2" +
+      description = "data-informed from " + file.string() + " (Falisse et al. 2019, data-informed guess" +
                     (held.empty() ? "" : "; held at their defaults: " + held) + ")";
       return ocp.guess_from_trajectory(t);
     });
@@ -256,10 +256,10 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
   }
   switch (c.guess.kind) {
     case GuessKind::kQuasiRandom:
-      description = "quasi-random (spec gait.md §4.8.1)";
+      description = "quasi-random (Falisse et al. 2019, quasi-random guess)";
       return cold_start([&] { return ocp.quasi_random_guess(); });
     case GuessKind::kAntiphase:
-      description = "quasi-random (spec gait.md §4.8.1) with the hips in antiphase, +-0.3 rad";
+      description = "quasi-random (Falisse et al. 2019, quasi-random guess) with the hips in antiphase, +-0.3 rad";
       return cold_start([&] { return ocp.antiphase_guess(0.3); });
     case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
     case GuessKind::kCase: {
@@ -287,7 +287,7 @@ void decode_prediction(GaitPrediction& p, std::span<const double> x) {
   p.cycle = mirror_half_cycle(ocp, p.half);
   const int fwd = m.coordinate_index(ocp.settings().bounds.forward_coordinate);
   // Start at right initial contact: the analysis finds the threshold (PredSim's rule), then the
-  // right foot's first rising edge (spec §4.10 step 5; the left foot if the right never loads).
+  // right foot's first rising edge (docs/gait.md step 5; the left foot if the right never loads).
   {
     const GaitAnalysis a = analyze_gait(m, as_trajectory(p.cycle, p.gait_case.label()));
     std::vector<bool> right(a.samples.size()), left(a.samples.size());
@@ -301,7 +301,7 @@ void decode_prediction(GaitPrediction& p, std::span<const double> x) {
     start_cycle_at(p.cycle, any_right ? right : left, fwd);
   }
   p.analysis = analyze_gait(m, as_trajectory(p.cycle, p.gait_case.label()));
-  // Metabolic rates at every row (spec §4.11 "Cost of transport").
+  // Metabolic rates at every row (docs/gait.md).
   const int rows = static_cast<int>(p.cycle.time.size());
   const int nm = static_cast<int>(m.muscles.size());
   p.metabolic_W.resize(rows, nm);
@@ -321,7 +321,7 @@ void decode_prediction(GaitPrediction& p, std::span<const double> x) {
                       {a.data(), static_cast<std::size_t>(a.size())},
                       {aa.data(), static_cast<std::size_t>(aa.size())}};
     evaluate_gait_point(ocp.point_model(), in, v, *ws);
-    double sum = 1.2 * p.body_mass_kg;  // basal, spec §3.2 item 9
+    double sum = 1.2 * p.body_mass_kg;  // basal, Bhargava et al. 2004
     for (int k = 0; k < nm; ++k) {
       p.metabolic_W(i, k) = v.metabolic[static_cast<std::size_t>(k)];
       sum += v.metabolic[static_cast<std::size_t>(k)];
@@ -377,14 +377,9 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
                                                         : ocp::HessianMode::kLimitedMemory;
   opt.ordering = o.ordering.value_or(c.ordering);
   // L-BFGS's low-rank part inside the factorised system, not by back-solves (ocp/ipopt_solver.hpp):
-  // the same steps, computed faster once the memory is full. sagittal_4seg at 50 intervals from
-  // the quasi-random guess, alone on the 2 cores (2026-12-24): 0.5 s an iteration while L-BFGS
-  // resets its memory (to iteration ~265), then 0.9 s with Sherman-Morrison, MUMPS's factor
-  // unchanged (12 million doubles), so the difference is the low-rank part's back-solves.
-  // 40 iterations from iteration 330 took IPOPT 31.6 s that way and 20.9 s extended; the whole
-  // solve 748 s (927 iterations) and 590 s (1,024). nominal_4seg at 100 intervals, 20 iterations:
-  // 83.8 s and 74.4 s; gait1018 at 20 intervals: even (13.0 s both). docs/gait.md has the table.
-  // --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's default; the report names
+  // the same steps, computed faster once L-BFGS's memory is full, because the low-rank part's
+  // back-solves are what makes Sherman-Morrison slower (docs/gait.md has the timings; the decision
+  // is in docs/decisions.md). --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's default; the report names
   // the one used.
   opt.limited_memory_aug_solver = "extended";
   const auto option_text = [](const std::variant<std::string, int, double>& v) {

@@ -1,8 +1,8 @@
 // One predictive gait simulation (footbench gait predict STUDY/CASE): the case's model and
 // settings, the optimal control problem (predict/gait_problem.hpp) from its guess, solved with
 // IPOPT, and the solution decoded: the half cycle, the full cycle rebuilt from it and started at
-// right initial contact (spec gait.md §4.10), its analysis (GRF, inverse dynamics, passive loads,
-// gait/analysis.hpp) and the per-row muscle quantities (§4.11). A failed solve is decoded the
+// right initial contact (docs/gait.md), its analysis (GRF, inverse dynamics, passive loads,
+// gait/analysis.hpp) and the per-row muscle quantities (docs/gait.md). A failed solve is decoded the
 // same way from its last iterate and marked as not converged; the files are written by
 // report/gait_prediction_report.hpp.
 // While IPOPT runs, the last iterate is kept on disk every 10 iterations (`iterate_file`), so a
@@ -47,7 +47,7 @@ struct GaitPredictionOptions {
   // a guess that is no solution (the quasi-random guess, a .mot) and for a resumed solve's state.
   bool warm_start = false;
   // A trajectory guess without a column for a free coordinate: an error (false), or the
-  // coordinate at its default (true; spec §4.8.2 holds e.g. mtj at 0).
+  // coordinate at its default (true; Falisse et al. 2019, data-informed guess holds e.g. mtj at 0).
   bool guess_hold_missing = false;
   std::filesystem::path out_root = "results";  // the case goes to out_root/<study>/<case>
   std::filesystem::path out_dir;               // if given, exactly here instead
@@ -66,7 +66,7 @@ struct GaitPredictionOptions {
 // problems' are). docs/gait.md "Starting from a coarser mesh" has the measurements.
 const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& warm_start_ipopt_options();
 
-// The full gait cycle rebuilt from a half-cycle solution (spec §4.10), 2N rows.
+// The full gait cycle rebuilt from a half-cycle solution (docs/gait.md), 2N rows.
 struct GaitCycle {
   Eigen::VectorXd time;                       // s, from 0 in steps of h
   Eigen::MatrixXd q, qdot, qddot;             // rows x model coordinates (SI)

@@ -1,10 +1,10 @@
-// The predictive gait simulation as an NLP (spec gait.md §4, PredSim's formulation): half a gait
+// The predictive gait simulation as an NLP (Falisse et al. 2019; D'Hondt et al. 2024, PredSim's formulation): half a gait
 // cycle with left-right symmetry, free final time, imposed average speed, third-order Radau
 // direct collocation of activation, contraction and skeletal dynamics with their slack controls,
-// arm actuators, anti-collision distances, and the objective of §4.6 (metabolic rate, activations,
+// arm actuators, anti-collision distances, and the objective of D'Hondt et al. 2024, objective (metabolic rate, activations,
 // joint accelerations, limit torques, arm excitations and slack terms, per metre walked).
 //
-// Variables (scaled: value / scale), in PredSim's order of blocks (§4.3): t_f; a and fT at the mesh
+// Variables (scaled: value / scale), in PredSim's order of blocks (Falisse et al. 2019): t_f; a and fT at the mesh
 // and collocation points; q and qdot of the free (unlocked) coordinates at mesh and collocation
 // points; actuator activations a_act likewise; per interval the activation rates v_A and the
 // actuator excitations e_act; per collocation point the tendon force rates dfT and the
@@ -36,7 +36,7 @@ namespace footbench {
 
 struct GaitWeights {
   double metabolic = 500, activation = 2000, joint_acceleration = 50000, limit_torque = 1000,
-         slack = 0.001, arm_excitation = 1e6;  // spec §4.6, PS getDefaultSettings.m
+         slack = 0.001, arm_excitation = 1e6;  // D'Hondt et al. 2024, objective, PS getDefaultSettings.m
 };
 
 struct DistanceConstraint {
@@ -49,7 +49,7 @@ struct GaitOcpSettings {
   double speed = 1.33;  // m/s, average forward speed
   double final_time_lower = 0.1, final_time_upper = 2.0;  // s; the half cycle's upper bound is half
   double activation_lower = 0.05, activation_upper = 1.0;
-  double tendon_force_upper = 25;  // spec §4.7 item 6, §9 Q3 (PredSim as run)
+  double tendon_force_upper = 25;  // Falisse et al. 2019, bounds and scaling; docs/gait.md; docs/decisions.md (PredSim as run)
   double tendon_force_scale = 5, activation_rate_scale = 100, tendon_rate_scale = 100,
          tendon_rate_bound = 100;
   GaitWeights weights;
@@ -57,7 +57,7 @@ struct GaitOcpSettings {
   CoordinateBoundRules bounds;
   std::vector<DistanceConstraint> distances;
   std::vector<std::string> fixed_activation_muscles;  // nerve block: a = activation_lower, v_A = 0
-  bool guess_velocity_quirk = true;  // spec §4.8.1, §9 Q5
+  bool guess_velocity_quirk = true;  // Falisse et al. 2019, quasi-random guess; docs/decisions.md
   int threads = 0;                   // collocation points in parallel; 0: every core
   // The Hessian of the Lagrangian by differences of the exact gradient and Jacobian along the
   // problem's structure (ocp/differenced_hessian.hpp; hessian_recovery() below); false: none
@@ -116,12 +116,12 @@ class GaitOcp : public ocp::Nlp {
   std::string constraint_name(int row) const override;  // "Hill residual[soleus_r] at collocation point 2 of interval 7"
 
   // Starting points (scaled variables).
-  std::vector<double> quasi_random_guess() const;               // spec §4.8.1
+  std::vector<double> quasi_random_guess() const;               // Falisse et al. 2019, quasi-random guess
   // The same with the hips in antiphase, +-amplitude [rad] (see the .cpp).
   std::vector<double> antiphase_guess(double amplitude = 0.3) const;
-  std::vector<double> guess_from_trajectory(const CoordinateTrajectory& t) const;  // §4.8.2
+  std::vector<double> guess_from_trajectory(const CoordinateTrajectory& t) const;  // Falisse et al. 2019, data-informed guess
   void set_starting_point(std::vector<double> x);
-  // Quasi-random t_f0 for a speed (PredSim's speed table, §4.8.1).
+  // Quasi-random t_f0 for a speed (PredSim's speed table, Falisse et al. 2019, quasi-random guess).
   static double quasi_random_final_time(double speed);
 
   // Where every second derivative of the Lagrangian is and how it is read: 2 n_q + 8 directions,
@@ -147,7 +147,7 @@ class GaitOcp : public ocp::Nlp {
   const std::vector<int>& free_coordinates() const { return free_; }
   const std::vector<int>& actuators() const { return actuators_; }
   int mesh_intervals() const { return N_; }
-  // Counts of equalities and inequalities (for the sizes test against spec §5.1).
+  // Counts of equalities and inequalities (for the sizes test against docs/gait.md).
   int num_equalities() const;
   int num_inequalities() const;
 

@@ -42,7 +42,7 @@ struct GaitGuess {
   std::string text() const;          // as written in the study ("quasi_random", ...)
 };
 
-// An extra coordinate moment added to the model by the case (the insole of spec gait.md §7).
+// An extra coordinate moment added to the model by the case (the insole of D'Hondt et al. 2024).
 struct AddedCoordinateMoment {
   std::string law;                     // a coordinate-moment law of the registry
   std::vector<std::string> coordinates;

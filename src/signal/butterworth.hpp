@@ -1,6 +1,6 @@
 // Zero-phase low-pass filtering of sampled trajectories: a 2nd-order Butterworth low-pass applied
 // forward and backward, as MATLAB's butter + filtfilt (PredSim VariousFunctions/getIK.m filters
-// measured coordinates so, 6 Hz; spec gait.md §4.8.2). Depends only on Eigen.
+// measured coordinates so, 6 Hz; Falisse et al. 2019, data-informed guess). Depends only on Eigen.
 //
 // Design (bilinear transform with pre-warping, = MATLAB butter(2, fc/(fs/2))): K = tan(pi fc/fs),
 //   D = 1 + sqrt(2) K + K^2,  b = [K^2, 2 K^2, K^2] / D,  a = [1, 2 (K^2 - 1) / D, (1 - sqrt(2) K + K^2) / D].

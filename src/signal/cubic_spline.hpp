@@ -9,8 +9,8 @@
 //   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 [(y_{i+1} - y_i)/h_i - (y_i - y_{i-1})/h_{i-1}],
 // closed by the end conditions:
 //   not-a-knot  S''' continuous at x_1 and x_{n-1} (the first two and the last two intervals are
-//               one cubic each), as MATLAB's spline(x, y) (PredSim getIK.m uses it; spec gait.md
-//               §4.8.2). Reproduces any cubic exactly. Outside [x_0, x_n] the end cubics continue
+//               one cubic each), as MATLAB's spline(x, y) (PredSim getIK.m uses it;
+//               Falisse et al. 2019, data-informed guess). Reproduces any cubic exactly. Outside [x_0, x_n] the end cubics continue
 //               (MATLAB ppval's extrapolation).
 //   periodic    S, S', S'' equal at x_0 and x_n; requires y_n == y_0 exactly (the caller closes
 //               the cycle); t outside [x_0, x_n] is wrapped by the period x_n - x_0.

@@ -3,7 +3,7 @@
 // forces/applied_forces.hpp, and the path geometry), and compared with the laws written out by
 // hand here and solved by bisection.
 //   (a) a ball on a vertical slider pressed into the floor: f_contact(d) = W + m g, so the
-//       penetration is the inverse of the smooth Hertz law (foot-model.md §4.2);
+//       penetration is the inverse of the smooth Hertz law (Hunt & Crossley 1975; Serrancolí et al. 2019);
 //   (b) a lever on a hinge held by one linear ligament under a known moment: F(l(q)) r(q) = M.
 #include <gtest/gtest.h>
 
@@ -173,7 +173,7 @@ struct BallResidual {
   }
 };
 
-// The smooth Hertz force of foot-model.md §4.2 written out by hand (Simbody
+// The smooth Hertz force of Hunt & Crossley 1975; Serrancolí et al. 2019 written out by hand (Simbody
 // SmoothSphereHalfSpaceForceImpl with OpenSim's defaults cf = 1e-5, bd = 300, bv = 50), at zero
 // velocity: f = 4/3 k sqrt(R k) (d^2 + cf)^(3/4) (1 + tanh(bd d))/2 * (1 + tanh(bv 2/(3 c)))/2.
 double hertz_by_hand(double d, double R, double E = 1e7, double c = 2.0) {
@@ -209,7 +209,7 @@ TEST(BallOnVerticalSlider, PenetrationIsTheInverseOfTheHertzLaw) {
 }
 
 // The offset sphere centre changes nothing for a pure translation (the application point of a
-// force on a translation coordinate does not matter, foot-model.md §3 "Load").
+// force on a translation coordinate does not matter, D'Hondt et al. 2024 static tests).
 TEST(BallOnVerticalSlider, SphereOffsetDoesNotChangeTheBalance) {
   const Model m = load_model_from_string(ball_model(), "ball.toml");
   const Model centred = load_model_from_string(ball_model(), "ball.toml",
@@ -222,7 +222,7 @@ TEST(BallOnVerticalSlider, SphereOffsetDoesNotChangeTheBalance) {
 
 // (b) A lever on a z hinge at the origin, held by one ligament from the ground point A = (0, a, 0)
 // to the lever point B = (b, 0, 0): l(q)^2 = a^2 + b^2 - 2 a b sin q, moment arm
-// r(q) = -dl/dq = a b cos q / l. Linear ligament law (PlantarFasciaLinear, foot-model.md §5.3.4):
+// r(q) = -dl/dq = a b cos q / l. Linear ligament law (PlantarFasciaLinear, docs/laws.md):
 // F = E A0 / l_s (l - l_s) (tanh(g (l - l_s) - o) + 1)/2. Gravity along the hinge axis does no
 // work on it, so the only other generalized force is the applied moment M (negative: it lengthens
 // the ligament) and equilibrium is F(l(q)) r(q) + M = 0.

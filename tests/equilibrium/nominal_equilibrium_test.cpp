@@ -1,9 +1,9 @@
 // The static equilibrium of the nominal model (models/dhondt2024_4seg.toml) solved by the real
 // StaticSolver: checks that do not trust the solver's own residuals.
 //   - whole-chain vertical balance: the sum of the contact forces equals load + total weight
-//     (spec experiments.md §1.1: 4.80 kg, 47.08 N) and the virtual-work check of every balance;
+//     (D'Hondt et al. 2024 static tests: 4.80 kg, 47.08 N) and the virtual-work check of every balance;
 //   - the paper's horizontal condition at activation 0 (ankle centre below the knee => tibia
-//     vertical: tilt = list = 0, the tibia has no other offset, foot-model.md §3);
+//     vertical: tilt = list = 0, the tibia has no other offset, D'Hondt et al. 2024 static tests);
 //   - how the toes are held: q_mtp = theta - 0.4751 q_mtj (paper), or the toes segment pitched at
 //     theta (toe_hold = fixed_orientation);
 //   - the residual Jacobian Ceres uses (autodiff through static_residuals) against central finite
@@ -69,7 +69,7 @@ const KerSweep& ker_sweep() {
 }
 
 TEST(NominalModelWeight, IsTheSpecsFourPointEightKilograms) {
-  // Spec experiments.md §1.1: tibia 3.0056, talus 0.1146, calcn 0.6123, midfoot 0.2955,
+  // D'Hondt et al. 2024 static tests: tibia 3.0056, talus 0.1146, calcn 0.6123, midfoot 0.2955,
   // forefoot 0.4988, toes 0.2742 kg; gravity 9.80665 => 4.8010 kg, 47.08 N (rounded).
   const Model& m = nominal().model;
   double mass = 0;
@@ -213,7 +213,7 @@ TEST(SolveThatCannotSucceed, OneIterationIsReportedFailedWithItsReason) {
 }
 
 TEST(SolveThatCannotSucceed, LoadBeyondTheTibiaHeightBoundIsKeptAsFailedInTheSweep) {
-  // 1e6 N would push the tibia below ty = 0.40 m (the spec's lower bound, foot-model.md §3):
+  // 1e6 N would push the tibia below ty = 0.40 m (the spec's lower bound, D'Hondt et al. 2024 static tests):
   // the bounded solve stops on the bound with the vertical balance unmet.
   SolveOptions o;
   o.max_substep_depth = 1;  // keep the test fast: two bisections are enough to fail

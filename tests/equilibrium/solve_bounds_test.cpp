@@ -1,7 +1,7 @@
 // Every solve is bounded (SolveOptions, equilibrium/static_solver.hpp): a point that hits a bound
 // fails with that bound as its reason, and the points after the sweep's budget, or after a run of
 // failures, fail as "not attempted". Loads of 1e6 N and more cannot be carried (the tibia sits on
-// its lower height bound, foot-model.md §3), so every such point fails.
+// its lower height bound, D'Hondt et al. 2024 static tests), so every such point fails.
 #include <gtest/gtest.h>
 
 #include "equilibrium/static_solver.hpp"

@@ -1,5 +1,5 @@
 // The qualitative findings of D'Hondt et al. (2024) Fig 2, on the nominal model with the paper's
-// protocol (experiments/*.toml, spec experiments.md §2-§4). Slow: each suite runs one whole
+// protocol (experiments/*.toml, Ker et al. 1987; Yawar et al. 2021; Welte et al. 2018; D'Hondt et al. 2024 Fig 2). Slow: each suite runs one whole
 // experiment (shared with the golden and agreement suites in the same process).
 #include <gtest/gtest.h>
 
@@ -90,7 +90,7 @@ StiffnessRatio welte_ratio(const std::string& group, const std::string& column) 
 
 // The paper's finding, reproduced with the navicular height AS THE PAPER COMPUTED IT
 // (compression_norm_published_1: 3dpredictsim getNavicularHeight.m multiplies every joint angle
-// by pi/180 although they are already radians, spec experiments.md §1.7): with baseline
+// by pi/180 although they are already radians, D'Hondt et al. 2024 static tests): with baseline
 // activation 0.01 the dorsiflexed toes (+30) give a less stiff arch (more compression), as Welte
 // et al. measured; without activation the effect reverses. With the radians bug the "navicular
 // drop" is mostly the drop of the tibia, so this reproduces the published figure, not a

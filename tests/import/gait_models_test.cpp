@@ -1,6 +1,6 @@
 // The three whole-body models (models/dhondt2024_4seg_gait.toml, dhondt2024_3seg_gait.toml,
 // gait1018.toml): each committed file is exactly the importer output of its .osim and settings,
-// and the loaded models match the .osim facts of spec gait.md §1.1, §1.4.1, §1.6, §6.2 and the
+// and the loaded models match the .osim facts of D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres; Falisse et al. 2019, arm actuators; models/opensim/README.md, gait1018 and the
 // tables of ../shared/gait (muscles_*.csv: tendon stiffness, passive shift, specific tension,
 // slow-twitch ratio, F_max, l_opt, mass; ocp_coordinates_*.csv: coordinate order, damping,
 // stiffness, limit torques, actuators; coordinate_limit_torque_coefficients.csv). The CSVs keep
@@ -129,7 +129,7 @@ PathCounts path_counts(const Model& m) {
   return c;
 }
 
-// Spec gait.md §1.1 (the element table) and §1.6.
+// D'Hondt et al. 2024 model (the element table) and Falisse et al. 2019, arm actuators.
 TEST_F(GaitModels, FourSegmentCountsAreThoseOfSpecSection11) {
   const Model& m = get(k4seg);
   EXPECT_EQ(m.bodies.size(), 25u);  // 24 and ground
@@ -188,12 +188,12 @@ TEST_F(GaitModels, ThreeSegmentIsTheFourSegmentWithTheMidtarsalWelded) {
   EXPECT_EQ(p.conditional, 26);
   EXPECT_EQ(p.moving, 8);
   EXPECT_EQ(p.wraps, 2);  // flex_hal per side
-  // No muscle moments on the MTPs (spec gait.md §1.5 Exception, §1.9).
+  // No muscle moments on the MTPs (De Groote et al. 2016; docs/gait.md; D'Hondt et al. 2024, 3-segment model).
   EXPECT_EQ(m.gait.no_muscle_moment_coordinates,
             (std::vector<int>{m.coordinate_index("mtp_angle_r"), m.coordinate_index("mtp_angle_l")}));
 }
 
-// Spec gait.md §6.2.
+// models/opensim/README.md, gait1018.
 TEST_F(GaitModels, Gait1018IsThePlanarModelOfSpecSection62) {
   const Model& m = get(kGait1018);
   EXPECT_EQ(m.bodies.size(), 13u);
@@ -236,8 +236,8 @@ TEST_F(GaitModels, Gait1018IsThePlanarModelOfSpecSection62) {
     EXPECT_EQ(s.law_spec.parameters.at("stiffness"), 3067776.0) << s.name;
 }
 
-// Spec gait.md §1.4.1: every force E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m,
-// v_t = 0.2 m/s (the .osim), cf = 1e-5, bd = 300, bv = 50 (OpenSim defaults); gait1018 E as §6.2.
+// D'Hondt et al. 2024 contact spheres: every force E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m,
+// v_t = 0.2 m/s (the .osim), cf = 1e-5, bd = 300, bv = 50 (OpenSim defaults); gait1018 E as models/opensim/README.md, gait1018.
 TEST_F(GaitModels, ContactParametersOfSpecSection141) {
   for (const GaitModel* g : {&k4seg, &k3seg, &kGait1018}) {
     const Model& m = get(*g);
@@ -306,7 +306,7 @@ void expect_muscles_match_csv(const Model& m, const GaitModel& g, double expecte
   EXPECT_NEAR(total, expected_total_kg, total_tolerance_kg);
 }
 
-// Spec gait.md §3.3: the 94 masses sum to 12.73 kg (printed to 2 decimals).
+// Falisse et al. 2019, muscle mass: the 94 masses sum to 12.73 kg (printed to 2 decimals).
 TEST_F(GaitModels, FourSegmentMusclesMatchTheSharedTable) {
   expect_muscles_match_csv(get(k4seg), k4seg, 12.73, 0.005);
 }
@@ -408,8 +408,8 @@ TEST_F(GaitModels, ContactFrictionIsTheSmoothSaturation) {
   }
 }
 
-// The midtarsal ligaments and the plantar fasciae (spec gait.md §1.8, foot-model.md §5.1, §6.1,
-// §6.2).
+// The midtarsal ligaments and the plantar fasciae (D'Hondt et al. 2024, plantar fascia and midtarsal ligaments; D'Hondt et al. 2024 plantar fascia; D'Hondt et al. 2024 midtarsal ligaments,
+// models/opensim/README.md, gait1018).
 TEST_F(GaitModels, FourSegmentFootPassiveElements) {
   const Model& m = get(k4seg);
   for (const PathForceElement& f : m.plantar_fasciae) {

@@ -1,7 +1,7 @@
 // The nominal model: re-import the published D'Hondt et al. (2024) 4-segment .osim with the
 // committed paper settings, require the committed models/dhondt2024_4seg.toml to be exactly that
-// output, and spot-check imported numbers against the spec tables (foot-model.md §1, §2, §4.1,
-// §5.1, §6.1, §7.1, §7.3). Values the spec prints with full precision (16-17 significant digits)
+// output, and spot-check imported numbers against the spec tables (D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres,
+// D'Hondt et al. 2024 plantar fascia; D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model). Values the spec prints with full precision (16-17 significant digits)
 // are copies of the .osim and must match exactly; values it prints rounded must match to half a
 // unit of the last printed digit.
 #include <gtest/gtest.h>
@@ -129,7 +129,7 @@ TEST_F(NominalImport, BodiesMatchSpecTable1) {
     expect_vec(b["inertia"], r.inertia);
     total += b["mass"].value<double>().value();
   }
-  EXPECT_NEAR(total, 4.801138563, 5e-10);  // spec §1 sum, printed to 9 decimals
+  EXPECT_NEAR(total, 4.801138563, 5e-10);  // D'Hondt et al. 2024 model sum, printed to 9 decimals
   EXPECT_EQ(entry(doc(), "frames", "femur_r")["name"].value<std::string>(), "femur_r");
   expect_vec(doc()["gravity"], {"0", "-9.80665", "0"});
 }
@@ -184,10 +184,10 @@ TEST_F(NominalImport, JointsAndCoordinatesMatchSpecTable2) {
   const toml::table& kc = entry(doc(), "coordinates", "knee_angle_r");
   expect_vec(kc["range"], {"-2.0943951", "0.17453293"});
   EXPECT_TRUE(kc["clamped"].value<bool>().value());
-  // Settings: static-test knee angle, locked (spec §3).
+  // Settings: static-test knee angle, locked (D'Hondt et al. 2024 static tests).
   EXPECT_EQ(kc["default"].value<double>(), -std::numbers::pi / 2);
   EXPECT_TRUE(kc["locked"].value<bool>().value());
-  // The rig (spec §2 notes, §3).
+  // The rig (D'Hondt et al. 2024 model; D'Hondt et al. 2024 static tests).
   const toml::table& rig = entry(doc(), "joints", "ground_tibia");
   EXPECT_EQ(rig["type"].value<std::string>(), "rig6");
   EXPECT_EQ(rig["parent"].value<std::string>(), "ground");
@@ -199,7 +199,7 @@ TEST_F(NominalImport, JointsAndCoordinatesMatchSpecTable2) {
   EXPECT_EQ(entry(doc(), "coordinates", "tibia_ty")["default"].value<double>(), 0.49);
 }
 
-// The inverted knee puts the femur points where spec §7.3 computes them: p_tib =
+// The inverted knee puts the femur points where D'Hondt et al. 2024 model computes them: p_tib =
 // Rz(q)^T (p_femur - t_knee) at q = -pi/2 (printed to 6 decimals).
 TEST_F(NominalImport, InvertedKneeGivesTheSpecGastrocnemiusOriginsInTheTibia) {
   const toml::table& knee = entry(doc(), "joints", "knee_r");
@@ -258,7 +258,7 @@ TEST_F(NominalImport, ContactMatchesSpecSection4) {
     EXPECT_EQ(p["dynamic_friction"].value<double>(), 0.8);
     EXPECT_EQ(p["viscous_friction"].value<double>(), 0.5);
     EXPECT_EQ(p["transition_velocity"].value<double>(), 0.2);
-    // Absent in the file: OpenSim defaults (spec §4.1, OS).
+    // Absent in the file: OpenSim defaults (SmoothSphereHalfSpaceForce).
     EXPECT_EQ(p["constant_contact_force"].value<double>(), 1e-5);
     EXPECT_EQ(p["hertz_smoothing"].value<double>(), 300.0);
     EXPECT_EQ(p["hunt_crossley_smoothing"].value<double>(), 50.0);
@@ -285,7 +285,7 @@ TEST_F(NominalImport, PlantarFasciaMatchesSpecSection5) {
   EXPECT_EQ(wraps[0]["cylinder"].value<std::string>(), "MetatarsalHead_r");
   EXPECT_EQ(wraps[0]["range"][0].value<int64_t>(), 0);
   EXPECT_EQ(wraps[0]["range"][1].value<int64_t>(), 1);
-  // The cylinder (spec §1).
+  // The cylinder (D'Hondt et al. 2024 model).
   const toml::table& cyl = entry(doc(), "wrap_cylinders", "MetatarsalHead_r");
   EXPECT_EQ(cyl["body"].value<std::string>(), "forefoot_r");
   expect_vec(cyl["translation"], {"0.065", "-0.015", "-0.02"});
@@ -321,10 +321,10 @@ TEST_F(NominalImport, LigamentsMatchSpecTable61) {
     EXPECT_EQ(l["group"].value<std::string>(), r.group) << r.name;
     expect_printed(l["slack_length"].value<double>().value(), r.slack);
     expect_printed(l["area"].value<double>().value(), r.area_mm2, 1e-6);
-    EXPECT_EQ(l["law"].value<std::string>(), "LigamentGefen2002ExponentialLinear");  // §11.3
+    EXPECT_EQ(l["law"].value<std::string>(), "LigamentGefen2002ExponentialLinear");  // docs/decisions.md
     EXPECT_FALSE(l["wraps"]);
   }
-  // Paths: LongPlantar1 calcn -> midfoot -> forefoot, CCP1 calcn -> midfoot (spec §6.1).
+  // Paths: LongPlantar1 calcn -> midfoot -> forefoot, CCP1 calcn -> midfoot (D'Hondt et al. 2024 midtarsal ligaments).
   const auto lp1 = entry(doc(), "ligaments", "LongPlantar1_r")["path"];
   ASSERT_EQ(lp1.as_array()->size(), 3u);
   expect_vec(lp1[0]["location"], {"0.03589548253", "-0.01009525184", "0.00200752147"});

@@ -42,7 +42,7 @@ class StorageFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
-// The published file (gait.md §4.8.2): name line, version, nRows=100, nColumns=32, inDegrees=no,
+// The published file (Falisse et al. 2019, data-informed guess): name line, version, nRows=100, nColumns=32, inDegrees=no,
 // a header row with leading spaces and a trailing tab, space-padded values. Values as printed
 // in the file (8 decimals, compared exactly: from_chars is correctly rounded).
 TEST_F(StorageFile, ReadsPublishedInverseKinematics) {
@@ -66,7 +66,7 @@ TEST_F(StorageFile, ReadsPublishedInverseKinematics) {
 }
 
 // Written and read back: the same columns, flags and every value bit for bit (shortest
-// round-trip text), with the header of spec gait.md §8.
+// round-trip text), with the header of docs/results-format.md.
 TEST_F(StorageFile, WrittenFileReadsBackExactly) {
   StorageTable t = read_storage(kIkFile);
   t.data(3, 5) = 1.0 / 3.0;

@@ -1,4 +1,4 @@
-// Coordinate passive moments (laws/coordinate_limit_torque.hpp) against spec foot-model.md §8.
+// Coordinate passive moments (laws/coordinate_limit_torque.hpp) against Falisse et al. 2019, coordinate limit torques.
 #include "laws/coordinate_limit_torque.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace {
 
 using test::expect_derivative_matches_fd;
 
-// Spec §8 coefficient rows (K1, K2, K3, K4, theta1, theta2).
+// Falisse et al. 2019, coordinate limit torques coefficient rows (K1, K2, K3, K4, theta1, theta2).
 const std::map<std::string, std::map<std::string, double>> kJoints = {
     {"ankle", {{"K1", -2.03}, {"K2", 38.11}, {"K3", 0.18}, {"K4", -12.12}, {"theta1", -0.74}, {"theta2", 0.52}}},
     {"subtalar", {{"K1", -60.21}, {"K2", 16.32}, {"K3", 60.21}, {"K4", -16.32}, {"theta1", -0.65}, {"theta2", 0.65}}},
@@ -28,7 +28,7 @@ CoordinateMomentLaw limit_torque(const std::string& joint) {
 
 double deg(double d) { return d * std::numbers::pi / 180.0; }
 
-// Spec §8 reference table; tolerance half a unit of each printed last digit (e.g. "4.597e5" ->
+// Falisse et al. 2019, coordinate limit torques reference table; tolerance half a unit of each printed last digit (e.g. "4.597e5" ->
 // 50 N m, "2.3e-5" -> 5e-7 N m, "0" -> 0.5 N m for the exactly cancelling subtalar at 0).
 TEST(CoordinateLimitTorque, MomentsMatchSpecTableAnkleSubtalarMtjMtp) {
   struct Row {

@@ -1,5 +1,5 @@
-// Ligament laws after Gefen 2002 (laws/ligament_gefen2002_*.hpp) against spec foot-model.md §6.2
-// and §6.3, and Jet derivatives in every branch.
+// Ligament laws after Gefen 2002 (laws/ligament_gefen2002_*.hpp) against Gefen 2002
+// and D'Hondt et al. 2024, lumped midtarsal moment, and Jet derivatives in every branch.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,7 @@ L make(const std::map<std::string, double>& p = {}) {
   return std::get<L>(make_path_force_law(L::kName, p, "t", "ligaments[LP1]"));
 }
 
-// Spec §6.2 sigma table [MPa], printed to 3 decimals (tolerance 0.0005 MPa = 500 Pa); the
+// Gefen 2002 sigma table [MPa], printed to 3 decimals (tolerance 0.0005 MPa = 500 Pa); the
 // polynomial at 1.30 is printed "-86.8" (0.05 MPa) and at 1.0 "0". One entry differs from the
 // spec: the polynomial at 1.02 is 1.201490 MPa (independent evaluation), which rounds to 1.201;
 // the spec prints 1.202 (rounded twice, via 1.2015). We test 1.201.
@@ -40,7 +40,7 @@ TEST(LigamentGefen2002, StressMatchesSpecTableExpFitAndPolynomial) {
 }
 
 // The raw polynomial: 0 below slack, ~0 at slack (coefficients ~5e12 Pa cancel; Horner error
-// ~1e-3 Pa), peak ~28.3 MPa near lambda 1.208, negative above ~1.262 (spec §6.2).
+// ~1e-3 Pa), peak ~28.3 MPa near lambda 1.208, negative above ~1.262 (Gefen 2002).
 TEST(LigamentGefen2002, PolynomialIsZeroAtSlackAndTurnsNegativeAbovePeak) {
   const auto poly = make<LigamentGefen2002Polynomial>();
   EXPECT_EQ(poly.stress(0.99), 0.0);
@@ -66,7 +66,7 @@ TEST(LigamentGefen2002, ExponentialForceIsClampedBelowC3) {
 }
 
 // 3dpredictsim table law: 0 below lambda = 1, exp fit on [1, 1.2], linear above with sigma(1.2) =
-// 32.639 MPa and slope 333.39 MPa (spec §6.3, printed digits), computed from c1..c3.
+// 32.639 MPa and slope 333.39 MPa (D'Hondt et al. 2024, lumped midtarsal moment, printed digits), computed from c1..c3.
 TEST(LigamentGefen2002, ExponentialLinearContinuesWithSlopeAtSwitch) {
   const auto el = make<LigamentGefen2002ExponentialLinear>();
   EXPECT_MATCHES_PRINTED(el.sigma_lin * 1e-6, "32.639", "sigma(1.2)");
@@ -88,7 +88,7 @@ TEST(LigamentGefen2002, ExponentialLinearContinuesWithSlopeAtSwitch) {
   EXPECT_NEAR(el11.stress(1.15), el11.sigma_lin + 0.05 * el11.sigma_lin_slope, 1e-6);
 }
 
-// Below 1.2 the two model laws agree where sigma > 0 (spec §6.3: within 0.1 N m for |q| <= 15 deg).
+// Below 1.2 the two model laws agree where sigma > 0 (D'Hondt et al. 2024, lumped midtarsal moment: within 0.1 N m for |q| <= 15 deg).
 TEST(LigamentGefen2002, TableLawEqualsPredSimLawBetweenC3And1p2) {
   const auto ex = make<LigamentGefen2002Exponential>();
   const auto el = make<LigamentGefen2002ExponentialLinear>();
@@ -115,7 +115,7 @@ TEST(LigamentGefen2002, JetDerivativesMatchFiniteDifferencesInEveryBranch) {
   }
 }
 
-// PredSim's smooth switch (smoothIf over w = 0.1 MPa, spec foot-model.md §6.2), by hand:
+// PredSim's smooth switch (smoothIf over w = 0.1 MPa, Gefen 2002), by hand:
 // S(0) = 1/2 (1 - tanh(pi)) = 1/2 (1 - 0.99627208) = 0.00186396, S(w/2) = 1/2, S(w) = 0.99813604; far
 // above slack the force is the clamped law's to rounding; F and dF/dl are continuous through
 // lambda = c3, where the clamped law's slope jumps from 0 to c1 c2 A / l_s.

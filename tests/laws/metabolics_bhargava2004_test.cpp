@@ -1,6 +1,6 @@
 // Bhargava et al. (2004) metabolic rate as PredSim smooths it (laws/metabolics_bhargava2004.hpp)
 // against hand computations, an unsmoothed Bhargava model written here, the heat floor, and Jet
-// derivatives (spec gait.md §3).
+// derivatives (Bhargava et al. 2004).
 #include "laws/metabolics_bhargava2004.hpp"
 
 #include <gtest/gtest.h>
@@ -190,7 +190,7 @@ TEST(Bhargava2004Metabolics, JetDerivativesMatchFiniteDifferences) {
   }
 }
 
-// Basal 1.2 W/kg (spec §3.2 item 9): 75 kg -> 90 W.
+// Basal 1.2 W/kg (Bhargava et al. 2004): 75 kg -> 90 W.
 TEST(Bhargava2004Metabolics, BasalRateIsProportionalToBodyMass) {
   EXPECT_NEAR(basal_metabolic_rate(75.0), 90.0, 1e-12);
 }

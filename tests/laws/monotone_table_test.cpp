@@ -179,14 +179,14 @@ TEST_F(LawTableFile, BadTablesGiveInputErrorNamingFileRowColumnAndValue) {
                      (dir_ / "absent.csv").string() + ": file: no such file");
 }
 
-// Spec §6.3 PredSim-law column (N m) at q_mtj = -30..30 deg, as a lumped midtarsal moment table:
+// D'Hondt et al. 2024, lumped midtarsal moment PredSim-law column (N m) at q_mtj = -30..30 deg, as a lumped midtarsal moment table:
 // the law reproduces every row, stays within each interval's bracket (data are decreasing), and
 // extrapolates linearly by default.
 TEST_F(LawTableFile, MidtarsalMomentTableThroughRegistry) {
   const double q_deg[] = {-30, -25, -20, -15, -10, -5, 0, 2.5, 5, 7.5, 10, 12.5, 15, 17.5, 20, 25, 30};
   const double m[] = {40.620, 24.369, 14.039, 7.607, 3.679, 1.307, -0.003, -0.153, -3.416,
                       -7.423, -12.395, -18.227, -25.129, -33.366, -43.282, -69.996, -110.338};
-  std::string text = "# spec foot-model.md 6.3, M_lig PredSim law\nangle_rad,moment_Nm\n";
+  std::string text = "# lumped midtarsal moment, PredSim law\nangle_rad,moment_Nm\n";
   for (int i = 0; i < 17; ++i) text += test::to_csv_number(q_deg[i] * std::numbers::pi / 180.0) + "," + test::to_csv_number(m[i]) + "\n";
   write("mtj.csv", text);
   const std::string model = (dir_ / "model.toml").string();  // the table is relative to it

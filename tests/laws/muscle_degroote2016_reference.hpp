@@ -1,4 +1,4 @@
-// Spec foot-model.md §7.1 parameters and §7.4 reference values of the 13 foot muscles, shared by
+// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference values of the 13 foot muscles, shared by
 // the static (muscle_degroote2016_test.cpp) and dynamic (muscle_degroote2016_dynamics_test.cpp)
 // muscle tests.
 #pragma once
@@ -14,14 +14,14 @@ namespace footbench::test {
 
 struct MuscleRow {
   const char* name;
-  double fmax, l_opt, l_ts, alpha0, kT;  // spec §7.1
-  double l_mt;                            // m, spec §7.4 (5 decimals)
+  double fmax, l_opt, l_ts, alpha0, kT;  // D'Hondt et al. 2024 model
+  double l_mt;                            // m, De Groote et al. 2016, static solution (5 decimals)
   const char* f_a0;                       // N at a = 0
   const char* f_a1;                       // N at a = 0.01
   const char* lm_a1;                      // lM~ at a = 0.01
 };
 
-// Spec §7.1 parameters and §7.4 reference pose values.
+// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference pose values.
 inline const MuscleRow kRows[] = {
     {"med_gas", 1870, 0.057094579516889093, 0.37111476685977907, 0.29670597, 17.5, 0.40819, "7.56", "17.82", "0.681"},
     {"lat_gas", 820, 0.060872633872223796, 0.36143126361632877, 0.13962634, 17.5, 0.40528, "4.13", "9.39", "0.700"},
@@ -50,7 +50,7 @@ inline HillParameters params(const MuscleRow& r) {
   return p;
 }
 
-// Spec §7.4: F_T from a static Hill solution at the tabulated l_MT, at a = 0 and 0.01.
+// De Groote et al. 2016, static solution: F_T from a static Hill solution at the tabulated l_MT, at a = 0 and 0.01.
 // solve_fT(p, l_mt, a) returns the normalised tendon force. The l_MT column is rounded to 5
 // decimals (+-5e-6 m), so the tolerance is |dF_T/dl_MT| * 5e-6 m + 0.005 N (the F_T rounding);
 // dF_T/dl_MT is computed here by central differences of the solver (step 1e-6 m) and ranges from

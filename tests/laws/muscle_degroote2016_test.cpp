@@ -1,5 +1,5 @@
-// De Groote 2016 Hill muscle (laws/muscle_degroote2016.hpp) against spec foot-model.md §7.1,
-// §7.2 and §7.4.
+// De Groote 2016 Hill muscle (laws/muscle_degroote2016.hpp) against D'Hondt et al. 2024 model,
+// De Groote et al. 2016; De Groote et al. 2016, static solution.
 #include "laws/muscle_degroote2016.hpp"
 
 #include <gtest/gtest.h>
@@ -15,17 +15,17 @@ using test::kRows;
 using test::MuscleRow;
 using test::params;
 
-// Spec §7.2 curve values, printed to 8 (fL, fV) or 5-6 (fPE) significant digits.
+// De Groote et al. 2016 curve values, printed to 8 (fL, fV) or 5-6 (fPE) significant digits.
 TEST(DeGroote2016Muscle, CurveValuesMatchSpec) {
   EXPECT_MATCHES_PRINTED(hill::active_force_length(1.0), "0.99943346", "f_L(1)");
   EXPECT_MATCHES_PRINTED(hill::force_velocity(0.0), "1.00211922", "f_V(0)");
   EXPECT_MATCHES_PRINTED(hill::passive_force_length(0.9, 0.9, 1.0), "0.018567", "f_PE(0.9)");
   EXPECT_MATCHES_PRINTED(hill::passive_force_length(1.0, 0.9, 1.0), "0.036249", "f_PE(1.0)");
-  // Limit at short length: (-1 - p1) / p2 = -9.0e-5 (spec §7.2 item 5).
+  // Limit at short length: (-1 - p1) / p2 = -9.0e-5 (De Groote et al. 2016).
   EXPECT_MATCHES_PRINTED(hill::passive_force_length(-10.0, 0.9, 1.0), "-9.0e-5", "f_PE(-inf)");
 }
 
-// Spec §7.1: s_T = 0.019960790 for kT = 17.5, 0 for kT = 35.
+// D'Hondt et al. 2024 model: s_T = 0.019960790 for kT = 17.5, 0 for kT = 35.
 TEST(DeGroote2016Muscle, TendonShiftMatchesSpec) {
   EXPECT_MATCHES_PRINTED(hill::tendon_shift(17.5), "0.019960790", "s_T(17.5)");
   EXPECT_EQ(hill::tendon_shift(35.0), 0.0);
@@ -50,7 +50,7 @@ double tendon_force(const HillParameters& p, double l_mt, double a) {
   return f.value_or(NAN) * p.max_isometric_force;
 }
 
-// Spec §7.4: F_T from the static Hill solution (test::expect_reference_tendon_forces gives the
+// De Groote et al. 2016, static solution: F_T from the static Hill solution (test::expect_reference_tendon_forces gives the
 // tolerance), and lM~ at a = 0.01 within |dlM~/dl_MT| * 5e-6 m + 0.0005 (l_MT has 5 decimals).
 TEST(DeGroote2016Muscle, StaticTendonForceMatchesSpecAtReferencePose) {
   test::expect_reference_tendon_forces([](const HillParameters& p, double l_mt, double a) {

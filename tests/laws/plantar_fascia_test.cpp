@@ -1,5 +1,5 @@
 // Plantar fascia laws (laws/plantar_fascia_*.hpp, path_force_none.hpp) against spec
-// foot-model.md §5.3, hand-computed values, and Jet derivatives.
+// docs/laws.md, hand-computed values, and Jet derivatives.
 #include <gtest/gtest.h>
 
 #include "laws/registry.hpp"
@@ -10,7 +10,7 @@ namespace {
 
 using test::expect_derivative_matches_fd;
 
-constexpr double kSlack = 0.146;  // m, PF slack length (spec §5.1)
+constexpr double kSlack = 0.146;  // m, PF slack length (D'Hondt et al. 2024 plantar fascia)
 constexpr double kArea = 70e-6;   // m^2, A0 = 70 mm^2
 
 PathForceLaw law(const std::string& name) { return make_path_force_law(name, {}, "t", "pf"); }
@@ -19,7 +19,7 @@ double force_at_strain(const PathForceLaw& l, double strain, double area = kArea
   return path_force(l, kSlack * (1.0 + strain), kSlack, area);
 }
 
-// Spec §5.3 reference table, A0 = 70 mm^2, l_s = 0.146 m. Tolerance: half a unit of the last
+// docs/laws.md reference table, A0 = 70 mm^2, l_s = 0.146 m. Tolerance: half a unit of the last
 // printed digit (0.005 N for two decimals, 0.05 N for "490.0"). One entry differs from the spec:
 // linear at 0.5 % is 121.5945 N (E A0 strain S = 24500 N * 0.005 * 0.99261), which rounds to
 // 121.59; the spec prints 121.60 (rounded twice, via 121.595). We test 121.59.
@@ -48,7 +48,7 @@ TEST(PlantarFascia, ForcesMatchSpecTableNataliGefenSongLinear) {
   }
 }
 
-// Spec §5.3: Natali at 3 % strain with A0 = 24 / 70 / 140 / 210 mm^2 (printed to 0.1 N). The
+// docs/laws.md: Natali at 3 % strain with A0 = 24 / 70 / 140 / 210 mm^2 (printed to 0.1 N). The
 // spec's 2615.4 is 3 x the rounded 871.8; the force is 3 x 871.782 = 2615.347 -> we test 2615.3.
 TEST(PlantarFascia, NataliAtThreePercentScalesWithCrossSection) {
   const PathForceLaw natali = law("PlantarFasciaNatali2010");
@@ -83,7 +83,7 @@ TEST(PlantarFascia, AreaDependenceIsAsDocumented) {
   }
 }
 
-// Hand values (independent evaluation of the spec §5.3 equations: Cheng by a numerical
+// Hand values (independent evaluation of the docs/laws.md equations: Cheng by a numerical
 // derivative of W, Ker as a power sum), printed to 4 significant digits -> half-unit tolerance.
 TEST(PlantarFascia, TanhChengKerMatchHandValues) {
   struct Row {

@@ -1,7 +1,7 @@
-// Kinematics of the whole-body models (spec gait.md §1.2 tests (1) and (2)), through
+// Kinematics of the whole-body models (OpenSim's CustomJoint, Seth et al. 2018 tests (1) and (2)), through
 // calc_kinematics on the committed model files:
 //  (1) at q = 0 the right-foot body origins relative to the tibia origin are those of spec
-//      foot-model.md §2.1 (printed to 6 decimals: tolerance half a unit, 5e-7 m) after composing
+//      D'Hondt et al. 2024 model (printed to 6 decimals: tolerance half a unit, 5e-7 m) after composing
 //      the whole chain from ground (the pelvis, hip and knee at 0 leave the tibia upright);
 //  (2) mirror: with the left leg and arm coordinates equal to the right ones and pelvis list,
 //      rotation, tz, lumbar bending and rotation at 0, each left body origin is the right one with
@@ -31,7 +31,7 @@ Vec3 origin(const Model& m, const Kinematics<double>& ws, const std::string& bod
   return b < 0 ? Vec3::Zero() : ws.X_W[b].p_W_B;
 }
 
-// foot-model.md §2.1 (tibia origin at 0, tibia vertical, all foot angles 0).
+// D'Hondt et al. 2024 model (tibia origin at 0, tibia vertical, all foot angles 0).
 struct Printed {
   const char* body;
   Vec3 position;

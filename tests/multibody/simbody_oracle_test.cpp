@@ -3,7 +3,7 @@
 // mobilizer OpenSim uses for a CustomJoint: rotations as a body-fixed sequence about the given
 // axes, then translations along the inboard frame's axes, qdot = u) and Weld for welds. Compared at
 // random states: mass matrix, bias forces C(q, qdot) qdot, inverse dynamics with gravity, body
-// velocities, and (spec gait.md §1.3) inverse dynamics with Simbody's own
+// velocities, and (Falisse et al. 2019, inverse dynamics) inverse dynamics with Simbody's own
 // SmoothSphereHalfSpaceForce contact against the assembly's contact (forces/applied_forces.hpp).
 // Tolerance 1e-9 relative to the largest entry (issue 9): both sides are exact to rounding.
 #include <gtest/gtest.h>

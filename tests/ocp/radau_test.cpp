@@ -1,4 +1,4 @@
-// Radau IIA collocation of degree 3 (ocp/radau.hpp) against the table of spec gait.md §4.2 and
+// Radau IIA collocation of degree 3 (ocp/radau.hpp) against the table of Radau IIA, Hairer & Wanner 1996 and
 // the exactness properties that define it.
 #include "ocp/radau.hpp"
 

@@ -92,7 +92,7 @@ TEST_F(Fig2Results, KerLoopsAreScaledAsInThePaper) {
   // Tolerance 1e-12: double rounding of two products only.
   EXPECT_NEAR(a.x.front(), 1.164195973 * std::sqrt(65.0 / 85.0) - 1.0, 1e-12);
   EXPECT_NEAR(a.y.front(), 0.026361393 * 65.0 / 85.0, 1e-12);
-  // Loading end point after scaling: 6.726 mm at 2.881 kN (spec experiments.md §5).
+  // Loading end point after scaling: 6.726 mm at 2.881 kN (reference_data/README.md).
   EXPECT_NEAR(a.x[39], 6.726, 5e-4);
   EXPECT_NEAR(a.y[39], 2.881, 5e-4);
   // The unloading branch comes back reversed: the loop ends at its low-force end.

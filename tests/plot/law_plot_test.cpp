@@ -26,7 +26,7 @@ TEST(LawPlot, NataliFasciaMatchesTheSpecTable) {
   ASSERT_EQ(fig.curves.size(), 1u);
   EXPECT_EQ(fig.x_label, "strain l/l_s − 1 (%)");
   EXPECT_EQ(fig.y_label, "tension (N)");
-  // spec foot-model.md §5.3 (A0 = 70 mm², l_s = 0.146 m), quoted to 0.01 N.
+  // docs/laws.md (A0 = 70 mm², l_s = 0.146 m), quoted to 0.01 N.
   const Curve& c = fig.curves[0];
   EXPECT_NEAR(at(c, 0.25), 35.91, 0.01);
   EXPECT_NEAR(at(c, 1.0), 231.22, 0.01);
@@ -45,7 +45,7 @@ TEST(LawPlot, SeveralFasciaLawsOverlaidWithTheirParameters) {
       opt);
   ASSERT_EQ(fig.curves.size(), 3u);
   EXPECT_EQ(fig.curves[1].label, "PlantarFasciaNatali2010 (k = 127010000)");
-  // Gefen 2002 at 2 % and 4 %: 99.19 N and 243.44 N (spec §5.3).
+  // Gefen 2002 at 2 % and 4 %: 99.19 N and 243.44 N (docs/laws.md).
   EXPECT_NEAR(at(fig.curves[2], 2.0), 99.19, 0.01);
   EXPECT_NEAR(at(fig.curves[2], 4.0), 243.44, 0.01);
   // Halving k lowers the force at 4 % strain.
@@ -58,7 +58,7 @@ TEST(LawPlot, HillMuscleCurvesAtOptimalLength) {
   opt.samples = 11;
   const CurveFigure fig = law_curves({parse_law_request("MuscleDeGroote2016", {})}, opt);
   ASSERT_EQ(fig.curves.size(), 3u);  // total, active, passive
-  // spec §7.2: fL(1) = 0.99943346, fV(0) = 1.00211922, fPE(1.0) = 0.036249 (shift 0.9).
+  // De Groote et al. 2016: fL(1) = 0.99943346, fV(0) = 1.00211922, fPE(1.0) = 0.036249 (shift 0.9).
   EXPECT_NEAR(at(fig.curves[1], 1.0), 0.99943346 * 1.00211922, 1e-7);
   EXPECT_NEAR(at(fig.curves[2], 1.0), 0.036249, 1e-6);
   EXPECT_NEAR(at(fig.curves[0], 1.0), at(fig.curves[1], 1.0) + at(fig.curves[2], 1.0), 1e-12);

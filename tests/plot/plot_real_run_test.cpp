@@ -50,7 +50,7 @@ TEST(SlowPlotFromRealRun, Fig2OfTheNominalModel) {
     }
   }
   EXPECT_EQ(d.ker.sims.size() + d.yawar.sims.size() + d.welte.sims.size(), files);
-  EXPECT_EQ(d.ker.sims.size(), 7u);  // the paper's seven Ker runs (spec experiments.md §2)
+  EXPECT_EQ(d.ker.sims.size(), 7u);  // the paper's seven Ker runs (Ker et al. 1987; D'Hondt et al. 2024 Fig 2A)
   const std::string gp = read_file(out.script());
   EXPECT_EQ(count_of(gp, "\ne\n"), blocks);
   const std::string caption = failed == 0 ? "Not drawn: none (all " + std::to_string(total)

@@ -1,4 +1,4 @@
-// `footbench gait predict` end to end on the planar model (spec gait.md §6.2, the CI model) at a
+// `footbench gait predict` end to end on the planar model (models/opensim/README.md, gait1018, the CI model) at a
 // small mesh and a loose tolerance, from the quasi-random guess:
 //   * IPOPT converges; the constraint violation (every collocation, continuity, symmetry and
 //     speed row, unscaled) is below IPOPT's constr_viol_tol 1e-6, so the half cycle is symmetric
@@ -117,7 +117,7 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
   fs::remove_all(out);
 }
 
-// From the measured cycle as data-informed guess (spec §4.8.2; mtj is not in the planar model)
+// From the measured cycle as data-informed guess (Falisse et al. 2019, data-informed guess; mtj is not in the planar model)
 // the planar problem converges to walking, not to the two-legged hop the quasi-random guess
 // leads to: each foot has one stance phase per cycle, a single-support share of a walk, and a
 // cost of transport of a walk (measured 3.47 J/kg/m; the hop costs 7.9 and its objective is ten
@@ -166,7 +166,7 @@ TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
 // reported as started from the coarse solution with both stages' totals, and its iterate 0 is near
 // the coarse optimum (its objective within 5 % of the coarse one: the transcription at 20 intervals
 // of the same motion), where IPOPT's cold start from the quasi-random guess is at 7,503 (spec
-// §5.5) for the 3D model and here tens of thousands. A coarse mesh not below the fine one is refused.
+// docs/gait.md) for the 3D model and here tens of thousands. A coarse mesh not below the fine one is refused.
 TEST(GaitPredict, ACoarseMeshSolutionStartsTheFineSolve) {
   const fs::path out = test::process_temp_path("footbench_gait_predict_coarse_test");
   fs::remove_all(out);
@@ -274,9 +274,9 @@ TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
 
 // A second solve in the same process (validate --gait's candidate after its nominal, the fine
 // stage of --coarse-mesh) orders as the first: SCOTCH's generator is reset before each solve.
-// Without that reset it went on from the first solve's draws, and these two differed after 15
-// iterations in 6,677 of their 6,678 variables (objective 61,194.751 against 61,194.746; measured
-// 2026-12-24), as did validate --gait's candidate from `gait predict` (tests/cli/validate_gait_test.cpp).
+// Without that reset it went on from the first solve's draws, and these two iterates differed in
+// almost every variable (docs/decisions.md), as did validate --gait's candidate from `gait predict`
+// (tests/cli/validate_gait_test.cpp).
 TEST(GaitPredict, ASecondSolveInTheSameProcessGivesTheSameIterates) {
   GaitPredictionOptions o;
   o.mesh_intervals = 20;

@@ -1,14 +1,14 @@
 // The gait optimal control problem (predict/gait_problem.hpp) and its study file:
-//   * NLP sizes against spec gait.md §5.1 (computed there from §4.3-4.4 and equal to PredSim's log
+//   * NLP sizes against docs/gait.md (computed there from the variables and constraints and equal to PredSim's log
 //     for the 4-segment model at N = 100);
 //   * coordinate bounds and scale factors against ../shared/gait/ocp_coordinates_*.csv (PredSim's
-//     rules applied to these models; spec §10 item 5: to 1e-12) and the symmetry classes against
+//     rules applied to these models; docs/gait.md: to 1e-12) and the symmetry classes against
 //     the same files' half_cycle_symmetry column;
 //   * the constraint Jacobian and objective gradient against central finite differences at random
 //     points inside the bounds (planar model, small mesh; a sample of columns of the sagittal
 //     4-segment model);
 //   * the objective at the quasi-random guess after IPOPT's bound push against PredSim's
-//     iteration-0 objective 7503.0403 (spec §5.5: "to a few tenths of a percent");
+//     iteration-0 objective 7503.0403 (docs/gait.md: "to a few tenths of a percent");
 //   * every case of experiments/gait2024.toml gives a valid model, and bad study files, cases and
 //     guesses get named errors.
 #include <gtest/gtest.h>
@@ -131,7 +131,7 @@ TEST(GaitStudy, EveryCaseOfThePaperGivesAValidModel) {
   EXPECT_EQ(s.at("nerve_block").ocp.fixed_activation_muscles.size(), 2u);
 }
 
-// spec gait.md §5.1 (IPOPT's count: pelvis_tx at mesh 0 has equal bounds and is not counted).
+// docs/gait.md (IPOPT's count: pelvis_tx at mesh 0 has equal bounds and is not counted).
 TEST(GaitOcpSizes, MatchTheSpecTable) {
   struct Row { const char* c; int N; int vars, eq, ineq; };
   for (const Row& r : {Row{"nominal_4seg", 100, 153362, 143162, 57900},
@@ -393,7 +393,7 @@ TEST(GaitOcpNames, EveryVariableAndRowHasItsOwnName) {
   EXPECT_EQ(ocp.constraint_name(0), "activation collocation[" + m.muscles[0].name + "] at collocation point 1 of interval 0");
 }
 
-// spec §5.5: PredSim's iteration 0 of the nominal 4-segment problem (N = 100) has objective
+// docs/gait.md: PredSim's iteration 0 of the nominal 4-segment problem (N = 100) has objective
 // 7503.0403, of which the arm-excitation term is 7443.6 and the activations 14.9.
 TEST(GaitOcpObjective, QuasiRandomGuessMatchesPredSimsIterationZero) {
   Problem p = make_problem("nominal_4seg", 100);
@@ -415,8 +415,8 @@ TEST(GaitOcpObjective, QuasiRandomGuessMatchesPredSimsIterationZero) {
 // gradient-based scaling sets at the guess, 100 over the largest gradient entry
 // (nlp_scaling_max_gradient 100): IPOPT's unscaled complementarity is the scaled one, about
 // mu_min, over that factor, and must be under 1e-4 to stop. Kept with a margin of 2. For
-// nominal_4seg at 100 intervals IPOPT printed "objective scaling factor = 0.00581919" on
-// 2026-12-24, which this reproduces; with 1e-7 the converged solve ended at 2.5e-5 unscaled.
+// nominal_4seg at 100 intervals IPOPT prints "objective scaling factor = 0.00581919", which this
+// reproduces; with 1e-7 the converged solve ends at 2.5e-5 unscaled (docs/decisions.md).
 TEST(GaitStudy, TheBarrierFloorLetsTheUnscaledComplementarityTestPass) {
   for (const char* name : {"nominal_4seg", "nominal_3seg"}) {
     const GaitCase& c = study().at(name);

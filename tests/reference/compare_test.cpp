@@ -1,5 +1,5 @@
 // Comparison of simulated and experimental force-deformation curves (report/compare.hpp), on
-// synthetic curves with hand-computed answers. The real-data checks against experiments.md §5
+// synthetic curves with hand-computed answers. The real-data checks against reference_data/README.md
 // are in reference_data_test.cpp.
 #include "report/compare.hpp"
 

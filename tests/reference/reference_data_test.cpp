@@ -122,7 +122,7 @@ TEST(ReferenceFiles, KerLoopBranchesFollowTheSharedReadme) {
   const auto el = e.loading_branch();
   EXPECT_EQ(e.x[18], 2.654768408);  // row 19: the loop minimum starts the loading branch
   EXPECT_EQ(el.force.front(), 0.018798621 * 65.0 / 85.0);
-  // Scaled peak (experiments.md §5): e 0.602 kN at 6.81 mm; loop minimum 1.32 mm (README).
+  // Scaled peak (reference_data/README.md): e 0.602 kN at 6.81 mm; loop minimum 1.32 mm (README).
   EXPECT_NEAR(el.force.back(), 0.602, 0.0005);
   EXPECT_NEAR(el.deformation.back(), 6.81, 0.005);
   EXPECT_NEAR(el.deformation.front(), 1.32, 0.005);
@@ -155,7 +155,7 @@ TEST(ReferenceFiles, FindByIdAndByCurve) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Derived numbers of experiments.md §5 (linear interpolation of the loading branches). Each
+// Derived numbers of reference_data/README.md (linear interpolation of the loading branches). Each
 // printed value is rounded, so the tolerance is half a unit of its last printed digit.
 
 TEST(ReferenceDerivedNumbers, KerIntactScaledEndPointAndElongations) {
@@ -183,14 +183,14 @@ TEST(ReferenceDerivedNumbers, KerFasciaRemovedAndLongPlantarRemoved) {
   EXPECT_NEAR(deformation_at_force(d, 1.0), 5.75, 0.005);
   EXPECT_NEAR(d.force.back(), 1.415, 0.0005);
   EXPECT_NEAR(d.deformation.back(), 6.76, 0.005);
-  // The shared README and experiments.md §7 print "d 0.43 mm" for the scaled start; the exact
+  // The shared README and reference_data/README.md print "d 0.43 mm" for the scaled start; the exact
   // value is 1.629094539 * sqrt(65/85) - 1 = 0.42460 mm, which rounds to 0.42 (the 0.43 looks
   // like 0.4246 -> 0.425 -> 0.43 double rounding).
   EXPECT_NEAR(d.deformation.front(), 0.4246, 0.00005);
 }
 
 TEST(ReferenceDerivedNumbers, YawarExperimentalShiftWithToesAt15Deg) {
-  // §5 / shared README: on the loading branches, over 0.05-3.28 BW, the 15 deg curve sits
+  // reference_data/README.md / shared README: on the loading branches, over 0.05-3.28 BW, the 15 deg curve sits
   // 1.31 mm (1.22-1.65 mm) left of the 0 deg curve; 1.29 mm on the unloading branches.
   MatchedForceOptions o;
   o.force_min = 0.05;

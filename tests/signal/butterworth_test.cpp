@@ -91,7 +91,7 @@ TEST(Butterworth, SinglePassFollowsDifferenceEquation) {
 }
 
 // The sampling rate comes from the mean time step: (n - 1)/(t_last - t_0) = 99/1.0277 Hz for the
-// IK file's grid (gait.md §4.8.2), one column at a time.
+// IK file's grid (Falisse et al. 2019, data-informed guess), one column at a time.
 TEST(Butterworth, LowpassUsesMeanTimeStep) {
   const int n = 100;
   Eigen::VectorXd t(n);
