@@ -9,6 +9,7 @@
 
 #include "io/sha256.hpp"
 #include "io/storage.hpp"
+#include "report/opensim_export.hpp"
 #include "report/git_revision.hpp"
 
 namespace footbench {
@@ -32,12 +33,20 @@ StorageTable table(const std::string& name, const std::vector<std::string>& labe
 
 const char* kSide[2] = {"r", "l"};
 
-void write_grf(const std::filesystem::path& dir, const GaitAnalysis& a) {
+// grf.mot: per foot (force, COP, free torque: OpenSim's usual external-loads columns, for
+// plots and for comparison with measured data), then per contact sphere its force and the point
+// where footbench applies it (report/opensim_export.hpp), which grf_external_loads.xml applies to
+// the sphere's body.
+void write_grf(const std::filesystem::path& dir, const Model& m, const GaitAnalysis& a) {
   std::vector<std::string> labels{"time"};
   for (const char* s : kSide) {
     for (const char* c : {"vx", "vy", "vz", "px", "py", "pz"})
       labels.push_back(std::string("ground_force_") + s + "_" + c);
     for (const char* c : {"x", "y", "z"}) labels.push_back(std::string("ground_torque_") + s + "_" + c);
+  }
+  for (const ContactSphere& s : m.contact_spheres) {
+    for (const char* c : {"x", "y", "z"}) labels.push_back(sphere_force_identifier(s) + c);
+    for (const char* c : {"x", "y", "z"}) labels.push_back(sphere_point_identifier(s) + c);
   }
   std::vector<std::vector<double>> rows;
   for (const GaitSample& g : a.samples) {
@@ -47,25 +56,18 @@ void write_grf(const std::filesystem::path& dir, const GaitAnalysis& a) {
       for (int k = 0; k < 3; ++k) r.push_back(f.cop[k]);
       for (int k = 0; k < 3; ++k) r.push_back(f.free_torque[k]);
     }
+    for (std::size_t k = 0; k < m.contact_spheres.size(); ++k) {
+      for (int c = 0; c < 3; ++c) r.push_back(g.sphere_force[k][c]);
+      for (int c = 0; c < 3; ++c) r.push_back(g.sphere_point[k][c]);
+    }
     rows.push_back(r);
   }
-  write_storage(dir / "grf.mot", table("grf", labels, rows));
-  // OpenSim ExternalLoads applying the two feet's loads to the calcanei, expressed in ground.
+  StorageTable t = table("grf", labels, rows);
+  t.description.push_back("units: N (force, on the foot), m (points), N m (torque); ground frame; "
+                          "<sphere>_force_v* and _p* are what grf_external_loads.xml applies");
+  write_storage(dir / "grf.mot", t);
   std::ofstream x(dir / "grf_external_loads.xml");
-  x << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
-    << "<OpenSimDocument Version=\"40000\">\n"
-    << "\t<ExternalLoads name=\"footbench_grf\">\n\t\t<objects>\n";
-  for (const char* s : kSide)
-    x << "\t\t\t<ExternalForce name=\"ground_reaction_" << s << "\">\n"
-      << "\t\t\t\t<applied_to_body>calcn_" << s << "</applied_to_body>\n"
-      << "\t\t\t\t<force_expressed_in_body>ground</force_expressed_in_body>\n"
-      << "\t\t\t\t<point_expressed_in_body>ground</point_expressed_in_body>\n"
-      << "\t\t\t\t<force_identifier>ground_force_" << s << "_v</force_identifier>\n"
-      << "\t\t\t\t<point_identifier>ground_force_" << s << "_p</point_identifier>\n"
-      << "\t\t\t\t<torque_identifier>ground_torque_" << s << "_</torque_identifier>\n"
-      << "\t\t\t\t<data_source_name>grf.mot</data_source_name>\n"
-      << "\t\t\t</ExternalForce>\n";
-  x << "\t\t</objects>\n\t\t<datafile>grf.mot</datafile>\n\t</ExternalLoads>\n</OpenSimDocument>\n";
+  x << sphere_external_loads_xml(m, "grf.mot");
   if (!x) throw std::runtime_error("cannot write " + (dir / "grf_external_loads.xml").string());
 }
 
@@ -157,14 +159,31 @@ json gait_analysis_json(const Model& m, const CoordinateTrajectory& t, const Gai
             {"stance_percent_l", a.stance_percent[1]},
             {"pelvis_residual_rms_N", a.pelvis_residual_rms_N},
             {"pelvis_residual_moment_rms_Nm", a.pelvis_residual_moment_rms_Nm},
-            {"peak_plantar_fascia_force_N", a.peak_plantar_fascia_force_N},
+            {"peak_plantar_fascia_force_N", m.plantar_fasciae.empty() ? json(nullptr)
+                                                                        : json(a.peak_plantar_fascia_force_N)},
             {"periodic", t.periodic},
             {"differentiation", t.method},
-            {"filter_cutoff_hz", run.options.filter_cutoff_hz},
+            {"filter", run.filter_setting},
+            {"sample_rate_hz", t.sample_rate_hz},
             {"unused_columns", t.unused_columns},
             {"coordinates_held_at_default", t.held_at_default},
             {"git_revision", git_revision()}};
   if (t.periodic) j["period_s"] = t.period_s;
+  json cutoffs = json::object();
+  for (std::size_t c = 0; c < t.filter_cutoff_hz.size() && c < m.coordinates.size(); ++c)
+    cutoffs[m.coordinates[c].name] = t.filter_cutoff_hz[c];
+  j["filter_cutoff_hz"] = cutoffs;  // per coordinate, 0: not filtered
+  j["ground_offset_m"] = run.ground_offset_m ? json(*run.ground_offset_m) : json(nullptr);
+  j["ground_offset_fitted"] = run.ground_offset_fitted;
+  json checks = json::array();
+  for (const LoadCheck& c : run.load_checks)
+    checks.push_back({{"name", c.name}, {"value", c.value}, {"limit", c.limit}, {"unit", c.unit},
+                      {"rule", c.rule}, {"applies", c.applies}, {"passed", c.passed}});
+  j["load_checks"] = checks;
+  j["complete"] = run.shortfalls.empty();
+  json shortfalls = json::array();
+  for (const Shortfall& s : run.shortfalls) shortfalls.push_back({{"item", s.item}, {"reason", s.reason}});
+  j["shortfalls"] = shortfalls;
   json fasciae = json::array();
   for (std::size_t k = 0; k < m.plantar_fasciae.size(); ++k) {
     double peak = 0, peak_strain = -HUGE_VAL;
@@ -195,9 +214,25 @@ std::string gait_analysis_markdown(const json& r) {
     << "| pelvis residual force, RMS | " << fixed(r["pelvis_residual_rms_N"].get<double>(), 1) << " N |\n"
     << "| pelvis residual moment, RMS | "
     << fixed(r["pelvis_residual_moment_rms_Nm"].get<double>(), 1) << " N m |\n"
-    << "| peak plantar fascia force | " << fixed(r["peak_plantar_fascia_force_N"].get<double>(), 1)
-    << " N |\n\n"
-    << "Stance: " << r["stance_threshold_rule"].get<std::string>() << ".\n\n"
+    << "| peak plantar fascia force | "
+    << (r["peak_plantar_fascia_force_N"].is_null() ? std::string("(no plantar fascia)")
+                                                     : fixed(r["peak_plantar_fascia_force_N"].get<double>(), 1) + " N")
+    << " |\n";
+  if (!r["ground_offset_m"].is_null())
+    s << "| pelvis height offset" << (r["ground_offset_fitted"].get<bool>() ? " (fitted: mean vertical GRF = BW)" : "")
+      << " | " << fixed(1000 * r["ground_offset_m"].get<double>(), 1) << " mm |\n";
+  s << "\n";
+  if (r.contains("load_checks") && !r["load_checks"].empty()) {
+    s << "Load checks (gait/load_checks.hpp: a failed check means the loads cannot be trusted):\n\n"
+      << "| check | value | limit | result |\n|---|---|---|---|\n";
+    for (const auto& c : r["load_checks"])
+      s << "| " << c["rule"].get<std::string>() << " | " << fixed(c["value"].get<double>(), 3) << " "
+        << c["unit"].get<std::string>() << " | " << fixed(c["limit"].get<double>(), 3) << " "
+        << c["unit"].get<std::string>() << " | "
+        << (!c["applies"].get<bool>() ? "not applicable" : c["passed"].get<bool>() ? "pass" : "**FAIL**") << " |\n";
+    s << "\n";
+  }
+  s << "Stance: " << r["stance_threshold_rule"].get<std::string>() << ".\n\n"
     << "Differentiation: " << r["differentiation"].get<std::string>() << ".\n\n"
     << "The six pelvis rows of `id.sto` are the residuals of the trajectory: a measured trajectory "
        "is not dynamically consistent with the model, so they need not vanish.\n";
@@ -211,13 +246,18 @@ std::string gait_analysis_markdown(const json& r) {
     for (const auto& c : r["coordinates_held_at_default"]) s << " `" << c.get<std::string>() << "`";
     s << ".\n";
   }
+  if (r.contains("shortfalls") && !r["shortfalls"].empty()) {
+    s << "\n**Incomplete** (exit status 3): the loads of this trajectory cannot be trusted.\n\n";
+    for (const auto& f : r["shortfalls"])
+      s << "- " << f["item"].get<std::string>() << ": " << f["reason"].get<std::string>() << "\n";
+  }
   return s.str();
 }
 
 void write_gait_analysis_tables(const std::filesystem::path& dir, const Model& m,
                                 const GaitAnalysis& a) {
   std::filesystem::create_directories(dir);
-  write_grf(dir, a);
+  write_grf(dir, m, a);
   write_contact(dir, m, a);
   write_id(dir, m, a);
   write_passive(dir, m, a);
@@ -240,7 +280,8 @@ json write_gait_analysis(const Model& m, const CoordinateTrajectory& t, const Ga
                          {"model_overrides", run.model_overrides},
                          {"trajectory_file", run.trajectory_file.string()},
                          {"trajectory_sha256", sha256_file(run.trajectory_file)},
-                         {"filter_cutoff_hz", run.options.filter_cutoff_hz},
+                         {"filter", run.filter_setting},
+                         {"ground_offset_m", run.ground_offset_m ? json(*run.ground_offset_m) : json(nullptr)},
                          {"hold_missing_at_default", run.options.hold_missing_at_default},
                          {"periodic", t.periodic},
                          {"finished_utc", stamp}};

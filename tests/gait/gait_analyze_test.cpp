@@ -134,6 +134,10 @@ TEST(GaitAnalyze, PublishedInverseKinematicsCycleEndToEnd) {
     for (const char* c : {"vx", "vy", "vz", "px", "py", "pz"}) expected.push_back(std::string("ground_force_") + s + "_" + c);
     for (const char* c : {"x", "y", "z"}) expected.push_back(std::string("ground_torque_") + s + "_" + c);
   }
+  // ... then each contact sphere's force and point, which grf_external_loads.xml applies.
+  for (const ContactSphere& sp : load_model(gait_model_file()).contact_spheres)
+    for (const char* c : {"_force_vx", "_force_vy", "_force_vz", "_force_px", "_force_py", "_force_pz"})
+      expected.push_back(sp.name + c);
   EXPECT_EQ(grf.columns, expected);
   EXPECT_EQ(grf.rows(), 100);
   EXPECT_TRUE(grf.data.allFinite());
