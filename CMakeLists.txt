@@ -128,6 +128,13 @@ target_link_libraries(footbench_bench PRIVATE footbench_core)
 add_executable(footbench_bench_gait bench/bench_gait.cpp)
 target_compile_options(footbench_bench_gait PRIVATE ${FOOTBENCH_WARNINGS})
 target_link_libraries(footbench_bench_gait PRIVATE footbench_core)
+# The solver path of a gait solve (issue 25): it defines MUMPS's dmumps_c to time and read every
+# call IPOPT makes (bench/bench_solver.cpp), so that symbol is exported for IPOPT to bind to.
+add_executable(footbench_bench_solver bench/bench_solver.cpp)
+target_compile_options(footbench_bench_solver PRIVATE ${FOOTBENCH_WARNINGS})
+target_include_directories(footbench_bench_solver SYSTEM PRIVATE /usr/include/mumps_seq)
+target_link_libraries(footbench_bench_solver PRIVATE footbench_core PkgConfig::IPOPT ${CMAKE_DL_LIBS})
+target_link_options(footbench_bench_solver PRIVATE -Wl,--export-dynamic-symbol=dmumps_c)
 
 # libFuzzer targets, one per reader (tests/fuzz/targets.hpp; run by scripts/fuzz.sh).
 if(FOOTBENCH_FUZZ)
