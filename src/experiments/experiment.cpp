@@ -127,6 +127,7 @@ Experiment read_experiment(const toml::table& root, const std::string& file) {
   Experiment e;
   e.file = file;
   e.name = top.get_string("name");
+  if (!is_identifier(e.name)) top.fail("name", kIdentifierRule);  // OUT/<name>/ of `run`
   e.title = top.get_string("title");
   e.source = top.get_string("source");
   e.figure_panel = top.has("figure_panel") ? top.get_string("figure_panel") : "";
@@ -150,7 +151,7 @@ Experiment read_experiment(const toml::table& root, const std::string& file) {
     ExperimentCase c = defaults;
     c.name.clear();
     read_case_keys(r, c);
-    if (c.name.empty() || !is_label_name(c.name)) r.fail("name", "must be a name without spaces");
+    if (!is_identifier(c.name)) r.fail("name", kIdentifierRule);  // OUT/<experiment>/<name>.csv
     if (!names.insert(c.name).second) r.fail("name", "duplicate case name");
     if (c.label.empty()) c.label = c.name;
     if (c.reference.empty()) r.fail("reference", "missing key (a reference curve id or \"none\")");

@@ -139,6 +139,17 @@ bool is_label_name(std::string_view name) {
   return true;
 }
 
+bool is_identifier(std::string_view name) {
+  if (name.empty() || name.size() > 64 || name.find("..") != std::string_view::npos) return false;
+  const auto alnum = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+  };
+  if (!alnum(name.front())) return false;
+  for (char c : name)
+    if (!alnum(c) && c != '_' && c != '.' && c != '-') return false;
+  return true;
+}
+
 double node_float(const toml::node& n, const std::string& file, const std::string& key) {
   if (!n.is_number()) throw InputError(file, key, node_text(n), "must be a number");
   const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())

@@ -48,6 +48,15 @@ std::string index_key(std::string_view key, std::size_t index);
 // A name that can label an entry in a key path: non-empty, no whitespace and none of . [ ] = "
 bool is_label_name(std::string_view name);
 
+// A name from an input file that becomes a file or folder name (an experiment, its cases, a gait
+// study, its cases, a sweep study): 1 to 64 of A-Z a-z 0-9 _ . -, starting with a letter or a
+// digit, without "..". Such a name can never be a path: no separator, not "." or "..", no
+// leading "-" (an option) and not longer than any file system allows.
+bool is_identifier(std::string_view name);
+inline constexpr const char* kIdentifierRule =
+    "must be 1 to 64 letters, digits, _ . or -, starting with a letter or a digit, without \"..\" "
+    "(it names a file or folder)";
+
 class TableReader;
 
 // One entry of an array of tables, with its key path ("bodies[calcn_r]" or "bodies[3]").

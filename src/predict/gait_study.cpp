@@ -16,6 +16,8 @@ namespace footbench {
 namespace {
 
 constexpr const char* kFormat = "footbench-gait-study-1";
+constexpr const char* kGaitNameRule =
+    "must be 1 to 64 letters, digits, _ or -, starting with a letter or a digit (it names a folder)";
 
 // One table of settings (defaults or a case) as read, every key optional.
 struct CasePatch {
@@ -45,16 +47,76 @@ const std::vector<std::string> kCaseKeys = {
     "max_wall_time", "hessian", "ordering", "ipopt", "guess", "metabolic_smoothing", "tendon_force_upper",
     "activation_lower", "bounds", "distances", "weights"};
 
-double positive(const TableReader& r, std::string_view k) {
-  const double v = r.get_float(k);
-  if (!(v > 0)) r.fail(k, "must be > 0");
+// The plausible range of each number of a study file, as model files have theirs
+// (model/plausible_ranges.hpp): wide on purpose, they catch unit slips and absurd values (1e308,
+// 1e-300), not unusual studies. docs/gait-study-format.md lists them.
+struct StudyRange {
+  const char* unit;
+  double min, max;  // inclusive
+};
+namespace range {
+// Average forward speed: the slowest measured walking is ~0.1 m/s; the fastest human sprint
+// peaks at ~12.4 m/s (Bolt, Berlin 2009). The studies use 1.25-1.33 (walking) and 2.7 (running,
+// D'Hondt et al. 2024).
+constexpr StudyRange kSpeed{"m/s", 0.05, 12.5};
+// Bounds of the cycle's duration t_f: a running stride lasts ~0.6 s, a very slow walking stride
+// ~2.5 s; PredSim bounds t_f by [0.1, 2] s (Falisse et al. 2019, bounds and scaling).
+constexpr StudyRange kFinalTime{"s", 0.01, 10.0};
+// The tanh steepness b of the smoothed Bhargava et al. (2004) rate: PredSim uses 10 (gait1018)
+// and 100 (D'Hondt et al. 2024); below 1 the smoothing spreads over the whole range of fibre
+// velocities, above 1e4 it is a kink to double precision.
+constexpr StudyRange kMetabolicSmoothing{"1", 1.0, 1e4};
+// Upper bound of the normalised tendon force (F_T / F_max): 25 in PredSim as run (Falisse et al.
+// 2019, bounds and scaling; docs/decisions.md); below 1 a muscle could not reach its maximal
+// isometric force; 100 is four times PredSim's bound.
+constexpr StudyRange kTendonForceUpper{"1", 1.0, 100.0};
+// Lower bound of the activations: 0.05 in PredSim (Falisse et al. 2019) and D'Hondt et al. (2024);
+// above 0.5 no muscle could relax below half its maximal activation over the whole cycle.
+constexpr StudyRange kActivationLower{"1", 0.0, 0.5};
+// IPOPT's tolerance: 1e-4 in PredSim; below 1e-10 it asks for more than double precision gives
+// an objective of ~1e2, above 1 it accepts any iterate.
+constexpr StudyRange kTolerance{"1", 1e-10, 1.0};
+// The wall-clock budget of one solve: a second to a year.
+constexpr StudyRange kWallTime{"s", 1.0, 3.2e7};
+// Each objective weight: the largest of D'Hondt et al. (2024) is 1e6 (arm excitations); three
+// decades above, a term of O(1) already outweighs every other by 1e9.
+constexpr StudyRange kWeight{"1", 0.0, 1e9};
+// Pelvis height (pelvis_ty bounds, its guess): a standing pelvis is 0.5-1.2 m high in adults
+// (IG_pelvis_y of PredSim's 1.8 m subject: 0.9385 m); 0.05-3 m also fits a child or a giant.
+constexpr StudyRange kPelvisHeight{"m", 0.05, 3.0};
+// The factors of the pelvis height rule (PredSim: [0.5, 1.2] x the standing height).
+constexpr StudyRange kPelvisHeightFactor{"1", 0.1, 3.0};
+// The lower bound of the pelvis tilt: PredSim's is -2.93 deg; any value within a quarter turn.
+constexpr StudyRange kPelvisTilt{"rad", -1.5707963267948966, 1.5707963267948966};
+// Distance bounds between bodies (PredSim: 0.09-0.18 m lower, 2 m upper): body size (the tallest
+// human is 2.7 m).
+constexpr StudyRange kDistance{"m", 0.0, 5.0};
+// Values of locked coordinates: model/plausible_ranges.hpp's coordinate values (rad or m).
+constexpr StudyRange kLockValue{"rad or m", -100.0, 100.0};
+}  // namespace range
+
+std::string range_rule(const StudyRange& g) {
+  return "outside the plausible range [" + number_text(g.min) + ", " + number_text(g.max) + "] " + g.unit;
+}
+
+double in_range(const TableReader& r, std::string_view k, double v, const StudyRange& g) {
+  if (!(v >= g.min && v <= g.max)) r.fail(k, range_rule(g));
   return v;
 }
 
-std::pair<double, double> interval(const TableReader& r, std::string_view k, bool positive_only) {
+double positive(const TableReader& r, std::string_view k, const StudyRange& g) {
+  const double v = r.get_float(k);
+  if (!(v > 0)) r.fail(k, "must be > 0");
+  return in_range(r, k, v, g);
+}
+
+std::pair<double, double> interval(const TableReader& r, std::string_view k, bool positive_only,
+                                   const StudyRange& g) {
   const std::vector<double> v = r.get_floats(k, 2);
   if (!(v[0] < v[1])) r.fail(k, "must be [lower, upper] with lower < upper");
   if (positive_only && !(v[0] > 0)) r.fail(k, "must be > 0");
+  in_range(r, k, v[0], g);
+  in_range(r, k, v[1], g);
   return {v[0], v[1]};
 }
 
@@ -74,7 +136,11 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
         throw InputError(r.file(), r.key("set"), quote(s), "must be KEY=VALUE");
   }
   if (r.has("lock")) {
-    for (const auto& [name, value] : r.get_float_table("lock")) p.lock.emplace_back(name, value);
+    for (const auto& [name, value] : r.get_float_table("lock")) {
+      if (!(value >= range::kLockValue.min && value <= range::kLockValue.max))
+        throw InputError(r.file(), r.key("lock") + "." + name, number_text(value), range_rule(range::kLockValue));
+      p.lock.emplace_back(name, value);
+    }
   }
   if (r.has("remove_muscles")) p.remove_muscles = r.get_strings("remove_muscles");
   if (r.has("fixed_activation")) p.fixed_activation = r.get_strings("fixed_activation");
@@ -95,15 +161,15 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
     if (n < 2 || n > 1000) r.fail("mesh_intervals", "must be an integer from 2 to 1000");
     p.mesh_intervals = static_cast<int>(n);
   }
-  if (r.has("speed")) p.speed = positive(r, "speed");
-  if (r.has("final_time")) p.final_time = interval(r, "final_time", true);
-  if (r.has("tolerance")) p.tolerance = positive(r, "tolerance");
+  if (r.has("speed")) p.speed = positive(r, "speed", range::kSpeed);
+  if (r.has("final_time")) p.final_time = interval(r, "final_time", true, range::kFinalTime);
+  if (r.has("tolerance")) p.tolerance = positive(r, "tolerance", range::kTolerance);
   if (r.has("max_iterations")) {
     const std::int64_t n = r.get_int("max_iterations");
     if (n < 1 || n > 1000000) r.fail("max_iterations", "must be an integer from 1 to 1000000");
     p.max_iterations = static_cast<int>(n);
   }
-  if (r.has("max_wall_time")) p.max_wall_time = positive(r, "max_wall_time");
+  if (r.has("max_wall_time")) p.max_wall_time = positive(r, "max_wall_time", range::kWallTime);
   if (r.has("hessian")) {
     p.hessian = r.get_string("hessian");
     const auto& known = gait_hessians();
@@ -135,6 +201,8 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       }
       else if (const auto* f = value.as_floating_point()) {
         if (!std::isfinite(f->get())) throw InputError(r.file(), key, number_text(f->get()), "must be a finite number");
+        // IPOPT takes 1e19 and beyond as infinity (nlp_upper_bound_inf): a larger number is no setting.
+        if (std::abs(f->get()) > 1e20) throw InputError(r.file(), key, number_text(f->get()), "must lie in [-1e20, 1e20]");
         p.ipopt.emplace_back(n, f->get());
       }
       else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
@@ -147,24 +215,24 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       r.fail("guess", "must be \"quasi_random\", \"antiphase\", \"trajectory:FILE.mot\" or \"case:NAME\"");
     if (g.rfind("trajectory:", 0) == 0) p.guess = "trajectory:" + resolve(g.substr(11));
   }
-  if (r.has("metabolic_smoothing")) p.metabolic_smoothing = positive(r, "metabolic_smoothing");
-  if (r.has("tendon_force_upper")) p.tendon_force_upper = positive(r, "tendon_force_upper");
-  if (r.has("activation_lower")) {
-    const double a = r.get_float("activation_lower");
-    if (!(a >= 0 && a < 1)) r.fail("activation_lower", "must be in [0, 1)");
-    p.activation_lower = a;
-  }
+  if (r.has("metabolic_smoothing"))
+    p.metabolic_smoothing = positive(r, "metabolic_smoothing", range::kMetabolicSmoothing);
+  if (r.has("tendon_force_upper")) p.tendon_force_upper = positive(r, "tendon_force_upper", range::kTendonForceUpper);
+  if (r.has("activation_lower"))
+    p.activation_lower = in_range(r, "activation_lower", r.get_float("activation_lower"), range::kActivationLower);
   if (r.has("bounds")) {
     const TableReader b = r.get_table(
         "bounds", {"file", "pelvis_tilt_lower", "pelvis_ty", "pelvis_height_guess",
                    "pelvis_height_factors"});
     CasePatch::Bounds bp;
     if (b.has("file")) bp.file = resolve(b.get_string("file"));
-    if (b.has("pelvis_tilt_lower")) bp.pelvis_tilt_lower = b.get_float("pelvis_tilt_lower");
-    if (b.has("pelvis_ty")) bp.pelvis_ty = interval(b, "pelvis_ty", true);
-    if (b.has("pelvis_height_guess")) bp.pelvis_height_guess = positive(b, "pelvis_height_guess");
+    if (b.has("pelvis_tilt_lower"))
+      bp.pelvis_tilt_lower = in_range(b, "pelvis_tilt_lower", b.get_float("pelvis_tilt_lower"), range::kPelvisTilt);
+    if (b.has("pelvis_ty")) bp.pelvis_ty = interval(b, "pelvis_ty", true, range::kPelvisHeight);
+    if (b.has("pelvis_height_guess"))
+      bp.pelvis_height_guess = positive(b, "pelvis_height_guess", range::kPelvisHeight);
     if (b.has("pelvis_height_factors"))
-      bp.pelvis_height_factors = interval(b, "pelvis_height_factors", true);
+      bp.pelvis_height_factors = interval(b, "pelvis_height_factors", true, range::kPelvisHeightFactor);
     p.bounds = bp;
   }
   if (r.has("distances")) {
@@ -177,7 +245,9 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       c.lower = t.get_float("lower");
       c.upper = t.get_float("upper");
       if (!(c.lower >= 0)) t.fail("lower", "must be >= 0 (m)");
+      in_range(t, "lower", c.lower, range::kDistance);
       if (!(c.upper > c.lower)) t.fail("upper", "must be > lower (m)");
+      in_range(t, "upper", c.upper, range::kDistance);
       d.push_back(c);
     }
     p.distances = d;
@@ -190,6 +260,7 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       if (!w.has(k)) w.fail(k, "missing key (a weights table gives every weight)");
       v = w.get_float(k);
       if (!(v >= 0)) w.fail(k, "must be >= 0");
+      in_range(w, k, v, range::kWeight);
     };
     get("metabolic", g.metabolic);
     get("activation", g.activation);
@@ -351,7 +422,9 @@ GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::
   GaitStudy study;
   study.file = file;
   study.name = r.get_string("name");
-  if (!is_label_name(study.name)) r.fail("name", "must be a name without spaces, dots, brackets");
+  // OUT/<study>/<case>/ of gait predict: both names are folder names (io/toml_reader.hpp,
+  // is_identifier), without dots: "STUDY/CASE" on the command line takes a name with a dot for a file.
+  if (!is_identifier(study.name) || study.name.find('.') != std::string::npos) r.fail("name", kGaitNameRule);
   study.description = r.get_string("description");
   if (r.has("source")) study.source = r.get_string("source");
   const std::filesystem::path dir = path.parent_path();
@@ -365,13 +438,17 @@ GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::
   for (const auto& [k, node] : cases) {
     const std::string name(k.str());
     const std::string key = "cases." + name;
-    if (!is_label_name(name))
-      throw InputError(file, key, "", "a case name has no spaces, dots or brackets");
+    if (!is_identifier(name) || name.find('.') != std::string::npos)
+      throw InputError(file, "cases", quote(name), std::string("a case name ") + kGaitNameRule);
     if (!node.is_table()) throw InputError(file, key, node_text(node), "must be a table");
     study.case_names.push_back(name);
     patches[name] = read_patch(TableReader(*node.as_table(), file, key, kCaseKeys), dir);
   }
   if (study.case_names.empty()) throw InputError(file, "cases", "", "the study has no case");
+  // The table iterates by name: put the cases back in the order of the file.
+  std::stable_sort(study.case_names.begin(), study.case_names.end(), [&](const std::string& x, const std::string& y) {
+    return cases.get(x)->source().begin.line < cases.get(y)->source().begin.line;
+  });
 
   for (const std::string& name : study.case_names) {
     // The chain of bases, nearest first.

@@ -205,7 +205,8 @@ Study parse_study(const std::string& text, const std::filesystem::path& file) {
   s.file = file;
   s.text = text;
   s.name = r.get_string("name");
-  if (!is_word(s.name, true)) r.fail("name", "must be letters, digits and _ - . (it names the SLURM job)");
+  // It names the SLURM job (sweep.sbatch).
+  if (!is_identifier(s.name)) r.fail("name", kIdentifierRule);
   if (r.has("description")) s.description = r.get_string("description");
   const std::filesystem::path dir = std::filesystem::absolute(file).parent_path();
   s.task = read_task(r, dir);
