@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/option_checks.hpp"
 #include "io/input_error.hpp"
 #include "sweep/collect.hpp"
 #include "sweep/plan.hpp"
@@ -33,10 +34,17 @@ void check_sweep_dir(const std::string& dir) {
     throw InputError("command line", "DIR", dir, "not a sweep folder (no plan.json; make one with `footbench sweep plan`)");
 }
 
+// "1 task", "3 tasks".
+std::string counted(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 int default_workers() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
+// --workers and --threads: 1 to 4096 (as --threads of the other verbs), 0 the default.
 void check_positive(int v, const char* option) {
-  if (v < 0) throw InputError("command line", option, std::to_string(v), "must be >= 1 (0: the default)");
+  if (v < 0 || v > 4096)
+    throw InputError("command line", option, std::to_string(v), "must be from 1 to 4096 (0: the default)");
 }
 
 // The tasks that are not complete (missing or failed).
@@ -65,11 +73,11 @@ void report_local_run(const fs::path& dir, const sweep::LocalRunSummary& s) {
     incomplete += st.state == sweep::TaskState::kIncomplete;
     failed += st.state == sweep::TaskState::kFailed;
   }
-  std::cout << "ran " << s.finished.size() << " tasks (done " << done << ", incomplete " << incomplete
-            << ", failed " << failed << "), skipped " << s.skipped << " complete ones\n";
+  std::cout << "ran " << counted(s.finished.size(), "task") << " (done " << done << ", incomplete " << incomplete
+            << ", failed " << failed << "), skipped " << s.skipped << (s.skipped == 1 ? " complete one\n" : " complete ones\n");
   const sweep::Collected c = sweep::gather(dir);
   if (!c.all_done()) {
-    std::cout << "not done: " << c.incomplete + c.failed + c.missing << " of " << c.plan.tasks.size() << " tasks\n";
+    std::cout << "not done: " << c.incomplete + c.failed + c.missing << " of " << counted(c.plan.tasks.size(), "task") << "\n";
     add_problems(c);
   }
   std::cout << "next: footbench sweep collect " << dir.string() << "\n";
@@ -112,11 +120,12 @@ void add_sweep_command(CLI::App& app, VerbOutcome& outcome) {
     cmd->add_option("--out", opt->out, "sweep folder to create")->required();
     cmd->add_flag("--force", opt->force, "replace an existing sweep folder as a whole");
     cmd->callback([opt] {
+      check_out_folder(opt->out);
       const sweep::Study study = sweep::load_study(opt->study);
       const sweep::Plan plan = sweep::make_plan(study);
       sweep::write_plan(plan, study.text, opt->out, opt->force);
-      std::cout << "planned " << plan.tasks.size() << " tasks (" << sweep::to_string(plan.method) << ", "
-                << plan.parameters.size() << " parameters, task: " << plan.task.command << ") in " << opt->out
+      std::cout << "planned " << counted(plan.tasks.size(), "task") << " (" << sweep::to_string(plan.method) << ", "
+                << counted(plan.parameters.size(), "parameter") << ", task: " << plan.task.command << ") in " << opt->out
                 << "/: plan.csv, plan.json, tasks/\n"
                 << "next: footbench sweep run " << opt->out << "   or   footbench sweep slurm " << opt->out << "\n";
     });
@@ -199,8 +208,8 @@ void add_sweep_command(CLI::App& app, VerbOutcome& outcome) {
     cmd->callback([opt] {
       check_sweep_dir(opt->dir);
       const sweep::Collected c = sweep::collect(opt->dir, !opt->no_figure);
-      std::cout << c.plan.tasks.size() << " tasks: done " << c.done << ", incomplete " << c.incomplete << ", failed "
-                << c.failed << ", missing " << c.missing << "; " << c.result_names.size() << " results per task\nwrote";
+      std::cout << counted(c.plan.tasks.size(), "task") << ": done " << c.done << ", incomplete " << c.incomplete << ", failed "
+                << c.failed << ", missing " << c.missing << "; " << counted(c.result_names.size(), "result") << " per task\nwrote";
       for (const std::string& f : c.files) std::cout << " " << f;
       std::cout << "\n";
       if (!c.all_done()) {
@@ -245,7 +254,7 @@ void add_sweep_command(CLI::App& app, VerbOutcome& outcome) {
         if (!c.all_done()) add_problems(c);
         return;
       }
-      std::cout << "resuming " << todo.size() << " tasks: " << sweep::array_spec(todo) << "\n";
+      std::cout << "resuming " << counted(todo.size(), "task") << ": " << sweep::array_spec(todo) << "\n";
       if (!use_slurm) {
         const auto s = sweep::run_tasks(opt->dir, todo, sweep::current_executable(),
                                         opt->workers > 0 ? opt->workers : default_workers(), opt->threads, std::cout);

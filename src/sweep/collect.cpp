@@ -92,7 +92,8 @@ std::string sweep_markdown(const Collected& c, bool figure) {
   md << "Study `" << p.study_file << "` (SHA-256 " << p.study_sha256.substr(0, 12) << "…), task `"
      << p.task.command << (p.task.experiment.empty() ? "" : " " + p.task.experiment) << "`, method "
      << to_string(p.method);
-  if (p.method == Method::kSaltelli) md << " (" << p.samples << " base rows, " << p.parameters.size() << " parameters)";
+  if (p.method == Method::kSaltelli) md << " (" << p.samples << (p.samples == 1 ? " base row, " : " base rows, ") << p.parameters.size()
+                                        << (p.parameters.size() == 1 ? " parameter)" : " parameters)");
   if (p.method == Method::kRandom || p.method == Method::kLatinHypercube || p.method == Method::kSaltelli)
     md << ", seed " << p.seed;
   md << ".\n\n";

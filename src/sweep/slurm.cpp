@@ -73,8 +73,9 @@ void check_slurm_options(const SlurmOptions& o) {
     throw InputError(kCommandLine, "--partition", o.partition, "must be a partition name (letters, digits, _ . , -)");
   if (o.cpus_per_task < 1 || o.cpus_per_task > 1024)
     throw InputError(kCommandLine, "--cpus-per-task", std::to_string(o.cpus_per_task), "must be from 1 to 1024");
-  if (o.max_running < 0)
-    throw InputError(kCommandLine, "--max-running", std::to_string(o.max_running), "must be >= 1 (0: no limit)");
+  if (o.max_running < 0 || o.max_running > 1000000)
+    throw InputError(kCommandLine, "--max-running", std::to_string(o.max_running),
+                     "must be from 1 to 1000000 (0: no limit)");
   for (const std::string& a : o.sbatch_args)
     if (!a.starts_with("-") || a.find('\n') != std::string::npos)
       throw InputError(kCommandLine, "--sbatch-arg", a, "must be one sbatch option, e.g. --account=lab");

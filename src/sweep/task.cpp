@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -68,6 +69,36 @@ void clean(const fs::path& tdir) {
   }
 }
 
+bool same_value(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+// Why the outputs of a complete task can no longer be trusted, or "" when they can: its out/
+// folder exists, its command's results read from it again (every file they rely on present,
+// complete and finite: sweep/task_kinds.hpp) and equal those result.json recorded.
+std::string output_damage(const fs::path& dir, std::size_t index, const TaskStatus& s) {
+  const fs::path out = task_dir(dir, index) / "out";
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return out.string() + " is missing";
+  try {
+    const TaskManifest m = read_task_manifest(dir, index);
+    const TaskKind* kind = find_task_kind(m.spec.command);
+    if (!kind) return "task.json names no known command";
+    const KeyResults r = kind->results(out);
+    for (const auto& [name, recorded] : s.results) {
+      const auto it = std::find_if(r.values.begin(), r.values.end(), [&](const auto& v) { return v.first == name; });
+      if (it == r.values.end()) return "result " + name + " is no longer in " + out.string();
+      if (!same_value(it->second, recorded))
+        return "result " + name + " reads " + to_text(it->second) + " from " + out.string() + ", result.json has " +
+               to_text(recorded);
+    }
+    if (r.values.size() != s.results.size())
+      return out.string() + " gives " + std::to_string(r.values.size()) + " results, result.json " +
+             std::to_string(s.results.size());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 const char* to_string(TaskState s) {
@@ -103,6 +134,18 @@ TaskStatus read_task_status(const fs::path& dir, std::size_t index) {
   } catch (const std::exception& e) {
     s = TaskStatus{};
     s.reason = file.string() + " unreadable (" + e.what() + ")";
+    return s;
+  }
+  // A complete task is done only while its outputs still are: otherwise it is failed, with the
+  // reason, and run again by `sweep resume` / `sweep run`.
+  if (s.complete()) {
+    const std::string damage = output_damage(dir, index, s);
+    if (!damage.empty()) {
+      s.state = TaskState::kFailed;
+      s.reason = "its outputs changed after it finished: " + damage + " (sweep resume runs it again)";
+      s.problems.clear();
+      s.results.clear();
+    }
   }
   return s;
 }

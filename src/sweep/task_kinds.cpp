@@ -74,9 +74,39 @@ std::pair<std::string, std::string> end_measure(const std::string& measure) {
   return {col, col.substr(0, u) + "_at_max_load" + col.substr(u)};
 }
 
-// The measure at the case's highest load (within compression_max_load_bw, when given).
-double measure_at_max_load(const fs::path& csv, const std::string& column) {
+// A case's CSV as `run` writes it, complete: it reads strictly (plot/result_table.hpp: format
+// line, header, rows of the header's width, numbers, `# points:` agreeing with the rows), it is
+// the case report.json names, it holds the load, the load in BW and the measure, one row per
+// load point of the report with as many failed ones, and every number of a converged row is
+// finite (a converged solve never holds NaN). A file truncated, emptied, garbled or edited
+// after the task finished fails here: the task is then not done (sweep/task.hpp).
+plot::ResultTable read_case_table(const fs::path& csv, const std::string& experiment, const json& c,
+                                  const std::string& column) {
+  std::error_code ec;
+  if (!fs::is_regular_file(csv, ec)) throw InputError(csv.string(), "file", "", "missing: the case's results file");
   const plot::ResultTable t = plot::ResultTable::read(csv);
+  const std::string name = c.at("name").get<std::string>();
+  if (t.meta_or("experiment", "") != experiment || t.meta_or("case", "") != name)
+    throw InputError(csv.string(), "case", quote(t.meta_or("experiment", "") + "/" + t.meta_or("case", "")),
+                     "is not the case report.json names (" + experiment + "/" + name + ")");
+  for (const std::string& col : {std::string("load_N"), std::string("force_bw"), column}) (void)t.column(col);
+  const std::size_t points = c.at("points").get<std::size_t>(), failed = c.value("failed", std::size_t{0});
+  if (t.rows() != points || t.failed_count() != failed)
+    throw InputError(csv.string(), "rows", std::to_string(t.rows()) + " (" + std::to_string(t.failed_count()) + " failed)",
+                     "report.json has " + std::to_string(points) + " load points (" + std::to_string(failed) + " failed)");
+  for (const std::string& col : t.columns()) {
+    if (col == "status" || !t.has_column(col)) continue;
+    const std::vector<double>& v = t.column(col);
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (t.converged(i) && !std::isfinite(v[i]))
+        throw InputError(csv.string(), "row " + std::to_string(i + 1) + ", " + col, to_text(v[i]),
+                         "a converged point must be finite");
+  }
+  return t;
+}
+
+// The measure at the case's highest load (within compression_max_load_bw, when given).
+double measure_at_max_load(const plot::ResultTable& t, const std::string& column) {
   const std::vector<double>& load = t.column("load_N");
   const std::vector<double>& value = t.column(column);
   double max_bw = HUGE_VAL;
@@ -107,6 +137,7 @@ KeyResults gait_predict_results(const fs::path& out) {
   // gait predict writes OUT/<study>/<case>/: the one report.json two levels down.
   fs::path file;
   std::error_code ec;
+  if (!fs::is_directory(out, ec)) throw InputError(out.string(), "folder", "", "missing: the command's output folder");
   for (const auto& study : fs::directory_iterator(out, ec))
     if (study.is_directory())
       for (const auto& c : fs::directory_iterator(study.path(), ec))
@@ -114,10 +145,16 @@ KeyResults gait_predict_results(const fs::path& out) {
   if (file.empty()) throw InputError(out.string(), "report", "", "missing: gait predict wrote no report.json");
   const json report = read_json(file);
   KeyResults r;
+  // Each figure is a finite number, or null where the case has none (no fascia, no MTP joint).
   const auto number = [&](const char* k) {
-    return report.contains(k) && report[k].is_number() ? report[k].get<double>() : kNaN;
+    if (!report.contains(k) || report[k].is_null()) return kNaN;
+    if (!report[k].is_number() || !std::isfinite(report[k].get<double>()))
+      throw InputError(file.string(), k, report[k].dump(), "must be a finite number or null");
+    return report[k].get<double>();
   };
-  const bool converged = report.value("converged", false);
+  if (!report.is_object() || !report.contains("converged") || !report["converged"].is_boolean())
+    throw InputError(file.string(), "converged", "", "missing: not a report of gait predict");
+  const bool converged = report["converged"].get<bool>();
   r.values.emplace_back("converged_1", converged ? 1.0 : 0.0);
   for (const char* k : kGaitResults) r.values.emplace_back(k, number(k));
   if (!converged)
@@ -126,6 +163,8 @@ KeyResults gait_predict_results(const fs::path& out) {
 }
 
 KeyResults run_results(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "folder", "", "missing: the command's output folder");
   const json report = read_json(dir / "report.json");
   KeyResults r;
   try {
@@ -148,7 +187,8 @@ KeyResults run_results(const fs::path& dir) {
           r.problems.push_back(id + ": " + std::to_string(failed) + " of " +
                                std::to_string(c.value("points", 0)) + " load points failed" + first);
         }
-        r.values.emplace_back(id + "/" + result_name, measure_at_max_load(dir / en / (cn + ".csv"), column));
+        r.values.emplace_back(id + "/" + result_name,
+                              measure_at_max_load(read_case_table(dir / en / (cn + ".csv"), en, c, column), column));
       }
       for (const json& s : ex.value("shifts", json::array())) {
         const std::string id = en + "/shift_" + s.at("second").get<std::string>() + "_vs_" +

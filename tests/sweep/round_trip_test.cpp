@@ -339,7 +339,7 @@ TEST(SweepCli, PlanAndDryRunSlurm) {
   EXPECT_THAT(slurp(tmp.path() / "b.log"), HasSubstr("bad.toml: task.experiment: missing key"));
   EXPECT_FALSE(fs::exists(dir));
   ASSERT_EQ(run_cli("sweep plan " + (tmp.path() / "study.toml").string() + " --out " + dir.string(), tmp.path() / "p.log"), 0);
-  EXPECT_THAT(slurp(tmp.path() / "p.log"), HasSubstr("planned 3 tasks (grid, 1 parameters, task: run)"));
+  EXPECT_THAT(slurp(tmp.path() / "p.log"), HasSubstr("planned 3 tasks (grid, 1 parameter, task: run)"));
   EXPECT_EQ(run_cli("sweep plan " + (tmp.path() / "study.toml").string() + " --out " + dir.string(), tmp.path() / "p2.log"), 2);
   EXPECT_THAT(slurp(tmp.path() / "p2.log"), HasSubstr("holds a planned sweep already (give --force"));
   EXPECT_EQ(run_cli("sweep plan " + (tmp.path() / "study.toml").string() + " --out " + dir.string() + " --force",
