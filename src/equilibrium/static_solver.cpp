@@ -14,6 +14,16 @@ namespace {
 
 constexpr int kMaxUnknowns = 24;  // padded size of the parameter block (JacobianMethod::kAutoDiff)
 
+// Ceres reports through glog: a rejected evaluation (a NaN residual of a failing point) is a
+// LOG(WARNING) with a dump of the parameter block, "-nan" and all, on stderr, and the end of such
+// a solve a LOG(ERROR) ("Terminating: Residual and Jacobian evaluation failed"), although the
+// point's status already says why it failed (from Ceres's summary). Only fatal messages are
+// logged (glog's minloglevel), set once when the program starts, before any solve or thread.
+[[maybe_unused]] const bool kCeresWarningsSilenced = [] {
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  return true;
+}();
+
 // CPU time of the calling thread [ms].
 double thread_cpu_ms() {
   timespec t{};
