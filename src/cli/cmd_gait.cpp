@@ -83,6 +83,7 @@ void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
   CLI::App* gait = app.add_subcommand("gait", "the whole-body gait module");
   gait->require_subcommand(1);
   add_gait_predict_command(*gait, outcome);
+  add_gait_study_command(*gait, outcome);
   struct Options {
     std::string trajectory;
     std::string model = default_gait_model().string();

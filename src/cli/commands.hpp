@@ -19,5 +19,6 @@ void add_validate_command(CLI::App& app, VerbOutcome& outcome);  // validate --l
 void add_fit_command(CLI::App& app, VerbOutcome& outcome);       // fit ...
 void add_gait_command(CLI::App& app, VerbOutcome& outcome);      // gait analyze TRAJECTORY.mot ...
 void add_sweep_command(CLI::App& app, VerbOutcome& outcome);     // sweep plan|run|task|slurm|collect|resume
+void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome);  // gait study STUDY ... (on `gait`)
 
 }  // namespace footbench::cli

@@ -199,7 +199,7 @@ std::vector<double> resample_cycle(std::span<const double> t, std::span<const do
   return out;
 }
 
-json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, double mass) {
+json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, double mass, double period) {
   json out = {{"measured", meas.dir.string()},
               {"toe_off_percent", meas.percent.empty() ? 0.0 : meas.percent[static_cast<std::size_t>(meas.toe_off_sample)]},
               {"stance", "measured samples 0 to " + std::to_string(meas.toe_off_sample - 1) +
@@ -215,10 +215,6 @@ json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, d
                             "EMG mean scaled so that its peak equals the simulated activation's peak"})}};
   json rows = json::array(), missing = json::array();
   const StorageTable mot = read_storage(case_dir / "gait.mot");
-  const double period = [&] {
-    const Eigen::VectorXd t = mot.time();
-    return t.size() > 1 ? (t[t.size() - 1] - t[0]) * static_cast<double>(t.size()) / static_cast<double>(t.size() - 1) : 0.0;
-  }();
   std::vector<bool> stance(meas.percent.size()), swing(meas.percent.size());
   for (std::size_t i = 0; i < meas.percent.size(); ++i) {
     stance[i] = static_cast<int>(i) < meas.toe_off_sample;

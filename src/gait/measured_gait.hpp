@@ -70,7 +70,8 @@ std::vector<double> resample_cycle(std::span<const double> t, std::span<const do
 // measured mean: {"measured": dir, "notes": [...], "comparisons": [{"quantity", "unit",
 // "simulated", "measured", "stance": {rmse, ncc}, "swing": {...}}]}. Quantities the model has no
 // column for are left out and named in "not_compared".
+// period_s: the stride time (the files' rows need not be evenly spaced).
 nlohmann::json compare_with_measured(const std::filesystem::path& case_dir, const MeasuredGait& measured,
-                                     double body_mass_kg);
+                                     double body_mass_kg, double period_s);
 
 }  // namespace footbench

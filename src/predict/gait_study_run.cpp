@@ -1,0 +1,82 @@
+#include "predict/gait_study_run.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+
+#include "io/input_error.hpp"
+
+namespace footbench {
+
+std::vector<StudyCasePlan> plan_gait_study(const GaitStudy& study, const std::vector<std::string>& chosen) {
+  std::set<std::string> want;
+  for (const std::string& c : chosen) {
+    if (!study.cases.count(c)) {
+      std::string known;
+      for (const std::string& n : study.case_names) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("command line", "--cases", c, "is no case of study " + study.name + " (" + known + ")");
+    }
+    want.insert(c);
+  }
+  if (want.empty()) want.insert(study.case_names.begin(), study.case_names.end());
+  const std::string& root = study.case_names.front();
+  const GaitCase& root_case = study.cases.at(root);
+  // The base a case is a condition of, or "" if it is a base itself.
+  const auto named_base = [&](const GaitCase& c) -> std::string {
+    if (!c.bases.empty()) return c.bases.front();
+    if (c.guess.kind == GuessKind::kCase) return c.guess.case_name;
+    return "";
+  };
+  // Bases by the rules of the header; a condition's base joins the chosen cases.
+  std::set<std::string> bases{root};
+  bool grew = true;
+  while (grew) {
+    grew = false;
+    for (const std::string& n : std::set<std::string>(want)) {
+      const GaitCase& c = study.cases.at(n);
+      const std::string b = named_base(c);
+      if (!b.empty() && !bases.count(b)) bases.insert(b), grew = true;
+      if (!b.empty() && !want.count(b)) want.insert(b), grew = true;
+    }
+  }
+  for (const std::string& n : want) {
+    const GaitCase& c = study.cases.at(n);
+    if (named_base(c).empty() && (c.model_file != root_case.model_file || !c.lock.empty())) bases.insert(n);
+  }
+  std::vector<StudyCasePlan> plan;
+  for (int stage = 0; stage < 2; ++stage)
+    for (const std::string& n : study.case_names) {
+      if (!want.count(n) || (stage == 0) != static_cast<bool>(bases.count(n))) continue;
+      StudyCasePlan p;
+      p.name = n;
+      p.stage = stage;
+      if (stage == 1) {
+        const std::string b = named_base(study.cases.at(n));
+        p.base = b.empty() ? root : b;
+      }
+      plan.push_back(p);
+    }
+  return plan;
+}
+
+StudyCaseState read_case_state(const std::filesystem::path& dir, int mesh) {
+  StudyCaseState s;
+  s.status = "missing";
+  std::ifstream in(dir / "report.json");
+  if (!in) return s;
+  try {
+    s.report = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    s.status = "missing";  // a damaged report: solved again
+    s.report = nullptr;
+    return s;
+  }
+  s.mesh_intervals = s.report.value("mesh_intervals", 0);
+  const bool converged = s.report.value("converged", false);
+  s.status = !converged ? "not converged" : s.mesh_intervals != mesh ? "other mesh" : "converged";
+  return s;
+}
+
+bool case_done(const StudyCaseState& s) { return s.status == "converged"; }
+
+}  // namespace footbench
