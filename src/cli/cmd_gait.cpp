@@ -1,8 +1,12 @@
 // footbench gait analyze TRAJECTORY.mot [--model FILE] [--set KEY=VALUE ...] [--out DIR]
-//   [--filter HZ] [--periodic auto|yes|no] [--missing error|default]
+//   [--filter auto|none|HZ] [--periodic auto|yes|no] [--missing error|default]
+//   [--ground-offset none|auto|M]
 // The analysis of a walking trajectory with the whole-body model (gait/analysis.hpp): GRF,
 // contact, inverse dynamics, passive loads, report and figure (report/gait_analysis_report.hpp).
+#include <algorithm>
 #include <cmath>
+#include <charconv>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,6 +16,8 @@
 #include "cli/cmd_gait_predict.hpp"
 #include "cli/commands.hpp"
 #include "gait/analysis.hpp"
+#include "gait/load_checks.hpp"
+#include "io/output_dir.hpp"
 #include "gait/trajectory.hpp"
 #include "io/input_error.hpp"
 #include "model/load_model.hpp"
@@ -20,6 +26,20 @@
 
 namespace footbench::cli {
 namespace {
+
+// A whole decimal number, or nullopt.
+std::optional<double> parse_number(const std::string& text) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || p != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// An option's value for a message: quoted, cut to a line.
+std::string quoted_line(const std::string& v) {
+  return "\"" + (v.size() > 60 ? v.substr(0, 60) + "..." : v) + "\"";
+}
 
 std::filesystem::path default_gait_model() {
   return std::filesystem::path(FOOTBENCH_SOURCE_DIR) / "models" / "dhondt2024_4seg_gait.toml";
@@ -84,27 +104,30 @@ void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
   gait->require_subcommand(1);
   add_gait_predict_command(*gait, outcome);
   add_gait_study_command(*gait, outcome);
+  add_gait_animate_command(*gait);
   struct Options {
     std::string trajectory;
     std::string model = default_gait_model().string();
     std::vector<std::string> overrides;
     std::string out = "results/gait_analysis";
-    double filter_hz = 6.0;
+    std::string filter = "auto";
     std::string periodic = "auto";
     std::string missing = "error";
+    std::string ground_offset = "none";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = gait->add_subcommand(
       "analyze", "analyse a walking trajectory (.mot/.sto of coordinates): GRF, inverse dynamics, "
-                 "plantar fascia and ligament loads, gait phases");
+                 "plantar fascia and ligament loads, gait phases, and whether the loads can be trusted");
   cmd->add_option("trajectory", o->trajectory, "OpenSim .mot or .sto of coordinates")->required();
   cmd->add_option("--model", o->model, "model file")->capture_default_str();
   cmd->add_option("--set", o->overrides, "edit the model before validation, KEY=VALUE; repeatable")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--filter", o->filter_hz,
-                  "low-pass cutoff [Hz] before differentiation (0: none)")
+  cmd->add_option("--filter", o->filter,
+                  "low-pass before differentiation: auto (each coordinate's cutoff by Winter's residual "
+                  "analysis; smooth data are not filtered), none, or a cutoff in Hz")
       ->capture_default_str();
   cmd->add_option("--periodic", o->periodic,
                   "treat the trajectory as one cycle: auto (if it closes), yes, no")
@@ -113,34 +136,70 @@ void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
                   "model coordinates without a column: error, or default (held at the model's "
                   "default value, listed in the report)")
       ->capture_default_str();
-  cmd->callback([o] {
+  cmd->add_option("--ground-offset", o->ground_offset,
+                  "raise or lower the pelvis: none, auto (the offset that makes the cycle-mean vertical "
+                  "GRF equal body weight, reported), or an offset in m")
+      ->capture_default_str();
+  cmd->callback([o, &outcome] {
     TrajectoryOptions opt;
-    opt.filter_cutoff_hz = o->filter_hz;
-    if (!(o->filter_hz >= 0) || !std::isfinite(o->filter_hz))
-      throw InputError("", "--filter", std::to_string(o->filter_hz), "must be >= 0 Hz (0: no filter)");
+    GaitAnalysisRun run;
+    run.filter_setting = o->filter;
+    if (o->filter == "auto") opt.filter_auto = true;
+    else if (o->filter == "none") opt.filter_cutoff_hz = 0;
+    else {
+      const auto hz = parse_number(o->filter);
+      if (!hz || !(*hz > 0))
+        throw InputError("command line", "--filter", quoted_line(o->filter),
+                         "must be auto, none or a cutoff in Hz (> 0; checked against the sampling rate)");
+      opt.filter_cutoff_hz = *hz;
+    }
     if (o->periodic == "auto") opt.periodic = Periodicity::kAuto;
     else if (o->periodic == "yes") opt.periodic = Periodicity::kYes;
     else if (o->periodic == "no") opt.periodic = Periodicity::kNo;
-    else throw InputError("", "--periodic", "\"" + o->periodic + "\"", "must be auto, yes or no");
+    else throw InputError("command line", "--periodic", quoted_line(o->periodic), "must be auto, yes or no");
     if (o->missing == "default") opt.hold_missing_at_default = true;
     else if (o->missing != "error")
-      throw InputError("", "--missing", "\"" + o->missing + "\"", "must be error or default");
+      throw InputError("command line", "--missing", quoted_line(o->missing), "must be error or default");
+    std::optional<double> fixed_offset;
+    if (o->ground_offset != "none" && o->ground_offset != "auto") {
+      fixed_offset = parse_number(o->ground_offset);
+      if (!fixed_offset || !(std::abs(*fixed_offset) <= 0.5))
+        throw InputError("command line", "--ground-offset", quoted_line(o->ground_offset),
+                         "must be none, auto or an offset in m between -0.5 and 0.5");
+    }
+    // A bad --out is refused before any work (and never next to or over an input).
+    OutputDir out(o->out, {o->trajectory, o->model});
     const Model model = load_model(o->model, o->overrides);
     CoordinateTrajectory t = read_coordinate_trajectory(o->trajectory, model, opt);
     differentiate(t, model, opt);
+    if (o->ground_offset == "auto") {
+      run.ground_offset_m = fit_ground_offset(model, t);
+      run.ground_offset_fitted = true;
+    } else if (fixed_offset) {
+      run.ground_offset_m = *fixed_offset;
+    }
+    if (run.ground_offset_m) apply_ground_offset(model, t, *run.ground_offset_m);
     const GaitAnalysis a = analyze_gait(model, t);
-    GaitAnalysisRun run;
+    run.load_checks = check_gait_loads(model, t, a);
+    run.shortfalls = load_check_shortfalls(run.load_checks);
     run.model_file = o->model;
     run.trajectory_file = o->trajectory;
-    run.out_dir = o->out;
+    run.out_dir = out.path();
     run.model_overrides = o->overrides;
     run.options = opt;
     run.command_line = "footbench gait analyze " + o->trajectory;
     const auto report = write_gait_analysis(model, t, a, run);
-    draw_analysis(model, t, a, std::filesystem::path(o->out) / "analysis.png", run.command_line);
+    draw_analysis(model, t, a, out.path() / "analysis.png", run.command_line);
+    std::vector<std::string> written;
+    for (const auto& e : std::filesystem::directory_iterator(out.path()))
+      if (e.path().filename().string()[0] != '.') written.push_back(e.path().filename().string());
+    std::sort(written.begin(), written.end());
+    out.commit();
     std::cout << gait_analysis_markdown(report);
-    std::cout << "\nwritten: " << o->out << "/{grf.mot, grf_external_loads.xml, contact.sto, id.sto, "
-              << "passive.sto, report.md, report.json, manifest.json, analysis.png}\n";
+    std::cout << "\nwritten: " << o->out << "/{";
+    for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
+    std::cout << "}\n";
+    outcome.add(run.shortfalls);
   });
 }
 

@@ -7,6 +7,9 @@
 //   2  bad input (command line, model, experiment, law, results or reference file): a named
 //      error "FILE: KEY = VALUE: RULE" on stderr, nothing written;
 //   1  internal error (a defect of footbench): nothing written.
+// Stopped by SIGINT or SIGTERM (cli/stop_signal.hpp): a solve stops at its next iteration and
+// writes its last iterate and report, marked not converged; any other verb removes the output it
+// was writing (a previous complete output stays); either way the status is 3.
 // A verb registers itself on the CLI11 app (commands.hpp); its callback does the work and records
 // what it could not deliver in the VerbOutcome; run_command_line() is the one place where
 // exceptions become exit statuses.

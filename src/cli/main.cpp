@@ -3,8 +3,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/stop_signal.hpp"
 
 int main(int argc, char** argv) {
+  footbench::cli::start_signal_watch();  // SIGINT, SIGTERM: cli/stop_signal.hpp
   CLI::App app{"footbench: a testbench for the mechanics of the human foot"};
   app.require_subcommand(1);
   footbench::cli::VerbOutcome outcome;

@@ -64,6 +64,7 @@ GaitAnalysis analyze_gait(const Model& m, const CoordinateTrajectory& t) {
     for (std::size_t c = 0; c < nc; ++c) s.tau_id[c] = inertial[c] - Qg[c] - Qc[c];
     for (std::size_t k = 0; k < m.contact_spheres.size(); ++k) {
       s.sphere_force.push_back(ws.contact[k].force);
+      s.sphere_point.push_back(ws.contact[k].point);
       s.sphere_indentation.push_back(ws.contact[k].indentation);
     }
     for (int f = 0; f < 2; ++f)
@@ -102,30 +103,34 @@ GaitAnalysis analyze_gait(const Model& m, const CoordinateTrajectory& t) {
   }
   out.stance_threshold_N = thr;
   // COP, free torque, stance, summaries.
-  std::array<int, 2> stance{0, 0};
+  // Means over the cycle weighted by the time each sample stands for (samples need not be evenly
+  // spaced, e.g. the collocation points of a prediction).
+  const Eigen::VectorXd weight = sample_weights(t);
+  std::array<double, 2> stance{0, 0};
   double vertical = 0, res_f = 0, res_m = 0;
-  for (GaitSample& s : out.samples) {
+  for (std::size_t i = 0; i < out.samples.size(); ++i) {
+    GaitSample& s = out.samples[i];
+    const double w = weight[static_cast<Eigen::Index>(i)];
     for (int f = 0; f < 2; ++f) {
       FootLoad& L = s.feet[f];
       if (L.force.y() > thr) {
-        ++stance[f];
+        stance[f] += w;
         const double x = L.moment.z() / L.force.y(), z = -L.moment.x() / L.force.y();
         L.cop = Vec3(x, m.floor.height, z);
         L.free_torque = Vec3(0, L.moment.y() - z * L.force.x() + x * L.force.z(), 0);
       }
-      vertical += L.force.y();
+      vertical += w * L.force.y();
     }
     double f2 = 0, m2 = 0;
     for (int j : out.pelvis_translations) f2 += s.tau_id[j] * s.tau_id[j];
     for (int j : out.pelvis_rotations) m2 += s.tau_id[j] * s.tau_id[j];
-    res_f += f2;
-    res_m += m2;
+    res_f += w * f2;
+    res_m += w * m2;
   }
-  const double ns = static_cast<double>(std::max<std::size_t>(1, out.samples.size()));
-  out.mean_vertical_grf_N = vertical / ns;
-  for (int f = 0; f < 2; ++f) out.stance_percent[f] = 100.0 * stance[f] / ns;
-  out.pelvis_residual_rms_N = std::sqrt(res_f / ns);
-  out.pelvis_residual_moment_rms_Nm = std::sqrt(res_m / ns);
+  out.mean_vertical_grf_N = vertical;
+  for (int f = 0; f < 2; ++f) out.stance_percent[f] = 100.0 * stance[f];
+  out.pelvis_residual_rms_N = std::sqrt(res_f);
+  out.pelvis_residual_moment_rms_Nm = std::sqrt(res_m);
   return out;
 }
 

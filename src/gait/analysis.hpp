@@ -37,6 +37,7 @@ struct GaitSample {
   double time = 0;
   std::array<FootLoad, 2> feet;            // right, left
   std::vector<Vec3> sphere_force;          // per model contact sphere, N, on the foot
+  std::vector<Vec3> sphere_point;          // where it acts (ground frame, m)
   std::vector<double> sphere_indentation;  // m
   std::vector<double> tau_id;              // per coordinate
   std::vector<double> fascia_force, fascia_strain;      // per Model::plantar_fasciae (N, 1)

@@ -43,7 +43,12 @@ enum class Periodicity { kAuto, kYes, kNo };
 
 struct TrajectoryOptions {
   bool hold_missing_at_default = false;  // false: a missing unlocked coordinate is an error
-  double filter_cutoff_hz = 6.0;          // 0: no filter
+  double filter_cutoff_hz = 6.0;          // 0: no filter (ignored when filter_auto)
+  // Each coordinate's cutoff chosen from its data by Winter's residual analysis
+  // (signal/residual_analysis.hpp); a coordinate without noise to find, a trajectory whose
+  // samples are not evenly spaced (e.g. collocation points), and a solution of footbench gait
+  // predict (smooth by construction: a filter would only bias it) are not filtered.
+  bool filter_auto = false;
   Periodicity periodic = Periodicity::kAuto;
   // Excluded from the repeat test: the horizontal translations of the floating base, which a
   // cycle need not repeat (walking moves on; a measured cycle drifts sideways, 14 mm in
@@ -58,12 +63,37 @@ struct CoordinateTrajectory {
   Eigen::MatrixXd q, qdot, qddot;  // n x n_coordinates, SI (rad, m)
   bool periodic = false;
   double period_s = 0;   // when periodic
+  Eigen::Index cycle_samples = 0;  // when periodic: the samples of one cycle (n, or n - 1 when
+                                   // the last sample repeats the first)
   std::vector<std::string> unused_columns;
   std::vector<std::string> held_at_default;  // model coordinates not in the file
   std::string method;    // how it was differentiated, for the report
+  std::vector<double> filter_cutoff_hz;  // per coordinate, Hz (0: not filtered)
+  double sample_rate_hz = 0;             // 1 / mean step
+  bool evenly_sampled = true;            // every step within 1 % of the mean
+  bool from_prediction = false;          // written by footbench gait predict (its header says so)
 };
 
-// Reads the file and fills time and q (qdot, qddot empty until differentiate()).
+// Plausible sampling of a trajectory (InputError naming the file otherwise): duration 0.1 to 600 s,
+// mean step 0.1 ms to 0.1 s, no step over 5 times the median step (a gap).
+inline constexpr double kMinTrajectoryDuration_s = 0.1, kMaxTrajectoryDuration_s = 600;
+inline constexpr double kMinTrajectoryStep_s = 1e-4, kMaxTrajectoryStep_s = 0.1;
+// A rotational value beyond the model's range [min, max] by more than
+// max(kRangeMargin_rad, half the range's span) is refused (wrong units, another model); a
+// translation beyond kMaxTranslation_m in magnitude too.
+inline constexpr double kRangeMargin_rad = 0.5236;  // 30 deg
+inline constexpr double kMaxTranslation_m = 1e4;
+
+// The share of time each sample stands for, summing to 1 (for means over a trajectory whose
+// samples need not be evenly spaced): periodic: half the steps to its neighbours across the
+// cycle's seam, a repeated last sample 0; else the trapezoid rule's weights.
+Eigen::VectorXd sample_weights(const CoordinateTrajectory& trajectory);
+
+// Reads the file and fills time and q (qdot, qddot empty until differentiate()). Refused
+// (InputError naming the file, column, value and rule): sampling outside the limits above; a
+// rotational value far outside the model's range (naming the range and the inDegrees flag); a file
+// marked inDegrees=yes whose rotations all lie within +-pi (a walk in radians); a file holding
+// more than one cycle (its motion repeats within the file) unless options.periodic is kNo.
 CoordinateTrajectory read_coordinate_trajectory(const std::filesystem::path& file, const Model& model,
                                                 const TrajectoryOptions& options);
 

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <system_error>
 
@@ -44,6 +46,40 @@ bool written_by_footbench(const fs::path& dir) {
   return fs::is_empty(dir);
 }
 
+// Live staging folders (see remove_live_staging) and the parents each created.
+std::mutex& live_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<fs::path, std::vector<fs::path>>& live_staging() {
+  static std::map<fs::path, std::vector<fs::path>> live;
+  return live;
+}
+void register_staging(const fs::path& staging, const std::vector<fs::path>& parents) {
+  const std::lock_guard<std::mutex> lock(live_mutex());
+  live_staging()[staging] = parents;
+}
+void unregister_staging(const fs::path& staging) {
+  const std::lock_guard<std::mutex> lock(live_mutex());
+  live_staging().erase(staging);
+}
+void remove_with_parents(const fs::path& staging, const std::vector<fs::path>& parents) {
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  for (const fs::path& p : parents) fs::remove(p, ec);  // only if empty
+}
+
+// The missing ancestors of `dir` (deepest first), which create_directories(dir) will make.
+std::vector<fs::path> missing_ancestors(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (fs::path p = absolute_normal(dir).parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    out.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  return out;
+}
+
 void make_dir(const fs::path& dir, const fs::path& target, const std::string& option) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -70,8 +106,15 @@ void check_not_an_input(const fs::path& target, const std::vector<fs::path>& inp
   }
 }
 
+void remove_live_staging() {
+  const std::lock_guard<std::mutex> lock(live_mutex());
+  for (const auto& [staging, parents] : live_staging()) remove_with_parents(staging, parents);
+  live_staging().clear();
+}
+
 OutputDir::OutputDir(fs::path target, const std::vector<fs::path>& inputs, const std::string& option)
     : target_(std::move(target)) {
+  if (target_.empty()) throw InputError("command line", option, "\"\"", "must name a folder");
   check_not_an_input(target_, inputs, option);
   std::error_code ec;
   if (fs::exists(target_, ec)) {
@@ -84,13 +127,21 @@ OutputDir::OutputDir(fs::path target, const std::vector<fs::path>& inputs, const
   }
   staging_ = sibling(target_, "partial");
   fs::remove_all(staging_, ec);
-  make_dir(staging_, target_, option);
+  created_parents_ = missing_ancestors(staging_);
+  register_staging(staging_, created_parents_);
+  try {
+    make_dir(staging_, target_, option);
+  } catch (...) {
+    unregister_staging(staging_);
+    remove_with_parents(staging_, created_parents_);
+    throw;
+  }
 }
 
 OutputDir::~OutputDir() {
   if (committed_) return;
-  std::error_code ec;
-  fs::remove_all(staging_, ec);
+  unregister_staging(staging_);
+  remove_with_parents(staging_, created_parents_);
 }
 
 void OutputDir::commit() {
@@ -102,6 +153,7 @@ void OutputDir::commit() {
   if (had_target) fs::rename(target_, old);
   fs::rename(staging_, target_);
   committed_ = true;
+  unregister_staging(staging_);
   if (had_target) fs::remove_all(old, ec);
 }
 
@@ -121,10 +173,12 @@ StagedFiles::StagedFiles(const std::vector<fs::path>& targets, const std::vector
   staging_ = sibling(dir / hidden, "partial");
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  register_staging(staging_, {});
   make_dir(staging_, targets_.front(), option);
 }
 
 StagedFiles::~StagedFiles() {
+  unregister_staging(staging_);
   std::error_code ec;
   fs::remove_all(staging_, ec);
 }

@@ -12,7 +12,9 @@
 // StagedFiles: a few files in a folder (a figure's .png, .svg, .pdf, .gp): written into a staging
 // folder, then each renamed over its target; other files in the folder are left alone.
 //
-// Every refusal is an InputError naming the option and the path, raised before any work starts.
+// Every refusal is an InputError naming the option and the path, raised before any work starts; a
+// refused or failed run also removes the parent folders it created for the target (`--out
+// OUT/study/case` leaves no empty OUT/study behind).
 #pragma once
 
 #include <filesystem>
@@ -44,8 +46,14 @@ class OutputDir {
 
  private:
   std::filesystem::path target_, staging_;
+  std::vector<std::filesystem::path> created_parents_;  // made for the staging folder, deepest first
   bool committed_ = false;
 };
+
+// The staging folders of every OutputDir and StagedFiles alive in this process, removed (with the
+// parents they created) by remove_live_staging(): what a verb stopped by SIGINT or SIGTERM calls
+// before it exits (cli/stop_signal.hpp), so that a stopped run leaves nothing behind. Thread-safe.
+void remove_live_staging();
 
 class StagedFiles {
  public:

@@ -1,5 +1,7 @@
 #include "io/storage.hpp"
 
+#include "io/input_file.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -240,11 +242,9 @@ StorageTable parse_storage(std::string_view text, const std::string& file, Stora
 StorageTable read_storage(const std::filesystem::path& path, const std::string& file) {
   const std::string label = file.empty() ? path.string() : file;
   const StorageKind kind = storage_kind_of(path, label);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(label, "file", "", "cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_storage(s.str(), label, kind);
+  // A regular file of at most 64 MiB (io/input_file.hpp): a FIFO or a link to a device is refused
+  // before it is opened.
+  return parse_storage(read_input_file(path, label), label, kind);
 }
 
 namespace {

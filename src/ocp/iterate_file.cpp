@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 namespace footbench::ocp {
 namespace {
@@ -32,8 +33,14 @@ void append_block(std::string& out, const char* key, std::span<const double> val
 
 // The lines of an iterate file, numbered from 1, with the file's name for the errors.
 class Lines {
+  // Only a regular file of at most 1 GiB (a FIFO would block, a device never end).
+  static const std::filesystem::path& opened(const std::filesystem::path& path) {
+    check_input_file(path, path.string(), std::uintmax_t{1} << 30);
+    return path;
+  }
+
  public:
-  explicit Lines(const std::filesystem::path& path) : file_(path.string()), in_(path) {
+  explicit Lines(const std::filesystem::path& path) : file_(path.string()), in_(opened(path)) {
     if (!in_) throw InputError(file_, "file", "", "cannot be opened");
   }
   bool next() {

@@ -3,6 +3,8 @@
 // consistent: only what is honest is asserted), and named errors for bad input.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -27,7 +29,7 @@ namespace fs = std::filesystem;
 fs::path gait_model_file() { return fs::path(FOOTBENCH_SOURCE_DIR) / "models" / "dhondt2024_4seg_gait.toml"; }
 #define REQUIRE_GAIT_MODEL() \
   if (!fs::exists(gait_model_file())) GTEST_SKIP() << "no gait model yet"
-fs::path ik_file() { return fs::path(FOOTBENCH_SHARED_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot"; }
+fs::path ik_file() { return fs::path(FOOTBENCH_SOURCE_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot"; }
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = footbench::test::process_temp_path("footbench_gait_" + name);
@@ -118,12 +120,16 @@ TEST(GaitTrajectory, AHalfCycleIsNotPeriodic) {
 
 TEST(GaitAnalyze, PublishedInverseKinematicsCycleEndToEnd) {
   REQUIRE_GAIT_MODEL();
-  const fs::path out = temp_dir("ik");
+  const fs::path root = temp_dir("ik"), out = root / "a";
   const std::string cmd = std::string(FOOTBENCH_CLI) + " gait analyze " + ik_file().string() +
                           " --set 'coordinates[mtj_angle_r].locked=true'"
                           " --set 'coordinates[mtj_angle_l].locked=true' --out " + out.string() +
-                          " > " + (out / "stdout.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(out / "stdout.txt").rdbuf();
+                          " > " + (root / "stdout.txt").string() + " 2>&1";
+  // Another subject's kinematics on this model: the feet sink into the contact spheres (mean
+  // vertical GRF 4.3 BW), and the load checks say the loads cannot be trusted: exit status 3.
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  ASSERT_EQ(WEXITSTATUS(rc), 3) << std::ifstream(root / "stdout.txt").rdbuf();
   for (const char* f : {"grf.mot", "grf_external_loads.xml", "contact.sto", "id.sto", "passive.sto",
                         "report.md", "report.json", "manifest.json", "analysis.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -154,11 +160,41 @@ TEST(GaitAnalyze, PublishedInverseKinematicsCycleEndToEnd) {
     ASSERT_TRUE(r.contains(k)) << k;
   EXPECT_NEAR(r["body_weight_N"].get<double>(), 62.0 * 9.80665, 0.1);
   EXPECT_TRUE(r["periodic"].get<bool>()) << "one measured cycle";
+  EXPECT_FALSE(r["complete"].get<bool>());
+  EXPECT_GT(r["mean_vertical_grf_bw"].get<double>(), 2.0);
+  bool grf_named = false;
+  for (const auto& f : r["shortfalls"]) grf_named |= f["item"].get<std::string>() == "load check mean_vertical_grf";
+  EXPECT_TRUE(grf_named) << r["shortfalls"].dump();
+  fs::remove_all(root);
+}
+
+// --ground-offset auto: the pelvis height that makes the cycle-mean vertical GRF body weight
+// (6.7 mm higher, measured), and then the phases are found; the pelvis residuals (0.37 BW RMS,
+// measured) still exceed the limit, so the run stays incomplete (exit 3) and says why.
+TEST(GaitAnalyze, TheMeasuredCycleWithAFittedGroundOffset) {
+  REQUIRE_GAIT_MODEL();
+  const fs::path out = temp_dir("ik_offset");
+  const std::string cmd = std::string(FOOTBENCH_CLI) + " gait analyze " + ik_file().string() +
+                          " --missing default --ground-offset auto --out " + (out / "a").string() + " > " +
+                          (out / "stdout.txt").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  ASSERT_EQ(WEXITSTATUS(rc), 3) << std::ifstream(out / "stdout.txt").rdbuf();
+  nlohmann::json r;
+  std::ifstream(out / "a" / "report.json") >> r;
+  EXPECT_TRUE(r["ground_offset_fitted"].get<bool>());
+  EXPECT_NEAR(r["mean_vertical_grf_bw"].get<double>(), 1.0, 1e-4);
+  EXPECT_GT(r["ground_offset_m"].get<double>(), 0.0);
+  EXPECT_LT(r["ground_offset_m"].get<double>(), 0.05);
   // Phases are found: each foot is in stance for part of the cycle, not all of it.
   for (const char* k : {"stance_percent_r", "stance_percent_l"}) {
     EXPECT_GT(r[k].get<double>(), 10.0) << k;
     EXPECT_LT(r[k].get<double>(), 95.0) << k;
   }
+  std::vector<std::string> failed;
+  for (const auto& c : r["load_checks"])
+    if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
+  EXPECT_EQ(failed, (std::vector<std::string>{"pelvis_residual_force_rms", "pelvis_residual_moment_rms"}));
   fs::remove_all(out);
 }
 
