@@ -115,7 +115,7 @@ target_link_libraries(footbench_simbody_oracle PRIVATE ${Simbody_LIBRARIES})
 target_link_libraries(footbench_tests PRIVATE footbench_core GTest::gtest GTest::gtest_main GTest::gmock
   footbench_simbody_oracle)
 target_compile_definitions(footbench_tests PRIVATE
-  FOOTBENCH_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  FOOTBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}"
   FOOTBENCH_CLI="$<TARGET_FILE:footbench>")
 add_dependencies(footbench_tests footbench)
 gtest_discover_tests(footbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -10,8 +10,8 @@
 # older format, without multipliers) is a warm start; RESUME=warm then also starts IPOPT near it (gait predict
 # --warm-start: bound pushes of 1e-8, mu_init 1e-4, multipliers from mu), for one that got close
 # to the optimum (with IPOPT's defaults it is pushed away from it).
-# GUESS=ik starts from the measured cycle (../shared/reference_data/gait/IK_Guess_Full_GC.mot, spec
-# §4.8.2, mtj held at 0) instead of the quasi-random guess; its results go to
+# GUESS=ik starts from the measured cycle (reference_data/gait/IK_Guess_Full_GC.mot, the data-informed
+# guess of Falisse et al. 2019, mtj held at 0) instead of the quasi-random guess; its results go to
 # results/gait_paper/<mesh>_ik/ and docs/gait-paper/<case>_N<mesh>_ik/. GUESS=FILE.mot takes another.
 # COARSE=N solves each run at N mesh intervals first and then at its own mesh from that solution
 # (gait predict --coarse-mesh; docs/gait.md "Starting from a coarser mesh"), into
@@ -29,7 +29,7 @@ suffix=
 guess_file=
 case "${GUESS:-}" in
   "") ;;
-  ik) guess_file=../shared/reference_data/gait/IK_Guess_Full_GC.mot; suffix=_ik ;;
+  ik) guess_file=reference_data/gait/IK_Guess_Full_GC.mot; suffix=_ik ;;
   *) guess_file=$GUESS; suffix=_$(basename "${GUESS%.*}") ;;
 esac
 coarse=()

@@ -1,14 +1,16 @@
 // Everything one time point of a gait simulation evaluates (a collocation point of the optimal
-// control problem, Falisse et al. 2019, generalised-force balance; De Groote et al. 2016; Bhargava et al. 2004), and its exact Jacobian.
+// control problem, Falisse et al. 2019, generalised-force balance; De Groote et al. 2016; Bhargava
+// et al. 2004), and its exact Jacobian.
 //
 // Inputs at the point: coordinates q, speeds qdot, accelerations qddot (n each), normalised
 // tendon forces fT, their rates dfT/dt and activations a (one per muscle), actuator activations
 // a_act (one per actuator).
 // Outputs:
 //   dynamics_i = inertial_i(q, qdot, qddot) - Q_i(q, qdot, fT, a_act)  [N m or N], one per
-//     coordinate: the generalized-force balance (Falisse et al. 2019, generalised-force balance) with every applied force of the gait
-//     selection (forces/applied_forces.hpp): gravity, contact, ligaments, fasciae, muscles
-//     F_T = fT Fmax along their paths, coordinate moments, actuators T_max a_act;
+//     coordinate: the generalized-force balance (Falisse et al. 2019, generalised-force balance)
+//     with every applied force of the gait selection (forces/applied_forces.hpp): gravity, contact,
+//     ligaments, fasciae, muscles F_T = fT Fmax along their paths, coordinate moments, actuators
+//     T_max a_act;
 //   hill_m = Hill residual (laws/muscle_degroote2016_dynamics.hpp) at (a, fT, dfT, l_MT, v_MT);
 //   metabolic_m = Bhargava 2004 rate [W] as PredSim smooths it (excitation = a).
 //

@@ -1,18 +1,18 @@
-// Cross-check of the Ceres static solve with the paper's own formulation (D'Hondt et al. 2024 static tests,
-// D'Hondt et al. 2024 static tests): instead of the square root-find of static_solver.hpp, minimise
-// the horizontal offset of the ankle centre (activation 0) or the midtarsal centre (activation > 0)
-// from the knee,
+// Cross-check of the Ceres static solve with the paper's own formulation (D'Hondt et al. 2024
+// static tests, D'Hondt et al. 2024 static tests): instead of the square root-find of
+// static_solver.hpp, minimise the horizontal offset of the ankle centre (activation 0) or the
+// midtarsal centre (activation > 0) from the knee,
 //   f(x) = (x_c - x_knee)^2 + (z_c - z_knee)^2                      [reported in m^2]
 // subject to every other residual row of static_problem.hpp as an equality constraint
 // (generalized-force balances, vertical tibia balance, Hill equilibria, toe orientation), with the
-// same bounds as the Ceres solve (D'Hondt et al. 2024 static tests: the static_test bounds, F~_T in [lower, 5], T_toe
-// free). Solved with NLopt's SLSQP (Kraft 1988; NLopt algorithm LD_SLSQP) with exact gradients
-// from ceres::Jet forward-mode autodiff of static_residuals.
+// same bounds as the Ceres solve (D'Hondt et al. 2024 static tests: the static_test bounds, F~_T in
+// [lower, 5], T_toe free). Solved with NLopt's SLSQP (Kraft 1988; NLopt algorithm LD_SLSQP) with
+// exact gradients from ceres::Jet forward-mode autodiff of static_residuals.
 //
 // Scaling seen by SLSQP (results are always returned unscaled):
-//   unknowns: q / max|bound| (the paper's scaling, D'Hondt et al. 2024 static tests), F~_T as is, T_toe / 10 N m;
-//   objective: in mm^2; constraints: vertical balance / 100 N, moments / 1 N m, Hill / Fmax
-//   (i.e. the normalised Hill residual), toe orientation in rad.
+//   unknowns: q / max|bound| (the paper's scaling, D'Hondt et al. 2024 static tests), F~_T as is,
+//   T_toe / 10 N m; objective: in mm^2; constraints: vertical balance / 100 N, moments / 1 N m,
+//   Hill / Fmax (i.e. the normalised Hill residual), toe orientation in rad.
 // With the paper's horizontal condition the optimum has f = 0 (two targets, two free unknowns,
 // tilt and list), so the solution is the same point as the Ceres root when that is unique.
 #pragma once

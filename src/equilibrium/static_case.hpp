@@ -16,7 +16,8 @@ enum class ToeHold {
   kFixedOrientation,  // exact: the toes segment pitched at theta_toe relative to the ground
 };
 
-// The two horizontal conditions that replace the paper's objective (D'Hondt et al. 2024 static tests).
+// The two horizontal conditions that replace the paper's objective (D'Hondt et al. 2024 static
+// tests).
 enum class HorizontalCondition {
   kPaper,          // ankle centre below the knee if activation = 0, midtarsal centre if > 0
   kAnkleBelowKnee,

@@ -1,5 +1,6 @@
-// The static equilibrium of the tibia and foot under a vertical tibia load (D'Hondt et al. 2024 static tests),
-// written once over the scalar type so that Ceres differentiates it and plain evaluation reuses it.
+// The static equilibrium of the tibia and foot under a vertical tibia load (D'Hondt et al. 2024
+// static tests), written once over the scalar type so that Ceres differentiates it and plain
+// evaluation reuses it.
 //
 // Unknowns x (layout in StaticLayout):
 //   tibia_ty [m], tibia_tilt, tibia_list [rad],
@@ -16,7 +17,8 @@
 // The generalized forces are the applied-force assembly (forces/applied_forces.hpp) at rest with
 // the case's selection (static_force_selection): gravity, the contact spheres of the static tests,
 // the present ligaments (or their lumped moment), the plantar fascia, the present muscles' tendon
-// forces and the coordinate moments active in the static tests (Falisse et al. 2019, coordinate limit torques).
+// forces and the coordinate moments active in the static tests (Falisse et al. 2019, coordinate
+// limit torques).
 #pragma once
 
 #include <cmath>

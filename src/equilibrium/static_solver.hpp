@@ -1,6 +1,7 @@
 // Ceres solve of the static equilibrium (static_problem.hpp): Levenberg-Marquardt on the square
-// residual system with the spec's bounds (D'Hondt et al. 2024 static tests), autodiff through the templated laws,
-// warm-started along increasing loads, with automatic load sub-stepping when a step fails.
+// residual system with the spec's bounds (D'Hondt et al. 2024 static tests), autodiff through the
+// templated laws, warm-started along increasing loads, with automatic load sub-stepping when a step
+// fails.
 // Every point is checked after the solve: converged means Ceres stopped normally AND every
 // residual is below its tolerance; anything else is reported as failed, with the reason.
 #pragma once
@@ -94,8 +95,9 @@ class StaticSolver {
   // Residuals in double at x (for checks and reports).
   std::vector<double> residuals(double load, const std::vector<double>& x) const;
 
-  // Bounds of the unknowns (StaticLayout order): the static_test bounds (D'Hondt et al. 2024 static tests), else the
-  // coordinate range; tendon forces [the tendon law's lower end (or 0), 5]; T_toe free.
+  // Bounds of the unknowns (StaticLayout order): the static_test bounds (D'Hondt et al. 2024 static
+  // tests), else the coordinate range; tendon forces [the tendon law's lower end (or 0), 5]; T_toe
+  // free.
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
 

@@ -26,7 +26,8 @@
 namespace footbench {
 
 // Body weight the paper divides the model's force by: 62 kg * 9.81 m/s^2 = 608.22 N
-// (3dpredictsim GetDefaultSettings.m default mass; Yawar et al. 2021; D'Hondt et al. 2024 Fig 2B; reference_data/README.md).
+// (3dpredictsim GetDefaultSettings.m default mass; Yawar et al. 2021; D'Hondt et al. 2024 Fig 2B;
+// reference_data/README.md).
 inline constexpr double kPaperBodyWeight_N = 62.0 * 9.81;
 
 // A force-deformation curve with its units, points in the order given (load order for a

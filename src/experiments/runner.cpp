@@ -155,7 +155,8 @@ OutputRow evaluate_point(const Model& m, const StaticSolver& s, const PointResul
   if (nav >= 0) {
     const Station& st = m.stations[nav];
     row.add("navicular_height_mm", point_in_ground(kin, st.body, st.location_B).y() * 1000.0);
-    // The published getNavicularHeight.m multiplied every angle by pi/180 (D'Hondt et al. 2024 static tests).
+    // The published getNavicularHeight.m multiplied every angle by pi/180 (D'Hondt et al. 2024
+    // static tests).
     std::vector<double> qb = ws.q;
     for (std::size_t i = 0; i < qb.size(); ++i)
       if (!m.coordinates[i].is_translation) qb[i] *= kPi / 180.0;
@@ -222,7 +223,8 @@ void fail_non_finite_rows(ExperimentResult& er) {
 }
 
 // Ker: elongation relative to the case's own L0 = min(zero-pose length, smallest converged
-// length of the case) (D'Hondt et al. 2024 static tests); also relative to the zero-pose length (the draft's choice).
+// length of the case) (D'Hondt et al. 2024 static tests); also relative to the zero-pose length
+// (the draft's choice).
 void add_elongation(CaseResult& cr) {
   const Model& m = *cr.model;
   std::vector<double> q0(m.coordinates.size(), 0.0);
@@ -240,7 +242,8 @@ void add_elongation(CaseResult& cr) {
   }
 }
 
-// Yawar: displacement from the highest converged ankle of the reference case (Yawar et al. 2021; D'Hondt et al. 2024 Fig 2B).
+// Yawar: displacement from the highest converged ankle of the reference case (Yawar et al. 2021;
+// D'Hondt et al. 2024 Fig 2B).
 void add_displacement(ExperimentResult& er) {
   std::vector<CaseResult*> undefined;
   for (CaseResult& cr : er.cases) {
@@ -258,7 +261,8 @@ void add_displacement(ExperimentResult& er) {
       const double d = std::isfinite(y_max) ? y_max - r.get("ankle_height_mm") : kNaN;
       r.add("displacement_mm", d);
       r.add("force_rel_bw", (cr.points[i].load - f0) / bw);
-      // The paper keeps only points where the displacement keeps increasing (Yawar et al. 2021; D'Hondt et al. 2024 Fig 2B).
+      // The paper keeps only points where the displacement keeps increasing (Yawar et al. 2021;
+      // D'Hondt et al. 2024 Fig 2B).
       bool next_ok = false;
       for (std::size_t k = i + 1; k < cr.rows.size(); ++k)
         if (cr.points[k].converged) {
@@ -278,8 +282,8 @@ void add_displacement(ExperimentResult& er) {
 }
 
 // Welte: navicular drop from the first converged load, normalised by the largest drop over the
-// cases of the same group, loads up to compression_max_load_bw (Welte et al. 2018; D'Hondt et al. 2024 Fig 2C). The same for the
-// published (radians-bug) navicular height.
+// cases of the same group, loads up to compression_max_load_bw (Welte et al. 2018; D'Hondt et al.
+// 2024 Fig 2C). The same for the published (radians-bug) navicular height.
 void add_compression(ExperimentResult& er) {
   const double max_bw = er.experiment.compression_max_load_bw;
   std::vector<std::string> undefined(er.cases.size());  // why compression_norm_1 is not defined

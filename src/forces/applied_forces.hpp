@@ -9,10 +9,10 @@
 //     force and point, path length and lengthening speed, tension, moment) and its generalized
 //     forces, summed in ws.Q (and per kind in ws.Q_part when ws.keep_parts is set).
 //
-// Contact (Hunt & Crossley 1975; Serrancolí et al. 2019): indentation d of the sphere into the floor half-space, contact
-// point P midway through the overlap, v = velocity of P as a point of the sphere's body,
-// v_n = -v_y (positive into the floor), v_t = (v_x, 0, v_z); normal force f_HC(d, v_n) and
-// friction magnitude f_f(f_HC, |v_t|^2) from the sphere's contact law; the foot receives
+// Contact (Hunt & Crossley 1975; Serrancolí et al. 2019): indentation d of the sphere into the
+// floor half-space, contact point P midway through the overlap, v = velocity of P as a point of the
+// sphere's body, v_n = -v_y (positive into the floor), v_t = (v_x, 0, v_z); normal force f_HC(d,
+// v_n) and friction magnitude f_f(f_HC, |v_t|^2) from the sphere's contact law; the foot receives
 // (0, f_HC, 0) - f_f v_t / v_s at P, v_s = sqrt(|v_t|^2 + cf). Deformation power
 // P = v_y(sphere centre) * F_y. With qdot = 0 the friction is exactly 0 (statics).
 // Path elements: l(q) and -dl/dq from the path geometry (multibody/paths.hpp, conditional points

@@ -390,7 +390,8 @@ Coord parse_coordinate_with_defaults(const Source& src, pugi::xml_node c, std::s
 }
 
 // ---------------------------------------------------------------------------------------------
-// Names of the expected D'Hondt subsystem (D'Hondt et al. 2024 contact spheres; D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model), for the checks.
+// Names of the expected D'Hondt subsystem (D'Hondt et al. 2024 contact spheres; D'Hondt et al. 2024
+// midtarsal ligaments; D'Hondt et al. 2024 model), for the checks.
 
 const std::vector<std::string> kExpectedMuscles = {
     "med_gas", "lat_gas",  "soleus",   "tib_post", "flex_dig", "flex_hal", "tib_ant",
@@ -405,7 +406,8 @@ const std::vector<std::string> kExpectedLigaments = {
 const std::vector<std::string> kExpectedSpheres = {"heel", "hindfoot_lat", "forefoot_lat",
                                                    "forefoot_med", "hallux"};
 
-// Ligament group from the bundle name (3D FootModel/fitPlantarLigamentMoment.m, D'Hondt et al. 2024 midtarsal ligaments).
+// Ligament group from the bundle name (3D FootModel/fitPlantarLigamentMoment.m, D'Hondt et al. 2024
+// midtarsal ligaments).
 std::string ligament_group(const std::string& name) {
   auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
   if (starts("LongPlantar")) return "long_plantar";
@@ -605,7 +607,8 @@ void Importer::import_bodies_and_joints() {
     report_.notes.push_back("visual geometry of the subsystem bodies (attached_geometry) is not "
                             "imported: " + list);
   }
-  // The rig replaces the root's parent joint (D'Hondt et al. 2024 model; D'Hondt et al. 2024 static tests).
+  // The rig replaces the root's parent joint (D'Hondt et al. 2024 model; D'Hondt et al. 2024 static
+  // tests).
   const std::vector<std::string> rig = {"tibia_tilt", "tibia_list", "tibia_rotation",
                                         "tibia_tx",   "tibia_ty",   "tibia_tz"};
   toml::array rig_coords;
@@ -1347,12 +1350,13 @@ ImportResult Importer::run() {
 
   const std::string& side = opt_.side;
   check_names(report_, "muscles with a path point on a foot body", kExpectedMuscles, muscle_names_,
-              side, "D'Hondt et al. 2024 model");
+              side, "the published D'Hondt et al. 2024 model");
   std::vector<std::string> ligs = kExpectedLigaments;
   ligs.push_back("PlantarFascia");
   check_names(report_, "ligaments (12 midtarsal bundles and the plantar fascia)", ligs,
-              ligament_names_, side, "D'Hondt et al. 2024 plantar fascia; D'Hondt et al. 2024 midtarsal ligaments");
-  check_names(report_, "contact spheres", kExpectedSpheres, sphere_names_, side, "D'Hondt et al. 2024 contact spheres");
+              ligament_names_, side, "the published D'Hondt et al. 2024 model");
+  check_names(report_, "contact spheres", kExpectedSpheres, sphere_names_, side,
+              "the published D'Hondt et al. 2024 model");
 
   ImportResult r;
   toml::table& d = r.document;

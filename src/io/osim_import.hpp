@@ -54,8 +54,8 @@ struct ImportReport {
   std::vector<std::string> unsupported;
   // Elements on the subsystem without a counterpart in the model format (markers, ...).
   std::vector<std::string> not_imported;
-  // Checks against the expected D'Hondt subsystem (D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres): "ok: ..." or
-  // "MISMATCH: ...".
+  // Checks against the expected D'Hondt subsystem (D'Hondt et al. 2024 midtarsal ligaments; D'Hondt
+  // et al. 2024 model; D'Hondt et al. 2024 contact spheres): "ok: ..." or "MISMATCH: ...".
   std::vector<std::string> checks;
   // Conversion notes (defaults applied, tolerances).
   std::vector<std::string> notes;

@@ -1,8 +1,8 @@
 // Implicit activation dynamics of De Groote et al. (2016), Ann Biomed Eng 44:2922, as PredSim
-// poses it [PS OCP/OCP_formulation.m, OCP/getBounds.m @a50fb31; De Groote et al. 2016, activation dynamics]. The
-// activation rate v_A = da/dt [1/s] is the control; the excitation is not a variable. Two linear
-// inequalities at every collocation point keep v_A between the rate at zero excitation,
-// -a/tau_deact, and the rate at full excitation, (1 - a)/tau_act:
+// poses it [PS OCP/OCP_formulation.m, OCP/getBounds.m @a50fb31; De Groote et al. 2016, activation
+// dynamics]. The activation rate v_A = da/dt [1/s] is the control; the excitation is not a
+// variable. Two linear inequalities at every collocation point keep v_A between the rate at zero
+// excitation, -a/tau_deact, and the rate at full excitation, (1 - a)/tau_act:
 //   deactivation bound   v_A + a / tau_deact >= 0
 //   activation bound     v_A + a / tau_act   <= 1 / tau_act
 // and the box bounds v_A in [-1/tau_deact, 1/tau_act] = [-16.667, 66.667] 1/s (the inequalities

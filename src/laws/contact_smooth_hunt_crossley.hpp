@@ -32,7 +32,8 @@
 // Defaults: E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s
 // [PredSim DHondt_et_al_2024_4seg.osim]; cf = 1e-5, bd = 300 1/m, bv = 50 s/m [OpenSim
 // SmoothSphereHalfSpaceForce defaults]. The law divides by c: c <= 0 is rejected.
-// With v = 0 the friction is exactly 0 and the dissipation factor is 1 to 1e-14 (Hunt & Crossley 1975; Serrancolí et al. 2019).
+// With v = 0 the friction is exactly 0 and the dissipation factor is 1 to 1e-14 (Hunt & Crossley
+// 1975; Serrancolí et al. 2019).
 #pragma once
 
 #include <string>
@@ -41,7 +42,8 @@
 
 namespace footbench {
 
-// How the friction coefficient saturates above the transition velocity (Simbody's smooth sphere contact, Sherman et al. 2011; docs/laws.md).
+// How the friction coefficient saturates above the transition velocity (Simbody's smooth sphere
+// contact, Sherman et al. 2011; docs/laws.md).
 enum class FrictionSaturation {
   kSimbodySource,  // min(v_rel, 1): Simbody's source (default)
   kAsCompiled,     // v_rel: no saturation, as PredSim's recorded function

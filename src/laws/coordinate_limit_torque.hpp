@@ -1,8 +1,10 @@
 // Coordinate limit torque ("nonlinear stiffness representing the net effect of ligaments"),
 // as in 3dpredictsim CreateCasadiFunctions.m @0dadf1f3 and PredSim createCasadi_PassiveMoments.m:
 //   tau(q) = K1 exp(K2 (q - theta2)) + K3 exp(K4 (q - theta1))        [N m], q [rad]
-// Note theta2 goes with K1/K2 and theta1 with K3/K4 (deliberate in the source; Falisse et al. 2019, coordinate limit torques).
-// Defaults are the ankle values of Falisse et al. 2019, coordinate limit torques (K = [-2.03, 38.11, 0.18, -12.12], theta = [-0.74, 0.52]).
+// Note theta2 goes with K1/K2 and theta1 with K3/K4 (deliberate in the source; Falisse et al. 2019,
+// coordinate limit torques).
+// Defaults are the ankle values of Falisse et al. 2019, coordinate limit torques (K = [-2.03,
+// 38.11, 0.18, -12.12], theta = [-0.74, 0.52]).
 #pragma once
 
 #include "laws/law_common.hpp"

@@ -1,6 +1,6 @@
 // Ligament law of the 3dpredictsim midtarsal lookup tables (3dpredictsim
-// FootModel/fitPlantarLigamentMoment.m @a94adb19; D'Hondt et al. 2024, lumped midtarsal moment): the Gefen (2002)
-// exponential fit between lambda = 1 and lambda_lin, continued linearly above.
+// FootModel/fitPlantarLigamentMoment.m @a94adb19; D'Hondt et al. 2024, lumped midtarsal moment):
+// the Gefen (2002) exponential fit between lambda = 1 and lambda_lin, continued linearly above.
 //   lambda = l / l_s
 //   sigma  = 0                                              lambda < 1
 //          = c1 (exp(c2 (lambda - c3)) - 1)                 1 <= lambda <= lambda_lin

@@ -1,8 +1,8 @@
 // Linear rotational damper on one coordinate:
 //   tau(q, qdot) = -d qdot            [N m], qdot [rad/s], d [N m s/rad]
 // (PredSim createCasadi_PassiveMoments.m: damping 0.1 N m s/rad on every coordinate that is not
-// part of the floating base; the 3-segment model's MTP 2 N m s/rad; Falisse et al. 2019, passive joint moments). The
-// default is PredSim's 0.1. In statics (qdot = 0) the moment is exactly 0.
+// part of the floating base; the 3-segment model's MTP 2 N m s/rad; Falisse et al. 2019, passive
+// joint moments). The default is PredSim's 0.1. In statics (qdot = 0) the moment is exactly 0.
 #pragma once
 
 #include "laws/law_common.hpp"

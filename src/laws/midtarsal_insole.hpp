@@ -1,7 +1,7 @@
 // Arch-restricting insole as an extra moment on the midtarsal coordinate (D'Hondt et al. 2024,
-// the "insole" gait condition; D'Hondt et al. 2024 and its "Insole law" paragraph, docs/decisions.md).
-// Both laws switch on smoothly as the arch flattens (q_mtj > 0, the midtarsal dorsiflexion that
-// lowers the arch):
+// the "insole" gait condition; D'Hondt et al. 2024 and its "Insole law" paragraph,
+// docs/decisions.md). Both laws switch on smoothly as the arch flattens (q_mtj > 0, the midtarsal
+// dorsiflexion that lowers the arch):
 //   S(q) = 1/2 [tanh(pi (400 q - 1)) + 1]                  (about 0 for q < 0, 1/2 at q = 2.5 mrad)
 //   MidtarsalInsoleStep:    tau(q) = -M S(q)               [N m]; M = 50 N m
 //   MidtarsalInsoleSpring:  tau(q) = -k q S(q)             [N m]; k = 50 N m/rad

@@ -1,9 +1,10 @@
 // Contraction dynamics of the De Groote et al. (2016) Hill muscle with the normalised tendon force
 // as state (Ann Biomed Eng 44:2922), as PredSim evaluates it at every collocation point [PS
-// CasadiFunctions/ForceEquilibrium_FtildeState_all_tendon.m @a50fb31; De Groote et al. 2016, tendon force as state]. The
-// curves, coefficients and parameters are those of laws/muscle_degroote2016.hpp (spec
-// De Groote et al. 2016). From activation a, normalised tendon force fT, its rate dfT/dt [1/s], the
-// muscle-tendon length l_MT [m] and lengthening velocity v_MT [m/s]:
+// CasadiFunctions/ForceEquilibrium_FtildeState_all_tendon.m @a50fb31; De Groote et al. 2016, tendon
+// force as state]. The curves, coefficients and parameters are those of
+// laws/muscle_degroote2016.hpp (spec De Groote et al. 2016). From activation a, normalised tendon
+// force fT, its rate dfT/dt [1/s], the muscle-tendon length l_MT [m] and lengthening velocity v_MT
+// [m/s]:
 //   1. lT~ = ln(5 (fT + 0.25 - sT)) / kT + 0.995,  l_T = l_ts lT~                          [m]
 //   2. l_M = sqrt((l_opt sin a0)^2 + (l_MT - l_T)^2), lM~ = l_M / l_opt,
 //      cos alpha = (l_MT - l_T) / l_M                                                     [m, 1]
@@ -14,8 +15,9 @@
 //      [m/s]; positive = lengthening
 //   5. FCE~ = s a fL(lM~) fV(vM~) + d vM~ (d = damping, 0.01),  FPE~ = fPE(lM~; sP, sk)
 //   6. Hill residual  (FCE~ + FPE~) cos alpha - fT = 0  (normalised by Fmax)
-// Outputs for the force balance and metabolics (De Groote et al. 2016, tendon force as state): F_T = fT Fmax,
-// F_ce = Fmax FCE~ (incl. the damping term), F_pass = Fmax FPE~, F_iso = fL(lM~) [N, N, N, 1].
+// Outputs for the force balance and metabolics (De Groote et al. 2016, tendon force as state): F_T
+// = fT Fmax, F_ce = Fmax FCE~ (incl. the damping term), F_pass = Fmax FPE~, F_iso = fL(lM~) [N, N,
+// N, 1].
 // At v_MT = 0 and dfT/dt = 0 the residual is hill::static_equilibrium_residual.
 // Needs fT > sT - 0.25 (the logarithm's domain) and max_contraction_velocity > 0.
 #pragma once

@@ -1,11 +1,14 @@
 // Coordinate moment from a tabulated moment-angle curve: tau = M_table(q) [N m], q [rad], monotone
 // cubic Hermite (PCHIP, laws/monotone_table.hpp). This is how a lumped passive moment such as the
-// midtarsal ligament moment M_lig(q_mtj) of D'Hondt et al. 2024, lumped midtarsal moment (3dpredictsim
-// f_getMtjLigamentMoment_exp5*, sampled on 500 points over [-30, 30] deg) is represented.
+// midtarsal ligament moment M_lig(q_mtj) of D'Hondt et al. 2024, lumped midtarsal moment
+// (3dpredictsim f_getMtjLigamentMoment_exp5*, sampled on 500 points over [-30, 30] deg) is
+// represented.
 // No monotonicity is required of the moment. Defaults: extrapolation "linear" on both sides (the
-// 3dpredictsim CasADi bspline extrapolates; how exactly was not checked, D'Hondt et al. 2024, lumped midtarsal moment).
-// Built from vectors (e.g. by sampling the D'Hondt et al. 2024 midtarsal ligaments ligaments) or, through the registry, from a CSV
-// file named by the text parameter `table` (header angle_rad,moment_Nm).
+// 3dpredictsim CasADi bspline extrapolates; how exactly was not checked, D'Hondt et al. 2024,
+// lumped midtarsal moment).
+// Built from vectors (e.g. by sampling the D'Hondt et al. 2024 midtarsal ligaments ligaments) or,
+// through the registry, from a CSV file named by the text parameter `table` (header
+// angle_rad,moment_Nm).
 #pragma once
 
 #include <array>

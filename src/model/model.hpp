@@ -217,7 +217,8 @@ struct CoordinateMoment {
   CoordinateMomentLaw law;
 };
 
-// Settings of the paper's static tests that are not in the .osim (D'Hondt et al. 2024 static tests; docs/decisions.md).
+// Settings of the paper's static tests that are not in the .osim (D'Hondt et al. 2024 static tests;
+// docs/decisions.md).
 struct StaticTestSettings {
   double knee_angle = -1.5707963267948966;  // rad, knee held flexed 90 deg for gastrocnemius paths
   double mtp_coupling = 0.4751;             // q_mtp = theta_toe - c * q_mtj

@@ -1,6 +1,7 @@
 // Velocities, accelerations and the equations of motion of the body tree, templated on the scalar
 // (double, ceres::Jet). Generalized speeds are the coordinate derivatives (u = qdot), as for
-// Simbody's function-based mobilizer that OpenSim uses for a CustomJoint (OpenSim's CustomJoint, Seth et al. 2018).
+// Simbody's function-based mobilizer that OpenSim uses for a CustomJoint (OpenSim's CustomJoint,
+// Seth et al. 2018).
 //
 // Spatial vectors are in ground, Pluecker form at the ground origin (kinematics.hpp SpatialAxis):
 //   body velocity        V_b = (omega_b, v_b),  velocity of a body point p: v_b + omega_b x p

@@ -288,8 +288,8 @@ std::vector<T> moment_arms(const Model& model, const Kinematics<T>& kin,
 }
 
 // Length and generalized forces of a unit tension of a path, with the conditional points blended
-// in and out of their ranges (De Groote et al. 2016; docs/gait.md): each group of conditional points with
-// the same coordinate and range has the weight S(q) = s((q - min)/w) s((max - q)/w),
+// in and out of their ranges (De Groote et al. 2016; docs/gait.md): each group of conditional
+// points with the same coordinate and range has the weight S(q) = s((q - min)/w) s((max - q)/w),
 // s(x) = (1 + tanh x)/2, and
 //   l = sum over the on/off combinations A of the groups of w_A(q) l_A(q),
 //   w_A = prod_{g in A} S_g prod_{g not in A} (1 - S_g),

@@ -52,16 +52,21 @@
 //     false); its N is taken as P1.
 //   * Unrestricted sense: OpenSim picks the largest dot product among all four candidate pairs;
 //     here the shorter of the two consistent senses (the same when the line crosses the cylinder).
-// The spec's tables (D'Hondt et al. 2024 plantar fascia; De Groote et al. 2016, static solution) were computed with the same geodesic and "wrapping
-// only on the -y side", without OpenSim's rule (docs/decisions.md). On the nominal model they agree with
-// this implementation to their printed precision (PF grid of D'Hondt et al. 2024 plantar fascia: max 4.8e-6 m, identical
-// wrapped/unwrapped cells; flex_hal and FDB rows of De Groote et al. 2016, static solution: 4.4e-6 m), see
-// tests/multibody/nominal_model_test.cpp. Re-doing OpenSim's plane construction of the tangent
-// points on the same inputs (a throw-away check, not part of the code) adds at most 2.5e-7 m to the
-// PF length on the D'Hondt et al. 2024 plantar fascia grid and 3.4e-6 m over q_mtj in [-30, 30] deg, q_mtp in [-40, 60] deg;
-// In that range the PF's status turns from "mandatory" to "wrapped" (step 4, neither end point on
-// the active side) once both end points are above the cylinder's x-z plane (q_mtj >~ 17 deg with
-// q_mtp >~ 23 deg); the sense and the length do not change at that switch.
+// The spec's tables (D'Hondt et al. 2024 plantar fascia; De Groote et al. 2016, static solution)
+// were computed with the same geodesic and "wrapping
+// only on the -y side", without OpenSim's rule (docs/decisions.md). On the nominal model they agree
+// with
+// this implementation to their printed precision (PF grid of D'Hondt et al. 2024 plantar fascia:
+// max 4.8e-6 m, identical
+// wrapped/unwrapped cells; flex_hal and FDB rows of De Groote et al. 2016, static solution: 4.4e-6
+// m), see tests/multibody/nominal_model_test.cpp. Re-doing OpenSim's plane construction of the
+// tangent points on the same inputs (a throw-away check, not part of the code) adds at most 2.5e-7
+// m to the
+// PF length on the D'Hondt et al. 2024 plantar fascia grid and 3.4e-6 m over q_mtj in [-30, 30]
+// deg, q_mtp in [-40, 60] deg; In that range the PF's status turns from "mandatory" to "wrapped"
+// (step 4, neither end point on the active side) once both end points are above the cylinder's x-z
+// plane (q_mtj >~ 17 deg with q_mtp >~ 23 deg); the sense and the length do not change at that
+// switch.
 //
 // Transitions: the decisions are taken on the scalar part (comparisons of ceres::Jet look at the
 // value only), so derivatives are those of the active branch. At the tangency switch (a crossing

@@ -624,12 +624,12 @@ constexpr MumpsOrdering kMumpsOrderings[] = {{"amd", 0, true},    {"amf", 2, tru
                                              {"auto", 7, false}};
 
 // SCOTCH, which MUMPS calls for the "scotch" ordering, orders with several threads by default, and
-// their work is shared differently from run to run: two processes can then get different orderings,
-// so different rounding in every factorisation, and different iterates (docs/decisions.md). SCOTCH's
-// pseudo-random generator is not the cause: with one thread the iterates are identical to the last
-// bit with or without a fixed seed. SCOTCH takes its thread count
-// from the environment variable SCOTCH_PTHREAD_NUMBER when it orders; the first solve sets it to 1
-// unless the user has set it, and the ordering counts as reproducible only if it is 1.
+// their work is shared differently from run to run: two processes can then get different
+// orderings, so different rounding in every factorisation, and different iterates
+// (docs/decisions.md). SCOTCH's pseudo-random generator is not the cause: with one thread the
+// iterates are identical to the last bit with or without a fixed seed. SCOTCH takes its thread
+// count from the environment variable SCOTCH_PTHREAD_NUMBER when it orders; the first solve sets
+// it to 1 unless the user has set it, and the ordering counts as reproducible only if it is 1.
 constexpr const char* kScotchThreads = "SCOTCH_PTHREAD_NUMBER";
 
 void make_scotch_single_threaded() {
@@ -654,8 +654,9 @@ bool scotch_is_single_threaded() {
 
 // OpenBLAS, which does MUMPS's dense work, starts one thread per core, and its idle threads wait by
 // spinning. On a machine where anything else runs (the evaluation threads, another job) they take
-// the cores from the work; alone, one thread is as fast as two (docs/decisions.md). The thread count also changes MUMPS's rounding, so with one thread the iterates no longer depend
-// on the machine's core count. The solves therefore ask OpenBLAS for one thread
+// the cores from the work; alone, one thread is as fast as two (docs/decisions.md). The thread
+// count also changes MUMPS's rounding, so with one thread the iterates no longer depend on the
+// machine's core count. The solves therefore ask OpenBLAS for one thread
 // (openblas_set_num_threads, looked up in the running process: a BLAS other than OpenBLAS is left
 // as it is), unless the user has set OPENBLAS_NUM_THREADS.
 constexpr const char* kOpenBlasThreads = "OPENBLAS_NUM_THREADS";
@@ -673,9 +674,10 @@ void make_openblas_single_threaded() {
 // after. glibc serves blocks that large with mmap and returns them with munmap, and it trims the
 // heap's top once more than 128 kB to 64 MB (it adapts) is free there, so every factorisation
 // faulted its workspace back in page by page, pages the kernel zeroes first. Served from the heap
-// (no mmap) and never trimmed, the workspace is reused from one factorisation to the next, with the
-// same iterates to the bit and much less time in the kernel (docs/decisions.md). The price is a peak
-// resident memory that stays at its high-water mark (about a tenth more). The solves set this once per
+// (no mmap) and never trimmed, the workspace is reused from one factorisation to the next, with
+// the same iterates to the bit and much less time in the kernel (docs/decisions.md). The price is
+// a peak resident memory that stays at its high-water mark (about a tenth more). The solves set
+// this once per
 // process (glibc only), unless the user tunes glibc's malloc (GLIBC_TUNABLES with glibc.malloc.*,
 // MALLOC_MMAP_MAX_, MALLOC_TRIM_THRESHOLD_).
 bool heap_reuse_applied = false;

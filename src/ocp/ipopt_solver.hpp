@@ -48,9 +48,10 @@ struct IpoptOptions {
   std::string linear_solver = "mumps";
   // MUMPS's fill-reducing ordering (IPOPT mumps_pivot_order), one of mumps_orderings(). "amf"
   // (approximate minimum fill) suits small problems. On the gait problems "scotch" (nested
-  // dissection by SCOTCH) about halves IPOPT's time (docs/decisions.md), so the gait studies default to it
-  // (predict/gait_study.hpp). Both are deterministic, the same problem giving the same iterates in
-  // every process; SCOTCH only once it orders with one thread, which the solve arranges
+  // dissection by SCOTCH) about halves IPOPT's time (docs/decisions.md), so the gait studies
+  // default to it (predict/gait_study.hpp). Both are deterministic, the same problem giving the
+  // same iterates in every process; SCOTCH only once it orders with one thread, which the solve
+  // arranges
   // (ipopt_solver.cpp). Debian's MUMPS has no METIS: "metis" and "auto" fall back to SCOTCH there,
   // but count as not reproducible, as that depends on how MUMPS was built.
   std::string ordering = "amf";

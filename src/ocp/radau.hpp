@@ -1,4 +1,5 @@
-// Collocation schemes on the unit interval, computed from their definition (Radau IIA, Hairer & Wanner 1996).
+// Collocation schemes on the unit interval, computed from their definition (Radau IIA, Hairer &
+// Wanner 1996).
 //
 // Given points tau_0 = 0 < tau_1 < ... < tau_d = 1 (the mesh point and d collocation points), the
 // state on an interval [t_k, t_k + h] is the polynomial through its values x_{k,i} at t_k + h tau_i,

@@ -1,5 +1,6 @@
 // Bounds and scale factors of the coordinates in the gait optimal control problem, by PredSim's
-// rules (Falisse et al. 2019, bounds and scaling; docs/gait.md; PS OCP/getBounds.m, OCP/scaleBounds.m, OCP/getScaleFactor.m):
+// rules (Falisse et al. 2019, bounds and scaling; docs/gait.md; PS OCP/getBounds.m,
+// OCP/scaleBounds.m, OCP/getScaleFactor.m):
 //   1. q, qdot, qddot bounds from the default-bounds file (experiments/gait/
 //      predsim_coordinate_bounds.toml, transcribed from PredSim) where it has the coordinate;
 //      otherwise the model's range for q and +-qdot_range_factor (10) and +-qddot_range_factor

@@ -379,8 +379,8 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   // L-BFGS's low-rank part inside the factorised system, not by back-solves (ocp/ipopt_solver.hpp):
   // the same steps, computed faster once L-BFGS's memory is full, because the low-rank part's
   // back-solves are what makes Sherman-Morrison slower (docs/gait.md has the timings; the decision
-  // is in docs/decisions.md). --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's default; the report names
-  // the one used.
+  // is in docs/decisions.md). --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's
+  // default; the report names the one used.
   opt.limited_memory_aug_solver = "extended";
   const auto option_text = [](const std::variant<std::string, int, double>& v) {
     if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);

@@ -2,8 +2,8 @@
 // settings, the optimal control problem (predict/gait_problem.hpp) from its guess, solved with
 // IPOPT, and the solution decoded: the half cycle, the full cycle rebuilt from it and started at
 // right initial contact (docs/gait.md), its analysis (GRF, inverse dynamics, passive loads,
-// gait/analysis.hpp) and the per-row muscle quantities (docs/gait.md). A failed solve is decoded the
-// same way from its last iterate and marked as not converged; the files are written by
+// gait/analysis.hpp) and the per-row muscle quantities (docs/gait.md). A failed solve is decoded
+// the same way from its last iterate and marked as not converged; the files are written by
 // report/gait_prediction_report.hpp.
 // While IPOPT runs, the last iterate is kept on disk every 10 iterations (`iterate_file`), so a
 // killed run leaves its state there (a warm start can read it back with --guess).

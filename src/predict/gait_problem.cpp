@@ -1132,10 +1132,10 @@ std::vector<double> GaitOcp::scaled_from(const GaitTrajectories& t) const {
 }
 
 std::vector<double> GaitOcp::guess_from_trajectory(const CoordinateTrajectory& tr) const {
-  // Falisse et al. 2019, data-informed guess: coordinates from the data (already filtered and differentiated), the first half
-  // of the samples resampled on the N mesh points, pelvis_tx shifted to start at 0; muscles,
-  // actuators, t_f and mesh point N as the quasi-random guess (mesh point N with the proper
-  // velocities); collocation points copy their interval's mesh point.
+  // Falisse et al. 2019, data-informed guess: coordinates from the data (already filtered and
+  // differentiated), the first half of the samples resampled on the N mesh points, pelvis_tx
+  // shifted to start at 0; muscles, actuators, t_f and mesh point N as the quasi-random guess (mesh
+  // point N with the proper velocities); collocation points copy their interval's mesh point.
   std::vector<double> x = quasi_random_guess();
   const Model& m = model_;
   const Eigen::Index n_keep = std::max<Eigen::Index>(2, tr.time.size() / 2);

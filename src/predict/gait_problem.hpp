@@ -1,13 +1,15 @@
-// The predictive gait simulation as an NLP (Falisse et al. 2019; D'Hondt et al. 2024, PredSim's formulation): half a gait
-// cycle with left-right symmetry, free final time, imposed average speed, third-order Radau
-// direct collocation of activation, contraction and skeletal dynamics with their slack controls,
-// arm actuators, anti-collision distances, and the objective of D'Hondt et al. 2024, objective (metabolic rate, activations,
-// joint accelerations, limit torques, arm excitations and slack terms, per metre walked).
+// The predictive gait simulation as an NLP (Falisse et al. 2019; D'Hondt et al. 2024, PredSim's
+// formulation): half a gait cycle with left-right symmetry, free final time, imposed average speed,
+// third-order Radau direct collocation of activation, contraction and skeletal dynamics with their
+// slack controls,
+// arm actuators, anti-collision distances, and the objective of D'Hondt et al. 2024, objective
+// (metabolic rate, activations, joint accelerations, limit torques, arm excitations and slack
+// terms, per metre walked).
 //
-// Variables (scaled: value / scale), in PredSim's order of blocks (Falisse et al. 2019): t_f; a and fT at the mesh
-// and collocation points; q and qdot of the free (unlocked) coordinates at mesh and collocation
-// points; actuator activations a_act likewise; per interval the activation rates v_A and the
-// actuator excitations e_act; per collocation point the tendon force rates dfT and the
+// Variables (scaled: value / scale), in PredSim's order of blocks (Falisse et al. 2019): t_f; a and
+// fT at the mesh and collocation points; q and qdot of the free (unlocked) coordinates at mesh and
+// collocation points; actuator activations a_act likewise; per interval the activation rates v_A
+// and the actuator excitations e_act; per collocation point the tendon force rates dfT and the
 // accelerations qddot. Constraints per collocation point: the five collocations, the
 // generalized-force balance of every free coordinate, the Hill residual of every muscle, the two
 // activation-rate inequalities, the distances; per interval the continuity of a, fT, q, qdot, a_act

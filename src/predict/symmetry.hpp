@@ -1,5 +1,5 @@
-// Left-right symmetry of a half gait cycle (Falisse et al. 2019, half-cycle symmetry): how each coordinate, muscle and
-// actuator at the end of the half cycle relates to the start.
+// Left-right symmetry of a half gait cycle (Falisse et al. 2019, half-cycle symmetry): how each
+// coordinate, muscle and actuator at the end of the half cycle relates to the start.
 //   swap      a limb coordinate (name ending _r / _l with a partner): q_l(N) = q_r(0), q_r(N) = q_l(0)
 //   same      q(N) = q(0): the coordinate moves the body symmetrically about the sagittal plane
 //   opposite  q(N) = -q(0): setting it to +x gives the mirror image of setting it to -x

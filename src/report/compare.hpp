@@ -1,5 +1,6 @@
 // Comparison of simulated force-deformation curves with the digitised experiments
-// (Ker et al. 1987; Yawar et al. 2021; Welte et al. 2018; D'Hondt et al. 2024 Fig 2; reference_data/README.md).
+// (Ker et al. 1987; Yawar et al. 2021; Welte et al. 2018; D'Hondt et al. 2024 Fig 2;
+// reference_data/README.md).
 //
 // 1. Agreement with the loading branch (every case with a reference curve):
 //    overlapping force range [F_lo, F_hi] = [max(F_sim,first, min F_exp), min(F_sim,last, max F_exp)].

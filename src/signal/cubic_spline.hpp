@@ -10,8 +10,8 @@
 // closed by the end conditions:
 //   not-a-knot  S''' continuous at x_1 and x_{n-1} (the first two and the last two intervals are
 //               one cubic each), as MATLAB's spline(x, y) (PredSim getIK.m uses it;
-//               Falisse et al. 2019, data-informed guess). Reproduces any cubic exactly. Outside [x_0, x_n] the end cubics continue
-//               (MATLAB ppval's extrapolation).
+//               Falisse et al. 2019, data-informed guess). Reproduces any cubic exactly. Outside
+//               [x_0, x_n] the end cubics continue (MATLAB ppval's extrapolation).
 //   periodic    S, S', S'' equal at x_0 and x_n; requires y_n == y_0 exactly (the caller closes
 //               the cycle); t outside [x_0, x_n] is wrapped by the period x_n - x_0.
 // Needs >= 4 knots, strictly increasing, all finite (std::invalid_argument otherwise). The

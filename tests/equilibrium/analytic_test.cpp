@@ -3,7 +3,8 @@
 // forces/applied_forces.hpp, and the path geometry), and compared with the laws written out by
 // hand here and solved by bisection.
 //   (a) a ball on a vertical slider pressed into the floor: f_contact(d) = W + m g, so the
-//       penetration is the inverse of the smooth Hertz law (Hunt & Crossley 1975; Serrancolí et al. 2019);
+//       penetration is the inverse of the smooth Hertz law (Hunt & Crossley 1975; Serrancolí et al.
+//       2019);
 //   (b) a lever on a hinge held by one linear ligament under a known moment: F(l(q)) r(q) = M.
 #include <gtest/gtest.h>
 
@@ -173,9 +174,10 @@ struct BallResidual {
   }
 };
 
-// The smooth Hertz force of Hunt & Crossley 1975; Serrancolí et al. 2019 written out by hand (Simbody
-// SmoothSphereHalfSpaceForceImpl with OpenSim's defaults cf = 1e-5, bd = 300, bv = 50), at zero
-// velocity: f = 4/3 k sqrt(R k) (d^2 + cf)^(3/4) (1 + tanh(bd d))/2 * (1 + tanh(bv 2/(3 c)))/2.
+// The smooth Hertz force of Hunt & Crossley 1975; Serrancolí et al. 2019 written out by hand
+// (Simbody SmoothSphereHalfSpaceForceImpl with OpenSim's defaults cf = 1e-5, bd = 300, bv = 50), at
+// zero velocity: f = 4/3 k sqrt(R k) (d^2 + cf)^(3/4) (1 + tanh(bd d))/2 * (1 + tanh(bv 2/(3
+// c)))/2.
 double hertz_by_hand(double d, double R, double E = 1e7, double c = 2.0) {
   const double k = 0.5 * std::cbrt(E * E);
   const double cf = 1e-5, bd = 300.0, bv = 50.0;

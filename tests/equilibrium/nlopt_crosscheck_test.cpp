@@ -1,6 +1,7 @@
 // The paper's own formulation (minimise the horizontal offset of the ankle / midtarsal centre
-// subject to the equilibrium equations; D'Hondt et al. 2024 static tests) solved with NLopt SLSQP reaches the
-// same pose as the Ceres root-find (static_solver.hpp), at a few loads of each experiment.
+// subject to the equilibrium equations; D'Hondt et al. 2024 static tests) solved with NLopt SLSQP
+// reaches the same pose as the Ceres root-find (static_solver.hpp), at a few loads of each
+// experiment.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,7 +99,8 @@ TEST(NloptSlsqpCrossCheck, WelteBaselinePlus30At300N) {
   cross_check("welte2018", "baseline_toe_plus30", 300);
 }
 
-// The bounds are the Ceres solve's (D'Hondt et al. 2024 static tests): ty in [0.40, 0.55] m, tilt in [-20, 0] deg, ...
+// The bounds are the Ceres solve's (D'Hondt et al. 2024 static tests): ty in [0.40, 0.55] m, tilt
+// in [-20, 0] deg, ...
 TEST(NloptSlsqpCrossCheck, UsesTheSpecBounds) {
   const CaseSetup s = make_case_setup("ker1987", "1_intact_natali");
   const NloptCrossCheck xc(*s.solver);

@@ -1,7 +1,8 @@
 // The static equilibrium of the nominal model (models/dhondt2024_4seg.toml) solved by the real
 // StaticSolver: checks that do not trust the solver's own residuals.
 //   - whole-chain vertical balance: the sum of the contact forces equals load + total weight
-//     (D'Hondt et al. 2024 static tests: 4.80 kg, 47.08 N) and the virtual-work check of every balance;
+//     (D'Hondt et al. 2024 static tests: 4.80 kg, 47.08 N) and the virtual-work check of every
+//     balance;
 //   - the paper's horizontal condition at activation 0 (ankle centre below the knee => tibia
 //     vertical: tilt = list = 0, the tibia has no other offset, D'Hondt et al. 2024 static tests);
 //   - how the toes are held: q_mtp = theta - 0.4751 q_mtj (paper), or the toes segment pitched at
@@ -213,8 +214,8 @@ TEST(SolveThatCannotSucceed, OneIterationIsReportedFailedWithItsReason) {
 }
 
 TEST(SolveThatCannotSucceed, LoadBeyondTheTibiaHeightBoundIsKeptAsFailedInTheSweep) {
-  // 1e6 N would push the tibia below ty = 0.40 m (the spec's lower bound, D'Hondt et al. 2024 static tests):
-  // the bounded solve stops on the bound with the vertical balance unmet.
+  // 1e6 N would push the tibia below ty = 0.40 m (the spec's lower bound, D'Hondt et al. 2024
+  // static tests): the bounded solve stops on the bound with the vertical balance unmet.
   SolveOptions o;
   o.max_substep_depth = 1;  // keep the test fast: two bisections are enough to fail
   const StaticSolver solver(nominal().model, nominal().case_of("1_intact_natali"), o);

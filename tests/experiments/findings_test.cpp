@@ -1,6 +1,7 @@
 // The qualitative findings of D'Hondt et al. (2024) Fig 2, on the nominal model with the paper's
-// protocol (experiments/*.toml, Ker et al. 1987; Yawar et al. 2021; Welte et al. 2018; D'Hondt et al. 2024 Fig 2). Slow: each suite runs one whole
-// experiment (shared with the golden and agreement suites in the same process).
+// protocol (experiments/*.toml, Ker et al. 1987; Yawar et al. 2021; Welte et al. 2018; D'Hondt et
+// al. 2024 Fig 2). Slow: each suite runs one whole experiment (shared with the golden and agreement
+// suites in the same process).
 #include <gtest/gtest.h>
 
 #include <iostream>

@@ -1,7 +1,7 @@
 // The three whole-body models (models/dhondt2024_4seg_gait.toml, dhondt2024_3seg_gait.toml,
 // gait1018.toml): each committed file is exactly the importer output of its .osim and settings,
 // and the loaded models match the .osim facts of D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres; Falisse et al. 2019, arm actuators; models/opensim/README.md, gait1018 and the
-// tables of ../shared/gait (muscles_*.csv: tendon stiffness, passive shift, specific tension,
+// tables of reference_data/gait/predsim (muscles_*.csv: tendon stiffness, passive shift, specific tension,
 // slow-twitch ratio, F_max, l_opt, mass; ocp_coordinates_*.csv: coordinate order, damping,
 // stiffness, limit torques, actuators; coordinate_limit_torque_coefficients.csv). The CSVs keep
 // the source's digits: numbers copied from a source must match exactly, the computed masses
@@ -18,7 +18,7 @@
 
 #include "import_test_util.hpp"
 #include "io/osim_import.hpp"
-#include "../shared_gait_csv.hpp"
+#include "../predsim_csv.hpp"
 #include "model/load_model.hpp"
 
 namespace footbench {
@@ -26,11 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = FOOTBENCH_SHARED_DIR;
 const std::string kSource = FOOTBENCH_SOURCE_DIR;
 
 struct GaitModel {
-  const char* osim;      // in ../shared/models
+  const char* osim;      // in models/opensim
   const char* settings;  // in models/
   const char* model;     // in models/
   const char* muscles_csv;
@@ -46,23 +45,18 @@ const GaitModel k3seg{"DHondt_et_al_2024_3seg.osim", "dhondt2024_3seg_gait_setti
 const GaitModel kGait1018{"gait1018.osim", "gait1018_settings.toml", "gait1018.toml",
                           "muscles_gait1018.csv", "ocp_coordinates_gait1018.csv"};
 
-std::string osim_path(const GaitModel& g) { return kShared + "/models/" + g.osim; }
+std::string osim_path(const GaitModel& g) { return kSource + "/models/opensim/" + g.osim; }
 std::string model_path(const GaitModel& g) { return kSource + "/models/" + g.model; }
 
 using test::read_text;
 
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& name) {
-  return test::read_shared_gait_csv(name);
+  return test::read_predsim_csv(name);
 }
 
 double number(const std::string& text) { return std::stod(text); }
 
-bool shared_present(const GaitModel& g) {
-  return fs::exists(osim_path(g)) && fs::exists(kShared + "/gait/" + g.muscles_csv);
-}
-
 void expect_importer_output(const GaitModel& g) {
-  if (!shared_present(g)) GTEST_SKIP() << "shared data missing: " << osim_path(g);
   test::expect_file_is_importer_output(osim_path(g), kSource + "/models/" + g.settings,
                                        model_path(g));
 }
@@ -75,7 +69,7 @@ TEST(GaitModelFiles, HeadersSayGeneratedAndGiveTheCommand) {
   for (const GaitModel* g : {&k4seg, &k3seg, &kGait1018}) {
     const std::string text = read_text(model_path(*g));
     EXPECT_EQ(text.rfind("# GENERATED FILE - do not edit by hand.", 0), 0u) << g->model;
-    const std::string command = std::string("footbench import-osim ../shared/models/") + g->osim;
+    const std::string command = std::string("footbench import-osim models/opensim/") + g->osim;
     EXPECT_NE(text.find(command), std::string::npos) << g->model;
     EXPECT_NE(text.find(std::string("models/") + g->settings), std::string::npos) << g->model;
     EXPECT_NE(text.find("unsupported elements: none"), std::string::npos) << g->model;
@@ -91,10 +85,6 @@ class GaitModels : public ::testing::Test {
     auto it = cache.find(g.model);
     if (it == cache.end()) it = cache.emplace(g.model, load_model(model_path(g))).first;
     return it->second;
-  }
-  void SetUp() override {
-    for (const GaitModel* g : {&k4seg, &k3seg, &kGait1018})
-      if (!shared_present(*g)) GTEST_SKIP() << "shared data missing: " << osim_path(*g);
   }
 };
 
@@ -272,7 +262,7 @@ TEST_F(GaitModels, ContactParametersOfSpecSection141) {
   }
 }
 
-// The muscles against ../shared/gait/muscles_*.csv, row by row in .osim ForceSet order.
+// The muscles against reference_data/gait/predsim/muscles_*.csv, row by row in .osim ForceSet order.
 void expect_muscles_match_csv(const Model& m, const GaitModel& g, double expected_total_kg,
                               double total_tolerance_kg) {
   const auto rows = read_csv(g.muscles_csv);

@@ -20,14 +20,13 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kSource = FOOTBENCH_SOURCE_DIR;
-const std::string kOsim3 = std::string(FOOTBENCH_SHARED_DIR) + "/models/DHondt_et_al_2024_3seg.osim";
-const std::string kOsim4 = std::string(FOOTBENCH_SHARED_DIR) + "/models/DHondt_et_al_2024_4seg.osim";
+const std::string kOsim3 = kSource + "/models/opensim/DHondt_et_al_2024_3seg.osim";
+const std::string kOsim4 = kSource + "/models/opensim/DHondt_et_al_2024_4seg.osim";
 const std::string kSettings3 = kSource + "/models/dhondt2024_3seg_settings.toml";
 const std::string kSettings4 = kSource + "/models/dhondt2024_paper_settings.toml";
 const std::string kModel3 = kSource + "/models/dhondt2024_3seg.toml";
 
 TEST(ThreeSegmentModelFile, IsExactlyTheImporterOutput) {
-  if (!fs::exists(kOsim3)) GTEST_SKIP() << "shared data missing: " << kOsim3;
   test::expect_file_is_importer_output(kOsim3, kSettings3, kModel3);
 }
 
@@ -74,7 +73,6 @@ TEST(ThreeSegmentSettings, AreThePaperSettingsWithoutTheMidtarsalParts) {
 // The 3-segment .osim is the 4-segment one with the midtarsal welded and without the plantar
 // fascia, the 12 ligaments and FDB: every other imported entry is identical (sources aside).
 TEST(ThreeSegmentModelFile, IsTheFourSegmentModelWithTheMidtarsalWelded) {
-  if (!fs::exists(kOsim3) || !fs::exists(kOsim4)) GTEST_SKIP() << "shared data missing";
   ImportResult r3 = import_osim(kOsim3, OsimImportOptions{});
   ImportResult r4 = import_osim(kOsim4, OsimImportOptions{});
   auto strip = [](toml::table t) {

@@ -26,8 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = FOOTBENCH_SHARED_DIR;
-const std::string kOsim4 = kShared + "/models/DHondt_et_al_2024_4seg.osim";
+const std::string kOsim4 = std::string(FOOTBENCH_SOURCE_DIR) + "/models/opensim/DHondt_et_al_2024_4seg.osim";
 const std::string kSettings = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_paper_settings.toml";
 const std::string kNominal = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_4seg.toml";
 
@@ -65,7 +64,6 @@ using test::entry;
 class NominalImport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (!fs::exists(kOsim4)) return;
     OsimImportOptions opt;
     opt.settings_path = kSettings;
     opt.out_path = kNominal;
@@ -76,7 +74,7 @@ class NominalImport : public ::testing::Test {
     result_ = nullptr;
   }
   void SetUp() override {
-    if (!result_) GTEST_SKIP() << "shared data missing: " << kOsim4 << " (FOOTBENCH_SHARED_DIR)";
+    ASSERT_NE(result_, nullptr) << "import of " << kOsim4 << " failed";
   }
   const toml::table& doc() const { return result_->document; }
   static ImportResult* result_;
@@ -84,7 +82,6 @@ class NominalImport : public ::testing::Test {
 ImportResult* NominalImport::result_ = nullptr;
 
 TEST(NominalModelFile, IsExactlyTheImporterOutput) {
-  if (!fs::exists(kOsim4)) GTEST_SKIP() << "shared data missing: " << kOsim4;
   test::expect_file_is_importer_output(kOsim4, kSettings, kNominal);
 }
 

@@ -13,7 +13,7 @@ namespace footbench {
 namespace {
 
 const std::string kIkFile =
-    std::string(FOOTBENCH_SHARED_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
+    std::string(FOOTBENCH_SOURCE_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
 
 class StorageFile : public ::testing::Test {
  protected:

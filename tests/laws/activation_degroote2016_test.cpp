@@ -15,7 +15,8 @@ using namespace activation;
 
 constexpr double kAct = kActivationTime, kDeact = kDeactivationTime;  // 0.015 s, 0.060 s
 
-// Bounds: 1/0.060 = 16.667 1/s, 1/0.015 = 66.667 1/s (De Groote et al. 2016, activation dynamics: [-16.667, 66.667]).
+// Bounds: 1/0.060 = 16.667 1/s, 1/0.015 = 66.667 1/s (De Groote et al. 2016, activation dynamics:
+// [-16.667, 66.667]).
 TEST(ActivationDeGroote2016, RateBoundsMatchSpec) {
   EXPECT_NEAR(min_activation_rate(kDeact), -16.666666666666668, 1e-12);
   EXPECT_NEAR(max_activation_rate(kAct), 66.66666666666667, 1e-12);

@@ -16,8 +16,9 @@ SmoothHuntCrossleyContact default_contact() {
   return std::get<SmoothHuntCrossleyContact>(make_contact_law("SmoothHuntCrossleyContact", {}, "t", "c"));
 }
 
-// Hunt & Crossley 1975; Serrancolí et al. 2019 (E = 1e7 N/m^2, v = 0), including negative indentation (smoothing force
-// without contact). Tolerance: half a unit of the printed 2nd decimal (0.005 N).
+// Hunt & Crossley 1975; Serrancolí et al. 2019 (E = 1e7 N/m^2, v = 0), including negative
+// indentation (smoothing force without contact). Tolerance: half a unit of the printed 2nd decimal
+// (0.005 N).
 TEST(SmoothHuntCrossleyContact, StaticForceMatchesSpecTableForAllSphereRadii) {
   const SmoothHuntCrossleyContact law = default_contact();
   const double radii[4] = {0.032, 0.023, 0.021, 0.016};
@@ -41,7 +42,8 @@ TEST(SmoothHuntCrossleyContact, StaticForceMatchesSpecTableForAllSphereRadii) {
                              "delta " + std::to_string(r.d) + " R " + std::to_string(radii[i]));
 }
 
-// At rest the dissipation factor (1 + 1.5 c v)(1/2 + 1/2 tanh(bv 2/(3c))) is 1 to 1e-14 (Hunt & Crossley 1975; Serrancolí et al. 2019).
+// At rest the dissipation factor (1 + 1.5 c v)(1/2 + 1/2 tanh(bv 2/(3c))) is 1 to 1e-14 (Hunt &
+// Crossley 1975; Serrancolí et al. 2019).
 TEST(SmoothHuntCrossleyContact, AtRestNormalForceEqualsHertzForce) {
   const SmoothHuntCrossleyContact law = default_contact();
   for (double d : {-0.005, 0.0, 0.003}) {
@@ -50,8 +52,8 @@ TEST(SmoothHuntCrossleyContact, AtRestNormalForceEqualsHertzForce) {
   }
 }
 
-// Closed form: f_H = 0.4714045 E sqrt(R) (d^2 + cf)^(3/4) (1/2 + 1/2 tanh(bd d)) (Hunt & Crossley 1975; Serrancolí et al. 2019,
-// since 4/3 k sqrt(R k) with k = E^(2/3)/2 is (sqrt(2)/3) E sqrt(R)).
+// Closed form: f_H = 0.4714045 E sqrt(R) (d^2 + cf)^(3/4) (1/2 + 1/2 tanh(bd d)) (Hunt & Crossley
+// 1975; Serrancolí et al. 2019, since 4/3 k sqrt(R k) with k = E^(2/3)/2 is (sqrt(2)/3) E sqrt(R)).
 TEST(SmoothHuntCrossleyContact, HertzForceEqualsClosedForm) {
   const SmoothHuntCrossleyContact law = default_contact();
   for (double d : {-0.004, 0.0, 0.002, 0.008}) {
@@ -98,7 +100,8 @@ SmoothHuntCrossleyContact contact_with(const std::map<std::string, double>& p,
 // |v_t|^2 that gives the slip speed v_s exactly: v_s = sqrt(|v_t|^2 + cf), cf = 1e-5.
 double tangential_speed_sq(double v_slip) { return v_slip * v_slip - 1e-5; }
 
-// Simbody's smooth sphere contact, Sherman et al. 2011; docs/laws.md, f_HC = 100 N, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s:
+// Simbody's smooth sphere contact, Sherman et al. 2011; docs/laws.md, f_HC = 100 N, mu_s = mu_d =
+// 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s:
 //   simbody_source  f_f = 100 [min(v_s/0.2, 1) 0.8 + 0.5 v_s]
 //     v_s = 0.05: 100 (0.25*0.8 + 0.025) = 22.5 N;  0.2: 100 (0.8 + 0.1) = 90 N;
 //     v_s = 0.5:  100 (0.8 + 0.25) = 105 N

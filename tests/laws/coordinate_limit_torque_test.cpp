@@ -1,4 +1,5 @@
-// Coordinate passive moments (laws/coordinate_limit_torque.hpp) against Falisse et al. 2019, coordinate limit torques.
+// Coordinate passive moments (laws/coordinate_limit_torque.hpp) against Falisse et al. 2019,
+// coordinate limit torques.
 #include "laws/coordinate_limit_torque.hpp"
 
 #include <gtest/gtest.h>
@@ -28,8 +29,9 @@ CoordinateMomentLaw limit_torque(const std::string& joint) {
 
 double deg(double d) { return d * std::numbers::pi / 180.0; }
 
-// Falisse et al. 2019, coordinate limit torques reference table; tolerance half a unit of each printed last digit (e.g. "4.597e5" ->
-// 50 N m, "2.3e-5" -> 5e-7 N m, "0" -> 0.5 N m for the exactly cancelling subtalar at 0).
+// Falisse et al. 2019, coordinate limit torques reference table; tolerance half a unit of each
+// printed last digit (e.g. "4.597e5" -> 50 N m, "2.3e-5" -> 5e-7 N m, "0" -> 0.5 N m for the
+// exactly cancelling subtalar at 0).
 TEST(CoordinateLimitTorque, MomentsMatchSpecTableAnkleSubtalarMtjMtp) {
   struct Row {
     double q_deg;

@@ -66,7 +66,8 @@ TEST(LigamentGefen2002, ExponentialForceIsClampedBelowC3) {
 }
 
 // 3dpredictsim table law: 0 below lambda = 1, exp fit on [1, 1.2], linear above with sigma(1.2) =
-// 32.639 MPa and slope 333.39 MPa (D'Hondt et al. 2024, lumped midtarsal moment, printed digits), computed from c1..c3.
+// 32.639 MPa and slope 333.39 MPa (D'Hondt et al. 2024, lumped midtarsal moment, printed digits),
+// computed from c1..c3.
 TEST(LigamentGefen2002, ExponentialLinearContinuesWithSlopeAtSwitch) {
   const auto el = make<LigamentGefen2002ExponentialLinear>();
   EXPECT_MATCHES_PRINTED(el.sigma_lin * 1e-6, "32.639", "sigma(1.2)");
@@ -88,7 +89,8 @@ TEST(LigamentGefen2002, ExponentialLinearContinuesWithSlopeAtSwitch) {
   EXPECT_NEAR(el11.stress(1.15), el11.sigma_lin + 0.05 * el11.sigma_lin_slope, 1e-6);
 }
 
-// Below 1.2 the two model laws agree where sigma > 0 (D'Hondt et al. 2024, lumped midtarsal moment: within 0.1 N m for |q| <= 15 deg).
+// Below 1.2 the two model laws agree where sigma > 0 (D'Hondt et al. 2024, lumped midtarsal moment:
+// within 0.1 N m for |q| <= 15 deg).
 TEST(LigamentGefen2002, TableLawEqualsPredSimLawBetweenC3And1p2) {
   const auto ex = make<LigamentGefen2002Exponential>();
   const auto el = make<LigamentGefen2002ExponentialLinear>();

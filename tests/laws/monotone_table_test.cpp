@@ -179,9 +179,9 @@ TEST_F(LawTableFile, BadTablesGiveInputErrorNamingFileRowColumnAndValue) {
                      (dir_ / "absent.csv").string() + ": file: no such file");
 }
 
-// D'Hondt et al. 2024, lumped midtarsal moment PredSim-law column (N m) at q_mtj = -30..30 deg, as a lumped midtarsal moment table:
-// the law reproduces every row, stays within each interval's bracket (data are decreasing), and
-// extrapolates linearly by default.
+// D'Hondt et al. 2024, lumped midtarsal moment PredSim-law column (N m) at q_mtj = -30..30 deg, as
+// a lumped midtarsal moment table: the law reproduces every row, stays within each interval's
+// bracket (data are decreasing), and extrapolates linearly by default.
 TEST_F(LawTableFile, MidtarsalMomentTableThroughRegistry) {
   const double q_deg[] = {-30, -25, -20, -15, -10, -5, 0, 2.5, 5, 7.5, 10, 12.5, 15, 17.5, 20, 25, 30};
   const double m[] = {40.620, 24.369, 14.039, 7.607, 3.679, 1.307, -0.003, -0.153, -3.416,

@@ -1,6 +1,8 @@
 // De Groote 2016 contraction dynamics with the normalised tendon force as state
-// (laws/muscle_degroote2016_dynamics.hpp) against the static Hill muscle, De Groote et al. 2016, static solution,
-// finite differences along synthetic trajectories, and Jet derivatives (De Groote et al. 2016, tendon force as state).
+// (laws/muscle_degroote2016_dynamics.hpp) against the static Hill muscle, De Groote et al. 2016,
+// static solution,
+// finite differences along synthetic trajectories, and Jet derivatives (De Groote et al. 2016,
+// tendon force as state).
 #include "laws/muscle_degroote2016_dynamics.hpp"
 
 #include <gtest/gtest.h>
@@ -54,8 +56,8 @@ double bisect_at_rest(const HillParameters& p, double l_mt, double a) {
   return 0.5 * (lo + hi);
 }
 
-// De Groote et al. 2016, static solution F_T at a = 0 and 0.01 from the dynamic residual at rest (tolerance as
-// in the static test: the table's rounding of l_MT and F_T).
+// De Groote et al. 2016, static solution F_T at a = 0 and 0.01 from the dynamic residual at rest
+// (tolerance as in the static test: the table's rounding of l_MT and F_T).
 TEST(DeGroote2016Dynamics, AtRestReproducesReferenceTendonForces) {
   test::expect_reference_tendon_forces(bisect_at_rest);
 }
@@ -120,7 +122,8 @@ TEST(DeGroote2016Dynamics, FiberVelocityIsRateOfFiberLength) {
 // Hand values at one moving state of the soleus (kT = 17.5, sT = 0.019960790):
 //   fT = 0.5, dfT/dt = 2 /s: v_T = l_ts dfT / (kT (fT + 0.25 - sT))  (since exp(kT (lT~ - 0.995))
 //   = 5 (fT + 0.25 - sT)) = 0.23897845 * 2 / (17.5 * 0.73003921) = 0.03741145 m/s;
-//   forces: F_T = 0.5 Fmax, F_ce = Fmax (a fL fV + 0.01 vM~), F_pass = Fmax fPE (curves as De Groote et al. 2016).
+//   forces: F_T = 0.5 Fmax, F_ce = Fmax (a fL fV + 0.01 vM~), F_pass = Fmax fPE (curves as De
+//   Groote et al. 2016).
 TEST(DeGroote2016Dynamics, MovingStateMatchesClosedForms) {
   const HillParameters p = params(kRows[2]);
   const double a = 0.6, fT = 0.5, dfT = 2.0, l_mt = 0.285, v_mt = -0.2;

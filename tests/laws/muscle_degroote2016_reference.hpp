@@ -1,6 +1,6 @@
-// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference values of the 13 foot muscles, shared by
-// the static (muscle_degroote2016_test.cpp) and dynamic (muscle_degroote2016_dynamics_test.cpp)
-// muscle tests.
+// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference values
+// of the 13 foot muscles, shared by the static (muscle_degroote2016_test.cpp) and dynamic
+// (muscle_degroote2016_dynamics_test.cpp) muscle tests.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -21,7 +21,8 @@ struct MuscleRow {
   const char* lm_a1;                      // lM~ at a = 0.01
 };
 
-// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference pose values.
+// D'Hondt et al. 2024 model parameters and De Groote et al. 2016, static solution reference pose
+// values.
 inline const MuscleRow kRows[] = {
     {"med_gas", 1870, 0.057094579516889093, 0.37111476685977907, 0.29670597, 17.5, 0.40819, "7.56", "17.82", "0.681"},
     {"lat_gas", 820, 0.060872633872223796, 0.36143126361632877, 0.13962634, 17.5, 0.40528, "4.13", "9.39", "0.700"},
@@ -50,9 +51,10 @@ inline HillParameters params(const MuscleRow& r) {
   return p;
 }
 
-// De Groote et al. 2016, static solution: F_T from a static Hill solution at the tabulated l_MT, at a = 0 and 0.01.
-// solve_fT(p, l_mt, a) returns the normalised tendon force. The l_MT column is rounded to 5
-// decimals (+-5e-6 m), so the tolerance is |dF_T/dl_MT| * 5e-6 m + 0.005 N (the F_T rounding);
+// De Groote et al. 2016, static solution: F_T from a static Hill solution at the tabulated l_MT, at
+// a = 0 and 0.01. solve_fT(p, l_mt, a) returns the normalised tendon force. The l_MT column is
+// rounded to 5 decimals (+-5e-6 m), so the tolerance is |dF_T/dl_MT| * 5e-6 m + 0.005 N (the F_T
+// rounding);
 // dF_T/dl_MT is computed here by central differences of the solver (step 1e-6 m) and ranges from
 // 250 N/m (ext_hal) to 16000 N/m (tib_post), i.e. 0.001 to 0.08 N.
 template <typename Solve>

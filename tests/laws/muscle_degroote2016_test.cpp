@@ -50,8 +50,9 @@ double tendon_force(const HillParameters& p, double l_mt, double a) {
   return f.value_or(NAN) * p.max_isometric_force;
 }
 
-// De Groote et al. 2016, static solution: F_T from the static Hill solution (test::expect_reference_tendon_forces gives the
-// tolerance), and lM~ at a = 0.01 within |dlM~/dl_MT| * 5e-6 m + 0.0005 (l_MT has 5 decimals).
+// De Groote et al. 2016, static solution: F_T from the static Hill solution
+// (test::expect_reference_tendon_forces gives the tolerance), and lM~ at a = 0.01 within
+// |dlM~/dl_MT| * 5e-6 m + 0.0005 (l_MT has 5 decimals).
 TEST(DeGroote2016Muscle, StaticTendonForceMatchesSpecAtReferencePose) {
   test::expect_reference_tendon_forces([](const HillParameters& p, double l_mt, double a) {
     return tendon_force(p, l_mt, a) / p.max_isometric_force;

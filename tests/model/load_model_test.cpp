@@ -204,7 +204,8 @@ TEST_F(SmallModel, CoordinateMomentWithDefaultParameters) {
   EXPECT_EQ(cm.law_spec.parameters.size(), 6u);
   EXPECT_EQ(cm.law_spec.parameters.at("K1"), -2.03);
   EXPECT_EQ(cm.law_spec.parameters.at("theta2"), 0.52);
-  // tau(0) = K1 exp(-K2 theta2) + K3 exp(-K4 theta1) with the Falisse et al. 2019, coordinate limit torques ankle values.
+  // tau(0) = K1 exp(-K2 theta2) + K3 exp(-K4 theta1) with the Falisse et al. 2019, coordinate limit
+  // torques ankle values.
   const double expected = -2.03 * std::exp(-38.11 * 0.52) + 0.18 * std::exp(-12.12 * 0.74);
   EXPECT_NEAR(coordinate_moment(cm.law, 0.0), expected, 1e-15);
 }

@@ -1,8 +1,9 @@
-// Kinematics of the whole-body models (OpenSim's CustomJoint, Seth et al. 2018 tests (1) and (2)), through
-// calc_kinematics on the committed model files:
+// Kinematics of the whole-body models (OpenSim's CustomJoint, Seth et al. 2018 tests (1) and (2)),
+// through calc_kinematics on the committed model files:
 //  (1) at q = 0 the right-foot body origins relative to the tibia origin are those of spec
-//      D'Hondt et al. 2024 model (printed to 6 decimals: tolerance half a unit, 5e-7 m) after composing
-//      the whole chain from ground (the pelvis, hip and knee at 0 leave the tibia upright);
+//      D'Hondt et al. 2024 model (printed to 6 decimals: tolerance half a unit, 5e-7 m) after
+//      composing the whole chain from ground (the pelvis, hip and knee at 0 leave the tibia
+//      upright);
 //  (2) mirror: with the left leg and arm coordinates equal to the right ones and pelvis list,
 //      rotation, tz, lumbar bending and rotation at 0, each left body origin is the right one with
 //      z -> -z (the .osim writes mirrored numbers: agreement to round-off, 1e-12 m);

@@ -1,6 +1,7 @@
 // Test problems for the optimal-control machinery: an ODE xdot = f(x, u) on [0, T] transcribed
-// by Radau-3 direct collocation (ocp/radau.hpp, Radau IIA, Hairer & Wanner 1996) into an Nlp, with the initial
-// state fixed by variable bounds, some terminal states by equality rows, and the objective
+// by Radau-3 direct collocation (ocp/radau.hpp, Radau IIA, Hairer & Wanner 1996) into an Nlp, with
+// the initial state fixed by variable bounds, some terminal states by equality rows, and the
+// objective
 //   time_weight T + int_0^T sum_c w_c u_c^2 dt  (quadrature h sum_j B_j, h = T/N).
 // T is a variable (index 0) when the final time is free.
 //

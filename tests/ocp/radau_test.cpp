@@ -1,5 +1,5 @@
-// Radau IIA collocation of degree 3 (ocp/radau.hpp) against the table of Radau IIA, Hairer & Wanner 1996 and
-// the exactness properties that define it.
+// Radau IIA collocation of degree 3 (ocp/radau.hpp) against the table of Radau IIA, Hairer & Wanner
+// 1996 and the exactness properties that define it.
 #include "ocp/radau.hpp"
 
 #include <gtest/gtest.h>

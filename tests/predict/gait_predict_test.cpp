@@ -126,7 +126,7 @@ TEST(GaitPredict, PlanarGaitFromMeasuredKinematicsWalks) {
   const fs::path out = test::process_temp_path("footbench_gait_predict_walk_test");
   fs::remove_all(out);
   const fs::path log = test::process_temp_path("footbench_gait_predict_walk_test", ".log");
-  const std::string guess = std::string(FOOTBENCH_SHARED_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
+  const std::string guess = std::string(FOOTBENCH_SOURCE_DIR) + "/reference_data/gait/IK_Guess_Full_GC.mot";
   const int rc = run("gait predict gait2024/gait1018 --mesh 20 --tol 1e-3 --threads 2 --guess " + guess +
                          " --out " + out.string(), log);
   ASSERT_EQ(rc, 0) << text(log);

@@ -1,7 +1,7 @@
 // The gait optimal control problem (predict/gait_problem.hpp) and its study file:
 //   * NLP sizes against docs/gait.md (computed there from the variables and constraints and equal to PredSim's log
 //     for the 4-segment model at N = 100);
-//   * coordinate bounds and scale factors against ../shared/gait/ocp_coordinates_*.csv (PredSim's
+//   * coordinate bounds and scale factors against reference_data/gait/predsim/ocp_coordinates_*.csv (PredSim's
 //     rules applied to these models; docs/gait.md: to 1e-12) and the symmetry classes against
 //     the same files' half_cycle_symmetry column;
 //   * the constraint Jacobian and objective gradient against central finite differences at random
@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "../shared_gait_csv.hpp"
+#include "../predsim_csv.hpp"
 #include "io/input_error.hpp"
 #include "ocp/derivative_check.hpp"
 #include "predict/gait_prediction.hpp"
@@ -155,7 +155,7 @@ TEST(GaitOcpSizes, MatchTheSpecTable) {
 void expect_bounds_match_csv(const std::string& case_name, const std::string& csv) {
   const Problem p = make_problem(case_name, 4);
   const Model& m = *p.model;
-  const auto rows = test::read_shared_gait_csv(csv);
+  const auto rows = test::read_predsim_csv(csv);
   ASSERT_FALSE(rows.empty()) << csv;
   const auto& b = p.ocp->bounds();
   const auto near = [](double a, double e) { return std::abs(a - e) <= 1e-12 * std::max(1.0, std::abs(e)); };

@@ -1,6 +1,6 @@
 // Comparison of simulated and experimental force-deformation curves (report/compare.hpp), on
-// synthetic curves with hand-computed answers. The real-data checks against reference_data/README.md
-// are in reference_data_test.cpp.
+// synthetic curves with hand-computed answers. The real-data checks against
+// reference_data/README.md are in reference_data_test.cpp.
 #include "report/compare.hpp"
 
 #include <gtest/gtest.h>

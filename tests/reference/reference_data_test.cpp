@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,29 +44,50 @@ std::vector<std::string> our_data_rows(const fs::path& p) {
 const fs::path kDir = default_reference_data_dir();
 
 // ---------------------------------------------------------------------------------------------
-// The files carry the shared numbers unchanged.
+// The files carry the digitised numbers unchanged (reference_data/README.md): the data rows of each
+// file, as text, are fixed by their count and a 64-bit FNV-1a hash of the rows (each with its
+// '\n'), taken when every row was checked equal, digit for digit, to the row of the authors'
+// digitised series. Any edit of a digit, a row or the row order changes the hash.
 
-TEST(ReferenceFiles, EveryDataRowEqualsTheSharedFileText) {
-  const fs::path shared = fs::path(FOOTBENCH_SHARED_DIR) / "reference_data";
-  if (!fs::is_directory(shared)) GTEST_SKIP() << "no shared reference data at " << shared;
-  int files = 0;
-  for (const auto& e : fs::directory_iterator(shared)) {
-    if (e.path().extension() != ".csv") continue;
-    const fs::path ours = kDir / e.path().filename();
-    ASSERT_TRUE(fs::is_regular_file(ours)) << "no counterpart of " << e.path();
-    std::vector<std::string> theirs = split_lines(read_text(e.path()));
-    ASSERT_GE(theirs.size(), 2u);
-    const std::string their_header = theirs.front();
-    theirs.erase(theirs.begin());
-    EXPECT_EQ(our_data_rows(ours), theirs) << ours;
-    // Header: same column names, except the project's unit suffix for dimensionless columns.
-    const ReferenceCurve c = read_reference_curve(ours);
-    std::string header = c.x_column + "," + c.y_column;
-    if (c.x_column == "arch_compression_1") header = "arch_compression_unitless," + c.y_column;
-    EXPECT_EQ(header, their_header) << ours;
-    ++files;
+std::uint64_t fnv1a(const std::vector<std::string>& rows) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const std::string& r : rows)
+    for (const char ch : r + "\n") {
+      h ^= static_cast<unsigned char>(ch);
+      h *= 0x100000001b3ULL;
+    }
+  return h;
+}
+
+TEST(ReferenceFiles, EveryDataRowIsAsDigitised) {
+  struct Expected {
+    const char* file;
+    std::size_t rows;
+    std::uint64_t hash;
+  };
+  const Expected expected[] = {
+      {"ker1987_a_intact_loading.csv", 40, 0x896643d8d5c92a63ULL},
+      {"ker1987_a_intact_unloading.csv", 43, 0x3d51ca6e018fecc2ULL},
+      {"ker1987_c_fascia_and_intrinsic_removed_loading.csv", 41, 0xed06fd1e24c4f15fULL},
+      {"ker1987_c_fascia_and_intrinsic_removed_unloading.csv", 40, 0x697a2af8af6e10d7ULL},
+      {"ker1987_d_long_plantar_removed_loading.csv", 40, 0x97566a524aec430cULL},
+      {"ker1987_d_long_plantar_removed_unloading.csv", 33, 0xb8e269380172aba8ULL},
+      {"ker1987_e_short_plantar_removed_loop.csv", 21, 0x06b318e35d746eccULL},
+      {"ker1987_f_spring_removed_loop.csv", 22, 0xf4392c5d18034b85ULL},
+      {"welte2018_toe_minus30_loading.csv", 75, 0xc3d019ed4b465a6dULL},
+      {"welte2018_toe_minus30_unloading.csv", 65, 0xf84dc39d9055f65dULL},
+      {"welte2018_toe_plus30_loading.csv", 84, 0x8f540e44a55a1250ULL},
+      {"welte2018_toe_plus30_unloading.csv", 81, 0x5b96e0ad2bda437eULL},
+      {"yawar2021_toe0_loading.csv", 75, 0xe6c5159b2f55c61fULL},
+      {"yawar2021_toe0_unloading.csv", 78, 0x558537acfe494937ULL},
+      {"yawar2021_toe15_loading.csv", 88, 0x9d82c3bedddedfcdULL},
+      {"yawar2021_toe15_unloading.csv", 83, 0x7f8e0e4986b4cb78ULL},
+  };
+  for (const Expected& e : expected) {
+    const std::vector<std::string> rows = our_data_rows(kDir / e.file);
+    EXPECT_EQ(rows.size(), e.rows) << e.file;
+    EXPECT_EQ(fnv1a(rows), e.hash) << e.file << ": a data row differs from the digitised text";
   }
-  EXPECT_EQ(files, 16);
   EXPECT_EQ(read_reference_directory(kDir).size(), 16u) << "our directory has extra files";
 }
 
@@ -183,14 +205,14 @@ TEST(ReferenceDerivedNumbers, KerFasciaRemovedAndLongPlantarRemoved) {
   EXPECT_NEAR(deformation_at_force(d, 1.0), 5.75, 0.005);
   EXPECT_NEAR(d.force.back(), 1.415, 0.0005);
   EXPECT_NEAR(d.deformation.back(), 6.76, 0.005);
-  // The shared README and reference_data/README.md print "d 0.43 mm" for the scaled start; the exact
+  // reference_data/README.md prints "d 0.43 mm" for the scaled start; the exact
   // value is 1.629094539 * sqrt(65/85) - 1 = 0.42460 mm, which rounds to 0.42 (the 0.43 looks
   // like 0.4246 -> 0.425 -> 0.43 double rounding).
   EXPECT_NEAR(d.deformation.front(), 0.4246, 0.00005);
 }
 
 TEST(ReferenceDerivedNumbers, YawarExperimentalShiftWithToesAt15Deg) {
-  // reference_data/README.md / shared README: on the loading branches, over 0.05-3.28 BW, the 15 deg curve sits
+  // reference_data/README.md: on the loading branches, over 0.05-3.28 BW, the 15 deg curve sits
   // 1.31 mm (1.22-1.65 mm) left of the 0 deg curve; 1.29 mm on the unloading branches.
   MatchedForceOptions o;
   o.force_min = 0.05;

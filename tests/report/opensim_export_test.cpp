@@ -50,7 +50,7 @@ namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 fs::path model_file() { return fs::path(FOOTBENCH_SOURCE_DIR) / "models" / "dhondt2024_4seg_gait.toml"; }
-fs::path ik_file() { return fs::path(FOOTBENCH_SHARED_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot"; }
+fs::path ik_file() { return fs::path(FOOTBENCH_SOURCE_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot"; }
 
 struct FileForce {
   int body = -1;

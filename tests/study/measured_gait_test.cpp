@@ -62,7 +62,7 @@ TEST(MeasuredGait, APeriodicCurveIsResampledAtCyclePercents) {
 fs::path measured_dir() {
   const fs::path own = default_measured_gait_dir();
   if (fs::exists(own / "falisse2019_s1_angles.csv")) return own;
-  return fs::path(FOOTBENCH_SHARED_DIR) / "reference_data" / "gait" / "experimental";
+  return fs::path(FOOTBENCH_SOURCE_DIR) / "reference_data" / "gait" / "experimental";
 }
 
 TEST(MeasuredGait, TheMeasuredWalkingReadsBack) {

@@ -1,6 +1,9 @@
-// The CSV tables of ../shared/gait (test fixtures: per-muscle and per-coordinate data of spec
-// gait.md), read as rows of column -> text (one header row, no quoting in these files).
+// PredSim's per-muscle and per-coordinate tables of the gait models (reference_data/gait/predsim/,
+// its README names source, licence and columns), read as rows of column -> text (one header row,
+// no quoting in these files). A missing or empty file is a test failure, not a skip.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <map>
@@ -10,8 +13,13 @@
 
 namespace footbench::test {
 
-inline std::vector<std::map<std::string, std::string>> read_shared_gait_csv(const std::string& name) {
-  std::ifstream in(std::string(FOOTBENCH_SHARED_DIR) + "/gait/" + name);
+inline std::string predsim_csv_path(const std::string& name) {
+  return std::string(FOOTBENCH_SOURCE_DIR) + "/reference_data/gait/predsim/" + name;
+}
+
+inline std::vector<std::map<std::string, std::string>> read_predsim_csv(const std::string& name) {
+  std::ifstream in(predsim_csv_path(name));
+  EXPECT_TRUE(in.good()) << "cannot open " << predsim_csv_path(name);
   std::vector<std::map<std::string, std::string>> rows;
   std::string line;
   auto split = [](const std::string& l) {
@@ -20,7 +28,10 @@ inline std::vector<std::map<std::string, std::string>> read_shared_gait_csv(cons
     for (std::string cell; std::getline(s, cell, ',');) out.push_back(cell);
     return out;
   };
-  if (!std::getline(in, line)) return rows;
+  if (!std::getline(in, line)) {
+    ADD_FAILURE() << "empty table " << predsim_csv_path(name);
+    return rows;
+  }
   const std::vector<std::string> header = split(line);
   while (std::getline(in, line)) {
     if (line.empty()) continue;
