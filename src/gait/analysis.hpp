@@ -5,11 +5,12 @@
 //
 //   tau_ID = M(q) qddot + C(q, qdot) qdot - Q_gravity(q) - Q_contact(q, qdot)
 // per coordinate (N m, or N for translations): what joint moments (and, on the six pelvis
-// coordinates, residual "hand of God" forces) must supply (spec gait.md §1.3). For a measured
-// trajectory, which is not dynamically consistent, the pelvis rows are its residuals.
+// coordinates, residual "hand of God" forces) must supply (Falisse et al. 2019, inverse dynamics).
+// For a measured trajectory, which is not dynamically consistent, the pelvis rows are its
+// residuals.
 // Ground reaction per foot (the spheres on that foot's bodies, by the `_r`/`_l` suffix of their
 // body): force, moment about the ground origin, centre of pressure and free moment as OpenSim's
-// external loads (spec gait.md §4.11): where F_y > F_thr, x_cop = M_z / F_y, z_cop = -M_x / F_y,
+// external loads (docs/gait.md): where F_y > F_thr, x_cop = M_z / F_y, z_cop = -M_x / F_y,
 // y_cop = floor height, T_y = M_y - z_cop F_x + x_cop F_z; else COP = 0 and T = 0.
 // Stance: F_y > F_thr; F_thr = body mass / 3 in newtons (PredSim's rule, 20.67 N for 62 kg),
 // raised by 1 N while no sample of either foot is below it (at most 200 N above the start).

@@ -10,7 +10,7 @@
 // columns (e.g. `<muscle>/activation`) are listed by name in `unused_columns`.
 //
 // Differentiation (differentiate): each coordinate is low-passed (2nd-order Butterworth forward
-// and backward, default 6 Hz as PredSim's data-informed guess, spec gait.md §4.8.2; 0 = none) and
+// and backward, default 6 Hz as the data-informed guess of Falisse et al. 2019; 0 = none) and
 // interpolated by a cubic spline whose first and second derivatives at the sample times are qdot
 // and qddot.
 //   * A trajectory that repeats (one cycle) is treated as periodic: its period is taken as
