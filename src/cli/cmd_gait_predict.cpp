@@ -46,6 +46,18 @@ std::vector<double> percent_of(const Eigen::VectorXd& time, double period) {
   return pct;
 }
 
+// "DIR/{a, b, sub/}": what the folder holds, sorted (the files the verb wrote, as they are).
+std::string written_files(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    names.push_back(e.path().filename().string() + (e.is_directory(ec) ? "/" : ""));
+  std::sort(names.begin(), names.end());
+  std::string s = dir.string() + "/{";
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s + "}";
+}
+
 }  // namespace
 
 std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_option(const std::string& text) {
@@ -63,7 +75,12 @@ std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_optio
   if (*end == '\0' && errno == 0 && i >= INT_MIN && i <= INT_MAX) return {name, static_cast<int>(i)};
   errno = 0;
   const double d = std::strtod(value.c_str(), &end);
-  if (*end == '\0' && errno == 0 && std::isfinite(d)) return {name, d};
+  if (*end == '\0' && errno == 0 && std::isfinite(d)) {
+    // IPOPT takes 1e19 and beyond as infinity (nlp_upper_bound_inf): a larger number is no setting.
+    if (std::abs(d) > 1e20)
+      throw InputError("command line", "--ipopt", quote(text), "the number must lie in [-1e20, 1e20]");
+    return {name, d};
+  }
   return {name, value};
 }
 
@@ -288,9 +305,10 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--coarse-mesh", r->coarse_mesh,
                   "solve first at this many mesh intervals (into <case>.mesh<N>/), then at --mesh from that "
                   "solution, carried across, with IPOPT's warm-start options");
-  cmd->add_option("--tol", r->tolerance, "IPOPT tolerance (the case's otherwise)")->check(positive_number());
-  cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit");
-  cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(positive_number());
+  // The ranges of the study keys tolerance, max_iterations and max_wall_time (predict/gait_study.cpp).
+  cmd->add_option("--tol", r->tolerance, "IPOPT tolerance (the case's otherwise)")->check(number_in(1e-10, 1, ""));
+  cmd->add_option("--max-iter", r->max_iterations, "IPOPT iteration limit")->check(integer_in(1, 1000000));
+  cmd->add_option("--max-time", r->max_time_s, "wall-clock budget of the solve [s]")->check(number_in(1e-3, 3.2e7, "s"));
   cmd->add_option("--ordering", r->ordering,
                   "MUMPS ordering: scotch (the default: fastest), amf, amd, pord, qamd (all reproducible); metis, "
                   "auto (SCOTCH in Debian's MUMPS, but depend on MUMPS's build)")
@@ -299,7 +317,9 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "limited_memory (L-BFGS, as PredSim), limited_memory_nonlinear (L-BFGS over the variables "
                   "that enter nonlinearly) or finite_difference (the exact Jacobian differenced along the "
                   "problem's structure); the case's otherwise")
-      ->check(CLI::IsMember(gait_hessians()));
+      // The study key's "exact" is refused by name when the solve starts (not available): the
+      // command line offers only what it takes.
+      ->check(CLI::IsMember(std::vector<std::string>{"limited_memory", "limited_memory_nonlinear", "finite_difference"}));
   cmd->add_option("--ipopt", r->ipopt_options,
                   "an IPOPT option NAME=VALUE after the case's (e.g. limited_memory_max_history=20); repeatable")
       ->expected(1)
@@ -309,6 +329,7 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--compare", r->compare, "a .mot of coordinates overlaid in gait.png");
   cmd->add_option("--out", r->out_root, "output root: writes OUT/<study>/<case>/")->capture_default_str();
   cmd->callback([r, missing, &outcome] {
+    check_out_folder(r->out_root.string());
     if (*missing != "error" && *missing != "default")
       throw InputError("command line", "--guess-missing", quote(*missing), "must be error or default");
     r->guess_hold_missing = *missing == "default";
@@ -332,10 +353,7 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
     if (!res.prediction.converged() && !res.prediction.solve.largest_constraint_violation.empty())
       std::cout << "largest constraint violations (unscaled):\n"
                 << ocp::format_named_values(res.prediction.solve.largest_constraint_violation);
-    std::cout << "\n"
-              << gait_prediction_markdown(res.report) << "\nwritten: " << res.out_dir.string()
-              << "/{gait.mot, grf.mot, activations.sto, tendon_forces.sto, metabolics.sto, id.sto, "
-                 "powers.sto, passive.sto, report.md, report.json, manifest.json, gait.png}\n";
+    std::cout << "\n" << gait_prediction_markdown(res.report) << "\nwritten: " << written_files(res.out_dir) << "\n";
     if (!res.prediction.converged())
       outcome.add(res.prediction.gait_case.label(),
                   "IPOPT did not converge: " + res.prediction.solve.status +

@@ -36,6 +36,7 @@ void add_run_command(CLI::App& app, VerbOutcome& outcome) {
   cmd->add_option("--out", opt->out, "output folder (default: results)");
   add_threads_option(cmd, opt->threads);
   cmd->callback([opt, &outcome] {
+    check_out_folder(opt->out);  // before anything is read
     const auto t0 = std::chrono::steady_clock::now();
     RunRequest req;
     req.settings.model_file = opt->model.empty() ? default_model_path() : std::filesystem::path(opt->model);

@@ -138,12 +138,14 @@ void add_validate_command(CLI::App& app, VerbOutcome& outcome) {
   cmd->add_option("--gait", opt->gait.gait_case,
                   "also predict gait with the candidate laws, STUDY/CASE (e.g. gait2024/sagittal_4seg), "
                   "warm-started from the nominal solution");
-  cmd->add_option("--gait-mesh", opt->gait.mesh, "mesh intervals of the gait predictions");
+  // The ranges of gait predict's --mesh and --tol (the study keys mesh_intervals and tolerance).
+  cmd->add_option("--gait-mesh", opt->gait.mesh, "mesh intervals of the gait predictions")->check(integer_in(2, 1000));
   cmd->add_option("--gait-tol", opt->gait.tolerance, "IPOPT tolerance of the gait predictions")
-      ->check(positive_number());
+      ->check(number_in(1e-10, 1, ""));
   cmd->add_option("--gait-nominal", opt->gait.nominal_dir,
                   "folder of the nominal gait predict solution (default: the case's own results folder)");
   cmd->callback([opt, &outcome] {
+    check_out_folder(opt->out);
     fit::ValidateRequest req;
     apply_study_options(opt->study, req.settings);
     req.experiment_files = fit::experiment_files(opt->experiments);

@@ -92,7 +92,8 @@ int run_command_line(CLI::App& app, int argc, const char* const* argv, const Ver
   } catch (const CLI::Success& e) {  // --help
     return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
-    err << "footbench: error: command line: " << e.what() << "\n"
+    // CLI11's message holds the value it could not take: at most a line of it.
+    err << "footbench: error: command line: " << InputError::short_value(e.what(), 300) << "\n"
         << "Run with --help for more information.\n";
     return code(ExitStatus::kBadInput);
   } catch (const InputError& e) {
@@ -102,7 +103,7 @@ int run_command_line(CLI::App& app, int argc, const char* const* argv, const Ver
     err << "footbench: internal error: out of memory\n";
     return code(ExitStatus::kInternalError);
   } catch (const std::exception& e) {
-    err << "footbench: internal error: " << e.what() << "\n";
+    err << "footbench: internal error: " << InputError::short_value(e.what(), 300) << "\n";
     return code(ExitStatus::kInternalError);
   } catch (...) {
     err << "footbench: internal error: unknown exception\n";
@@ -112,7 +113,8 @@ int run_command_line(CLI::App& app, int argc, const char* const* argv, const Ver
   out.flush();
   if (outcome.status() == ExitStatus::kIncomplete)
     err << "footbench: incomplete: " << outcome.shortfalls().size()
-        << " requested results missing (listed at the end of the output)\n";
+        << (outcome.shortfalls().size() == 1 ? " requested result" : " requested results")
+        << " missing (listed at the end of the output)\n";
   return code(outcome.status());
 }
 

@@ -10,6 +10,7 @@
 #include <IpTNLPAdapter.hpp>
 #include <IpoptConfig.h>
 #include <dlfcn.h>
+#include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <ostream>
 #include <stdexcept>
@@ -558,6 +560,35 @@ void set_option(Ipopt::OptionsList& list, const std::string& name,
                                 ": rejected by IPOPT (unknown option, wrong type or out of range)");
 }
 
+// The value in the type IPOPT registered the option with: an integer given for a Number option
+// (--ipopt mu_init=1) is that number, an integral number given for an Integer option
+// (max_soc = 4.0) that integer. Other values are left for IPOPT to refuse.
+std::variant<std::string, int, double> as_registered_type(Ipopt::IpoptApplication& app, const std::string& name,
+                                                        const std::variant<std::string, int, double>& value) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(o)) return value;
+  if (const auto* i = std::get_if<int>(&value); i && o->Type() == Ipopt::OT_Number) return static_cast<double>(*i);
+  if (const auto* d = std::get_if<double>(&value);
+      d && o->Type() == Ipopt::OT_Integer && std::trunc(*d) == *d && std::abs(*d) <= 2147483647.0)
+    return static_cast<int>(*d);
+  return value;
+}
+
+// An output_file IPOPT could not open (its Initialize would fail): why, or "".
+std::string output_file_problem(const std::string& file) {
+  namespace fs = std::filesystem;
+  if (file.empty()) return "must name a file";
+  std::error_code ec;
+  const fs::path p(file);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (fs::is_directory(p, ec)) return "cannot be opened for writing: it is a folder";
+  if (!fs::is_directory(dir, ec)) return "cannot be opened for writing: no folder " + dir.string();
+  if (::access(dir.c_str(), W_OK) != 0) return "cannot be opened for writing: the folder " + dir.string() + " is not writable";
+  if (fs::exists(p, ec) && (!fs::is_regular_file(p, ec) || ::access(p.c_str(), W_OK) != 0))
+    return "cannot be opened for writing: not a writable regular file";
+  return "";
+}
+
 }  // namespace
 
 std::string ipopt_status_text(int ipopt_status) {
@@ -603,10 +634,11 @@ const std::vector<std::string>& ipopt_options_set_by_fields() {
 std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   try {
-    set_option(*app->Options(), name, value);
+    set_option(*app->Options(), name, as_registered_type(*app, name, value));
   } catch (const std::invalid_argument&) {
     return "IPOPT does not take it (an unknown option, a value of the wrong type or out of range)";
   }
+  if (name == "output_file") return output_file_problem(std::get<std::string>(value));
   return "";
 }
 
@@ -767,7 +799,7 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
                              "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
       set_option(list, push, 1e-9);
   }
-  for (const auto& [name, value] : options.extra) set_option(list, name, value);
+  for (const auto& [name, value] : options.extra) set_option(list, name, as_registered_type(*app, name, value));
   if (options.hessian != HessianMode::kExact)
     list.GetStringValue("limited_memory_aug_solver", result.limited_memory_aug_solver, "");
   if (app->Initialize("") != Ipopt::Solve_Succeeded)
