@@ -12,6 +12,7 @@
 // each depending on its base's array task, and a report job after them all); --task I runs the
 // plan's I-th case alone (what an array task runs).
 // Exit status 0 when every case converged, 3 when one did not or failed (each named), 2 for bad input.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,7 @@
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
 #include "io/storage.hpp"
+#include "plot/gait_study_figures.hpp"
 #include "predict/gait_study.hpp"
 #include "predict/gait_study_run.hpp"
 #include "report/gait_study_report.hpp"
@@ -171,6 +173,7 @@ class StudyRun {
     progress << "gait study: " << p.name << ": " << rec.status << (rec.message.empty() ? "" : " (" + rec.message + ")")
              << ", " << static_cast<long>(rec.wall_time_s) << " s\n";
     sweep::write_file_atomically(record_file(p.name), record_json(rec).dump(2) + "\n");
+    solved_now_.push_back(p.name);
   }
 
   // The base's gait.mot on evenly spaced times (its rows may be collocation points; a .mot
@@ -218,6 +221,7 @@ class StudyRun {
       }
       const StudyCaseState s = read_case_state(case_dir(p.name), r_.mesh);
       rec.report = s.report;
+      rec.ran_now = std::find(solved_now_.begin(), solved_now_.end(), p.name) != solved_now_.end();
       if (case_done(s)) rec.status = "converged";
       else if (rec.status.empty() || rec.status == "converged") rec.status = s.status == "missing" ? "not run" : s.status;
       if (rec.start.empty()) rec.start = rec.report.is_object() ? "earlier run: " + rec.report.value("guess", std::string()) : "—";
@@ -248,6 +252,7 @@ class StudyRun {
   fs::path dir_;
   std::vector<StudyCasePlan> plan_;
   mutable std::string measured_error_;
+  std::vector<std::string> solved_now_;  // the cases this run solved
 };
 
 void write_report(const StudyRun& run, const GaitStudy& study, int mesh, double wall, VerbOutcome& outcome,
@@ -264,6 +269,18 @@ void write_report(const StudyRun& run, const GaitStudy& study, int mesh, double 
   out << md << "\nwritten: " << (run.dir() / "report.md").string() << ", " << (run.dir() / "report.json").string()
       << "\n";
   if (!run.measured_error().empty()) out << "not compared with measured walking: " << run.measured_error() << "\n";
+  try {
+    std::optional<MeasuredGait> measured;
+    try {
+      measured = read_measured_gait(default_measured_gait_dir());
+    } catch (const InputError&) {
+    }
+    const auto figures = plot::draw_gait_study_figures(run.dir(), measured ? &*measured : nullptr,
+                                                       "footbench gait study " + study.name);
+    for (const fs::path& f : figures) out << "figure: " << f.string() << "\n";
+  } catch (const std::exception& e) {
+    outcome.add(study.name + " figures", e.what());
+  }
   for (const StudyCaseRecord& r : recs)
     if (r.status != "converged")
       outcome.add(study.name + "/" + r.name, r.status + (r.message.empty() ? "" : ": " + r.message));

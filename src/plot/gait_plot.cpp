@@ -76,7 +76,7 @@ void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std
         if (cc.percent.empty()) continue;
         cmd += std::string(drawn++ ? ", " : "") + "'-' using 1:2 with lines lw 1.3 dt " +
                std::to_string(cc.dash) + " lc rgb " +
-               gp_quote(pal[static_cast<std::size_t>(cc.colour) % (pal.size() - 1)]) + " title " +
+               gp_quote(cc.colour < 0 ? pal.back() : pal[static_cast<std::size_t>(cc.colour) % (pal.size() - 1)]) + " title " +
                gp_quote(cc.label);
       }
       if (p == 0 && !fig.stance.empty())

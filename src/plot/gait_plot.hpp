@@ -14,7 +14,7 @@ namespace footbench::plot {
 struct CycleCurve {
   std::string label;
   std::vector<double> percent, y;  // x: % of the cycle
-  int colour = 0;                  // palette index
+  int colour = 0;                  // palette index (-1: black, e.g. the nominal case)
   int dash = 1;
 };
 

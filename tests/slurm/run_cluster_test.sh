@@ -9,7 +9,10 @@
 #      `footbench sweep slurm` gives a sweep.csv identical, byte for byte, to `footbench sweep run`;
 #   2. the same study submitted held, one array task cancelled with scancel before it runs, the
 #      rest released: `collect` exits 3 naming that task missing; `resume` submits an array of
-#      just that index; then `collect` exits 0 and the table equals the local one.
+#      just that index; then `collect` exits 0 and the table equals the local one;
+#   3. a tiny gait study (tests/study/tiny_gait_study.toml) with `gait study --slurm`: the
+#      condition's array waits for its base's task, starts warm from its solution, and the report
+#      job after both reports them converged.
 # Usage: tests/slurm/run_cluster_test.sh [build/footbench]      (called by scripts/test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -168,4 +171,29 @@ wait_job "$JOB3"
 "$FOOTBENCH" sweep collect "$WORK/cancel" --no-figure > /dev/null || fail "collect after resume is not complete"
 cmp "$WORK/local/sweep.csv" "$WORK/cancel/sweep.csv" || fail "sweep.csv after cancel + resume differs"
 echo "slurm test: 2 ok: task 7 of job $JOB2 cancelled, collect named it missing, job $JOB3 reran only it"
+
+# --- 3: a gait study as SLURM arrays: the condition's task waits for its base's ------------
+# (docs/gait-study.md) The tiny study's base and one condition: the condition starts from the
+# base's solution, so it must run after it; the report job after both.
+GSTUDY=$ROOT/tests/study/tiny_gait_study.toml
+"$FOOTBENCH" gait study "$GSTUDY" --cases nominal,stiff_achilles --mesh 10 --out "$WORK/gait" --slurm \
+  --time 00:10:00 > "$WORK/gait-submit.txt" || fail "gait study --slurm: $(cat "$WORK/gait-submit.txt")"
+GJSON=$WORK/gait/tiny/slurm.json
+[ -f "$GJSON" ] || fail "no $GJSON"
+job_field() { python3 -c "import json,sys; j=json.load(open('$GJSON'))['jobs']; print(next(x for x in j if x['what']==sys.argv[1])[sys.argv[2]])" "$1" "$2"; }
+GBASES=$(job_field bases job)
+GREPORT=$(job_field report job)
+[ "$(job_field 'conditions of nominal' after)" = "${GBASES}_0" ] || fail "the condition array does not wait for task 0 of the bases: $(cat "$GJSON")"
+grep -q -- '--array=0$' "$WORK/gait/tiny/bases.sbatch" || fail "bases.sbatch is not an array of index 0"
+grep -q -- '--array=1$' "$WORK/gait/tiny/conditions-of-nominal.sbatch" || fail "conditions-of-nominal.sbatch is not an array of index 1"
+wait_job "$GREPORT"
+python3 - "$WORK/gait/tiny/report.json" << 'PY' || fail "gait study report after SLURM: $(cat "$WORK/gait/tiny/report.md" 2> /dev/null)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+rows = {c["case"]: c for c in r["cases"]}
+assert rows["nominal"]["status"] == "converged", rows["nominal"]
+assert rows["stiff_achilles"]["status"] == "converged", rows["stiff_achilles"]
+assert rows["stiff_achilles"]["start"] == "warm from nominal", rows["stiff_achilles"]["start"]
+PY
+echo "slurm test: 3 ok: gait study: condition job after its base's task ${GBASES}_0, warm-started, report job $GREPORT"
 echo "slurm test: passed in $(($(date +%s) - T0)) s"

@@ -1,0 +1,153 @@
+// `footbench gait study` end to end on a tiny study (tests/study/tiny_gait_study.toml: gait1018 at
+// 10 mesh intervals, tolerance 1e-2, from the measured walking; about 20 s):
+//   * the base is solved first from its own guess; stiff_achilles is warm-started from its
+//     solution and converges in fewer iterations than the base took; no_tib_ant (another
+//     variable layout) is refused the warm start and starts from the base's gait.mot; capped
+//     stops at its iteration limit and is reported "not converged" (exit status 3), not dropped;
+//   * report.json and report.md have one row per case with its quantities, and the claims
+//     table (every claim with a verdict; the gait2024 claims are "not evaluated" here, their
+//     cases are not in this study);
+//   * run again, only capped is solved again (the others' report.json untouched, their logs
+//     not appended to);
+//   * a case whose model edit is invalid is reported "failed" with the error, beside the others.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "../temp_path.hpp"
+
+namespace footbench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(FOOTBENCH_CLI) + " " + args + " > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+const json& row(const json& report, const std::string& name) {
+  for (const json& c : report["cases"])
+    if (c["case"] == name) return c;
+  throw std::runtime_error("no row " + name);
+}
+
+TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
+  const fs::path out = test::process_temp_path("footbench_gait_study_test");
+  fs::remove_all(out);
+  const fs::path log = test::process_temp_path("footbench_gait_study_test", ".log");
+  const std::string study = std::string(FOOTBENCH_SOURCE_DIR) + "/tests/study/tiny_gait_study.toml";
+  const std::string args = "gait study " + study + " --mesh 10 --threads 2 --out " + out.string();
+  ASSERT_EQ(run(args, log), 3) << text(log);  // capped did not converge
+  const fs::path dir = out / "tiny";
+  const json r = json::parse(text(dir / "report.json"));
+  ASSERT_EQ(r["cases"].size(), 4u);
+  EXPECT_EQ(r["cases"][0]["case"], "nominal");  // the base first
+  const json& nominal = row(r, "nominal");
+  EXPECT_EQ(nominal["status"], "converged");
+  EXPECT_TRUE(nominal["base"].is_null());
+  EXPECT_NE(nominal["start"].get<std::string>().find("cold"), std::string::npos);
+  const json& stiff = row(r, "stiff_achilles");
+  EXPECT_EQ(stiff["status"], "converged");
+  EXPECT_EQ(stiff["base"], "nominal");
+  EXPECT_EQ(stiff["start"], "warm from nominal");
+  EXPECT_LT(stiff["iterations"].get<int>(), nominal["iterations"].get<int>());
+  EXPECT_NE(stiff["guess"].get<std::string>().find("warm start from a previous solution"), std::string::npos);
+  const json& no_ta = row(r, "no_tib_ant");
+  EXPECT_EQ(no_ta["status"], "converged");
+  EXPECT_NE(no_ta["start"].get<std::string>().find("gait.mot"), std::string::npos);
+  const json& capped = row(r, "capped");
+  EXPECT_EQ(capped["status"], "not converged");
+  EXPECT_EQ(capped["iterations"].get<int>(), 3);
+  // Quantities of every case with a report (the capped one's too, marked by its status).
+  for (const char* name : {"nominal", "stiff_achilles", "no_tib_ant", "capped"}) {
+    const json& q = row(r, name)["quantities"];
+    EXPECT_GT(q["stride_time_s"].get<double>(), 0.0) << name;
+    EXPECT_GT(q["cost_of_transport_J_per_kg_m"].get<double>(), 0.0) << name;
+    EXPECT_TRUE(q["midtarsal_range_stance_deg"].is_null()) << name;  // gait1018 has no midtarsal joint
+    EXPECT_GT(q["achilles_energy_stored_J"].get<double>(), 0.0) << name;
+  }
+  // The claims table: every claim with a verdict; this study has none of gait2024's cases.
+  ASSERT_GE(r["claims"].size(), 20u);
+  for (const json& c : r["claims"]) {
+    const std::string v = c["verdict"];
+    EXPECT_TRUE(v == "holds" || v == "does not hold" || v.rfind("not evaluated", 0) == 0) << v;
+    EXPECT_EQ(v.rfind("not evaluated", 0), 0u) << c["id"];
+  }
+  const std::string md = text(dir / "report.md");
+  EXPECT_NE(md.find("| capped | nominal |"), std::string::npos);
+  EXPECT_NE(md.find("**not converged**"), std::string::npos);
+  EXPECT_NE(md.find("## The paper's claims"), std::string::npos);
+  EXPECT_NE(md.find("| `achilles_energy_stored_J` |"), std::string::npos);
+  EXPECT_NE(text(log).find("tiny/capped: not converged"), std::string::npos) << text(log);
+
+  // Resume: only capped again.
+  const auto stamp = [&](const char* name) { return fs::last_write_time(dir / name / "report.json"); };
+  const auto t_nominal = stamp("nominal"), t_stiff = stamp("stiff_achilles"), t_no_ta = stamp("no_tib_ant");
+  ASSERT_EQ(run(args, log), 3) << text(log);
+  EXPECT_EQ(stamp("nominal"), t_nominal);
+  EXPECT_EQ(stamp("stiff_achilles"), t_stiff);
+  EXPECT_EQ(stamp("no_tib_ant"), t_no_ta);
+  EXPECT_EQ(count(text(dir / "logs" / "nominal.log"), "== gait study: nominal"), 1);
+  EXPECT_EQ(count(text(dir / "logs" / "stiff_achilles.log"), "== gait study: stiff_achilles"), 1);
+  EXPECT_EQ(count(text(dir / "logs" / "capped.log"), "== gait study: capped"), 2);
+  EXPECT_NE(text(log).find("nominal done"), std::string::npos);
+  const json r2 = json::parse(text(dir / "report.json"));
+  EXPECT_EQ(row(r2, "capped")["status"], "not converged");
+  EXPECT_TRUE(row(r2, "capped")["ran_now"].get<bool>());
+  EXPECT_FALSE(row(r2, "nominal")["ran_now"].get<bool>());
+  EXPECT_EQ(row(r2, "stiff_achilles")["start"], "warm from nominal");  // kept from the first run
+
+  // A case that cannot be solved at all: reported failed, with the error, the others kept.
+  const fs::path broken = out / "broken_study.toml";
+  {
+    std::string s = text(study);
+    for (std::size_t at = s.find("../../"); at != std::string::npos; at = s.find("../../"))
+      s.replace(at, 6, std::string(FOOTBENCH_SOURCE_DIR) + "/");
+    s += "\n[cases.broken]\ndescription = \"a negative tendon stiffness\"\nset = [\"muscles[soleus_r].tendon_stiffness=-5\"]\n";
+    std::ofstream(broken) << s;
+  }
+  ASSERT_EQ(run("gait study " + broken.string() + " --cases nominal,broken --mesh 10 --threads 2 --out " + out.string(), log), 3)
+      << text(log);
+  const json r3 = json::parse(text(dir / "report.json"));
+  ASSERT_EQ(r3["cases"].size(), 2u);
+  EXPECT_EQ(row(r3, "nominal")["status"], "converged");
+  EXPECT_EQ(row(r3, "broken")["status"], "failed");
+  EXPECT_NE(row(r3, "broken")["message"].get<std::string>().find("tendon_stiffness"), std::string::npos)
+      << row(r3, "broken")["message"];
+  EXPECT_EQ(stamp("nominal"), t_nominal);
+  fs::remove_all(out);
+}
+
+TEST(GaitStudyRun, BadCommandLinesGetNamedErrors) {
+  const fs::path log = test::process_temp_path("footbench_gait_study_bad", ".log");
+  const std::string study = std::string(FOOTBENCH_SOURCE_DIR) + "/tests/study/tiny_gait_study.toml";
+  EXPECT_EQ(run("gait study " + study + " --cases nominal,nope --report-only", log), 2);
+  EXPECT_NE(text(log).find("nope"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait study " + study + " --mesh 1 --report-only", log), 2);
+  EXPECT_NE(text(log).find("--mesh"), std::string::npos) << text(log);
+  EXPECT_EQ(run("gait study no_such_study --report-only", log), 2);
+}
+
+}  // namespace
+}  // namespace footbench
