@@ -11,7 +11,8 @@
 //            [--csv FILE] [--progress]
 //   --from-iteration K  the "steady" columns count iterations K.. only (default 20: L-BFGS's
 //                       memory is full and the KKT system has its final size)
-//   --csv FILE          one row per MUMPS factorisation (iteration, order, entries, flops, time)
+//   --csv FILE          one row per MUMPS call (iteration, phase, time, order, entries, flops, pivots),
+//                       written as it ends
 //   --progress          IPOPT's progress lines on stderr
 //
 // How MUMPS's numbers are obtained. IPOPT 3.11.9's MumpsSolverInterface keeps its MUMPS instance
@@ -85,6 +86,21 @@ std::vector<MumpsCall> g_calls;
 // Progress lines written so far (ProgressCounter): a header, then IPOPT's iterations 0, 1, ...
 int g_progress_lines = 0;
 
+// --csv: one row per MUMPS call, written as the call ends (a run stopped early keeps its rows).
+std::FILE* g_csv = nullptr;
+
+const char* ordering_name(int code);
+
+void write_csv_row(const MumpsCall& m) {
+  if (g_csv == nullptr) return;
+  std::fprintf(g_csv, "%d,%s,%.6f,%d,%lld,%d,%s,%.6g,%.6g,%lld,%lld,%d,%d,%d,%.4f\n", m.iteration,
+               m.job == 1 ? "analysis" : m.job == 2 ? "factorisation" : "back-solve", m.seconds, m.n, m.nnz, m.nrhs,
+               ordering_name(m.ordering), m.flops, m.flops_estimated, m.factor_entries, m.factor_entries_estimated,
+               m.delayed_pivots, m.negative_pivots, m.memory_MB,
+               m.job == 2 && m.seconds > 0 ? m.flops / m.seconds / 1e9 : 0.0);
+  std::fflush(g_csv);
+}
+
 // MUMPS encodes a count above 2^31 as minus the count in millions.
 long long mumps_count(int value) { return value < 0 ? -1000000LL * value : value; }
 
@@ -131,6 +147,7 @@ extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
   c.delayed_pivots = id->infog[12];
   c.memory_MB = id->infog[21];
   g_calls.push_back(c);
+  write_csv_row(c);
 }
 
 namespace {
@@ -230,6 +247,7 @@ bool parse_int(const std::string& s, int& out) {
 
 int main(int argc, char** argv) {
   using namespace footbench;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a log being followed sees every line
   std::string case_path, csv_file;
   std::vector<int> dgemm_sizes{1000, 1500, 2000};
   int from_iteration = 20;
@@ -314,6 +332,13 @@ int main(int argc, char** argv) {
                   blas_threads_now() == 1 ? "" : "s", r);
     }
 
+    if (!csv_file.empty()) {
+      g_csv = std::fopen(csv_file.c_str(), "w");
+      if (g_csv == nullptr) throw InputError("command line", "--csv", csv_file, "cannot be written");
+      std::fputs("iteration,job,seconds,kkt_order,kkt_entries,nrhs,ordering,flops,flops_estimated,factor_entries,"
+                 "factor_entries_estimated,delayed_pivots,negative_pivots,memory_MB,GFLOP_per_s\n",
+                 g_csv);
+    }
     ProgressCounter counter(echo_progress);
     std::ostream progress(&counter);
     o.progress = &progress;
@@ -383,6 +408,13 @@ int main(int argc, char** argv) {
       std::printf("  from iteration %d on (%d iterations): factorisation %.4f s/iteration, back-solves %.4f s/iteration\n",
                   from_iteration, steady_its, factor_steady.seconds / steady_its, solve_steady.seconds / steady_its);
 
+    // The dense rate again after the solve: on a shared machine the two can differ; the higher
+    // one is the nearer to the hardware's, and the factorisations are compared with it.
+    double peak_after = 0;
+    for (int n : dgemm_sizes) peak_after = std::max(peak_after, dgemm_gflops(n, 3));
+    std::printf("\ndgemm after the solve: %.2f GFLOP/s (before: %.2f)\n", peak_after, peak);
+    peak = std::max(peak, peak_after);
+
     // The factorisations: the first, and the distribution from `from_iteration` on.
     const MumpsCall* first = nullptr;
     const MumpsCall* last = nullptr;
@@ -416,25 +448,9 @@ int main(int argc, char** argv) {
                       100.0 * r / peak, peak, median(flops) / peak / 1e9);
       }
     }
-    // The dense rate again after the solve: on a shared machine the two can differ; the higher
-    // one is the nearer to the hardware's.
-    double peak_after = 0;
-    for (int n : dgemm_sizes) peak_after = std::max(peak_after, dgemm_gflops(n, 3));
-    std::printf("dgemm after the solve: %.2f GFLOP/s (before: %.2f)\n", peak_after, peak);
     std::printf("load average after: %s (2 cores, shared with other jobs unless stated)\n", load_average().c_str());
 
-    if (!csv_file.empty()) {
-      std::ofstream f(csv_file);
-      if (!f) throw InputError("command line", "--csv", csv_file, "cannot be written");
-      f << "iteration,job,seconds,kkt_order,kkt_entries,nrhs,ordering,flops,flops_estimated,factor_entries,"
-           "factor_entries_estimated,delayed_pivots,negative_pivots,memory_MB,GFLOP_per_s\n";
-      for (const MumpsCall& m : g_calls)
-        f << m.iteration << ',' << (m.job == 1 ? "analysis" : m.job == 2 ? "factorisation" : "back-solve") << ','
-          << m.seconds << ',' << m.n << ',' << m.nnz << ',' << m.nrhs << ',' << ordering_name(m.ordering) << ','
-          << m.flops << ',' << m.flops_estimated << ',' << m.factor_entries << ',' << m.factor_entries_estimated << ','
-          << m.delayed_pivots << ',' << m.negative_pivots << ',' << m.memory_MB << ','
-          << (m.job == 2 && m.seconds > 0 ? m.flops / m.seconds / 1e9 : 0.0) << '\n';
-    }
+    if (g_csv != nullptr) std::fclose(g_csv);
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "bench_solver: %s\n", e.what());
