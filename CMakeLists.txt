@@ -138,7 +138,7 @@ target_link_options(footbench_bench_solver PRIVATE -Wl,--export-dynamic-symbol=d
 
 # libFuzzer targets, one per reader (tests/fuzz/targets.hpp; run by scripts/fuzz.sh).
 if(FOOTBENCH_FUZZ)
-  foreach(name model experiment reference law_table osim storage study gait_study iterate)
+  foreach(name model experiment reference law_table osim storage study gait_study iterate trajectory sweep_dir cli)
     add_executable(fuzz_${name} tests/fuzz/fuzz_main.cpp $<TARGET_OBJECTS:footbench_fuzz_targets>)
     target_compile_options(fuzz_${name} PRIVATE ${FOOTBENCH_WARNINGS})
     target_compile_definitions(fuzz_${name} PRIVATE FOOTBENCH_FUZZ_TARGET="${name}")

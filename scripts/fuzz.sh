@@ -11,7 +11,7 @@
 # Usage: scripts/fuzz.sh [target ...]   (default: every target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ALL_TARGETS=(model experiment reference law_table osim storage study gait_study iterate)
+ALL_TARGETS=(model experiment reference law_table osim storage study gait_study iterate trajectory sweep_dir cli)
 if [ $# -gt 0 ]; then targets=("$@"); else targets=("${ALL_TARGETS[@]}"); fi
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${FUZZ_JOBS:-$(nproc)}"

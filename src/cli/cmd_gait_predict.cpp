@@ -249,7 +249,7 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (r.progress) {
     // The case's description names its own mesh; a --mesh run says what it uses.
     const int mesh = o.mesh_intervals.value_or(c.ocp.mesh_intervals);
-    *r.progress << "gait predict " << c.label() << ": " << c.description
+    *r.progress << "gait predict " << c.label() << ": " << InputError::short_value(c.description, 200)
                 << (mesh != c.ocp.mesh_intervals ? " [this run: " + std::to_string(mesh) + " mesh intervals]" : "")
                 << "\n";
   }

@@ -68,7 +68,12 @@ E parse_choice(const TableReader& r, std::string_view k, const std::vector<std::
 // Reads the case keys present in `r` into `c` (defaults first, then each case on top).
 void read_case_keys(const TableReader& r, ExperimentCase& c) {
   if (r.has("name")) c.name = r.get_string("name");
-  if (r.has("label")) c.label = r.get_string("label");
+  if (r.has("label")) {
+    c.label = r.get_string("label");
+    // One line of text: it is a legend, a table cell and a `# label:` line of the case's CSV.
+    if (c.label.size() > 200 || c.label.find_first_of("\r\n") != std::string::npos)
+      r.fail("label", "must be one line of at most 200 characters");
+  }
   if (r.has("reference")) c.reference = r.get_string("reference");
   if (r.has("toe_angle_deg")) {
     const double d = r.get_float("toe_angle_deg");
@@ -129,6 +134,8 @@ Experiment read_experiment(const toml::table& root, const std::string& file) {
   e.name = top.get_string("name");
   if (!is_identifier(e.name)) top.fail("name", kIdentifierRule);  // OUT/<name>/ of `run`
   e.title = top.get_string("title");
+  if (e.title.size() > 200 || e.title.find_first_of("\r\n") != std::string::npos)
+    top.fail("title", "must be one line of at most 200 characters");
   e.source = top.get_string("source");
   e.figure_panel = top.has("figure_panel") ? top.get_string("figure_panel") : "";
   e.measure = parse_choice<Measure>(top, "measure",

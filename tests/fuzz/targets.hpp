@@ -32,7 +32,8 @@ struct NamedTarget {
   Target run;
 };
 
-// model, experiment, reference, law_table, osim, storage, study, gait_study, iterate.
+// model, experiment, reference, law_table, osim, storage, study, gait_study, iterate, trajectory,
+// sweep_dir, cli.
 const std::vector<NamedTarget>& targets();
 // The target of that name; std::invalid_argument when there is none.
 Target find_target(std::string_view name);

@@ -99,6 +99,17 @@ TEST(InputNames, ExperimentAndCaseNamesThatAreNotIdentifiersAreRefusedByName) {
   EXPECT_LT(msg.size(), 400u);
 }
 
+TEST(InputNames, AnExperimentLabelOrTitleIsOneLine) {
+  std::string t = experiment("mine", "c1");
+  t.replace(t.find("reference = \"none\""), 0, "label = \"a\\nb\"\n");
+  EXPECT_THAT(error_of([&] { load_experiment_from_string(t, "x.toml"); }),
+              HasSubstr("label = \"a\\nb\": must be one line of at most 200 characters"));
+  std::string long_title = experiment("mine", "c1");
+  long_title.replace(long_title.find("title = \"t\""), 11, "title = \"" + std::string(5000, 't') + "\"");
+  EXPECT_THAT(error_of([&] { load_experiment_from_string(long_title, "x.toml"); }),
+              HasSubstr("must be one line of at most 200 characters"));
+}
+
 TEST(InputNames, RunOfAnExperimentNamedWithDotDotWritesNothing) {
   test::CliDir dir("name_escape");
   fs::create_directories(dir.path() / "inside" / "deeper");
