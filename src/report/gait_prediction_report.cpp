@@ -389,7 +389,7 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
       cols.push_back(c.e_act.col(static_cast<Eigen::Index>(k)));
     }
     StorageTable t = make_table("activations", c.time, labels, cols);
-    t.description.push_back("units: 1; excitation from the activation rate by Raasch's model (spec gait.md §2.1)");
+    t.description.push_back("units: 1; excitation from the activation rate by Raasch's model (De Groote et al. 2016)");
     write_storage(dir / "activations.sto", t);
   }
   {
@@ -413,7 +413,7 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
     labels.push_back("total_metabolic_rate_W");
     cols.push_back(p.total_metabolic_W);
     StorageTable t = make_table("metabolics", c.time, labels, cols);
-    t.description.push_back("Bhargava et al. 2004 as PredSim smooths it (spec gait.md §3); total with basal 1.2 W/kg");
+    t.description.push_back("Bhargava et al. 2004 as PredSim smooths it; total with basal 1.2 W/kg");
     write_storage(dir / "metabolics.sto", t);
   }
   {

@@ -152,7 +152,7 @@ TEST(SelfContainedRepository, TheRulesCatchTheirSamples) {
   EXPECT_TRUE(caught("model = \"../" "shared/models/x.osim\""));
   EXPECT_TRUE(caught("see /work" "/shared/gait"));
   EXPECT_TRUE(caught("// the bounds (spec " + s + "1.3)"));
-  EXPECT_TRUE(caught("// Spec gait.md " + s + "4.8.2: the guess"));
+  EXPECT_TRUE(caught("// Spec" " gait.md " + s + "4.8.2: the guess"));
   EXPECT_TRUE(caught("(spec" "/foot-model.md)"));
   EXPECT_TRUE(caught("# as in spec" " gait.md"));
   EXPECT_TRUE(caught("(foot-model.md " + s + "6.2)"));
