@@ -1,6 +1,6 @@
 // What one static test holds fixed: the tissue condition, toe angle, activation and the choices on
-// the spec's open questions. Built from an experiment case (experiments/*.toml) and the model.
-// Units: rad, N, activation 0..1.
+// the open questions of the paper's set-up (docs/decisions.md). Built from an experiment case
+// (experiments/*.toml) and the model. Units: rad, N, activation 0..1.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // Ceres solve of the static equilibrium (static_problem.hpp): Levenberg-Marquardt on the square
-// residual system with the spec's bounds (D'Hondt et al. 2024 static tests), autodiff through the
+// residual system with the paper's bounds (D'Hondt et al. 2024 static tests), autodiff through the
 // templated laws, warm-started along increasing loads, with automatic load sub-stepping when a step
 // fails.
 // Every point is checked after the solve: converged means Ceres stopped normally AND every

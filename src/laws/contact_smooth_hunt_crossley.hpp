@@ -26,7 +26,7 @@
 // ceres::Jet the law differentiates as its active branch: with mu_s = mu_d, d f_f / d v_s jumps
 // at v_r = 1 from f_HC (mu_d / v_t0 + mu_v) to f_HC mu_v, as in the Simbody source (f_f itself
 // is continuous).
-// Why a text parameter and not a second law name: the spec asks for one law with a flag, the
+// Why a text parameter and not a second law name: the saturation is a variant of one law, the
 // flag is part of the law's recorded LawSpec (manifests say which was used), and the registry
 // already carries enumerated text parameters (the table laws' extrapolation rules).
 // Defaults: E = 1e7 N/m^2, c = 2 s/m, mu_s = mu_d = 0.8, mu_v = 0.5 s/m, v_t0 = 0.2 m/s

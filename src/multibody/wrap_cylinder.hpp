@@ -52,7 +52,7 @@
 //     false); its N is taken as P1.
 //   * Unrestricted sense: OpenSim picks the largest dot product among all four candidate pairs;
 //     here the shorter of the two consistent senses (the same when the line crosses the cylinder).
-// The spec's tables (D'Hondt et al. 2024 plantar fascia; De Groote et al. 2016, static solution)
+// The reference tables (D'Hondt et al. 2024 plantar fascia; De Groote et al. 2016, static solution)
 // were computed with the same geodesic and "wrapping
 // only on the -y side", without OpenSim's rule (docs/decisions.md). On the nominal model they agree
 // with

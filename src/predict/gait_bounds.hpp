@@ -42,7 +42,9 @@ struct CoordinateBoundRules {
 struct OcpCoordinateBounds {
   double q_lo = 0, q_hi = 0, qdot_lo = 0, qdot_hi = 0, qddot_lo = 0, qddot_hi = 0;
   double q_scale = 1, qdot_scale = 1, qddot_scale = 1;
-  std::string source;  // which rule set the q bounds (as the spec's q_bounds_source column)
+  // Which rule set the q bounds (as the q_bounds_source column of the tables in
+  // reference_data/gait/predsim).
+  std::string source;
 };
 
 double pelvis_height_rule(const Model& model);

@@ -76,7 +76,7 @@ TEST(NominalModelWeight, IsTheSpecsFourPointEightKilograms) {
   double mass = 0;
   for (const Body& b : m.bodies)
     if (!b.is_frame) mass += b.mass;
-  EXPECT_NEAR(mass, 4.8010, 5e-4);  // six masses each rounded to 1e-4 kg in the spec
+  EXPECT_NEAR(mass, 4.8010, 5e-4);  // six masses each rounded to 1e-4 kg
   EXPECT_NEAR(total_weight(m), 47.08, 0.005);
 }
 
@@ -214,8 +214,8 @@ TEST(SolveThatCannotSucceed, OneIterationIsReportedFailedWithItsReason) {
 }
 
 TEST(SolveThatCannotSucceed, LoadBeyondTheTibiaHeightBoundIsKeptAsFailedInTheSweep) {
-  // 1e6 N would push the tibia below ty = 0.40 m (the spec's lower bound, D'Hondt et al. 2024
-  // static tests): the bounded solve stops on the bound with the vertical balance unmet.
+  // 1e6 N would push the tibia below ty = 0.40 m (the static tests' lower bound, D'Hondt et al.
+  // 2024 static tests): the bounded solve stops on the bound with the vertical balance unmet.
   SolveOptions o;
   o.max_substep_depth = 1;  // keep the test fast: two bisections are enough to fail
   const StaticSolver solver(nominal().model, nominal().case_of("1_intact_natali"), o);

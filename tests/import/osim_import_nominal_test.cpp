@@ -1,9 +1,10 @@
 // The nominal model: re-import the published D'Hondt et al. (2024) 4-segment .osim with the
 // committed paper settings, require the committed models/dhondt2024_4seg.toml to be exactly that
-// output, and spot-check imported numbers against the spec tables (D'Hondt et al. 2024 model; D'Hondt et al. 2024 contact spheres,
-// D'Hondt et al. 2024 plantar fascia; D'Hondt et al. 2024 midtarsal ligaments; D'Hondt et al. 2024 model). Values the spec prints with full precision (16-17 significant digits)
-// are copies of the .osim and must match exactly; values it prints rounded must match to half a
-// unit of the last printed digit.
+// output, and spot-check imported numbers against reference tables of the published model
+// (D'Hondt et al. 2024: bodies, joints, contact spheres, plantar fascia, midtarsal ligaments,
+// muscles). Values the tables print with full precision (16-17 significant digits) are copies of
+// the .osim and must match exactly; values they print rounded must match to half a unit of the
+// last printed digit.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -30,9 +31,10 @@ const std::string kOsim4 = std::string(FOOTBENCH_SOURCE_DIR) + "/models/opensim/
 const std::string kSettings = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_paper_settings.toml";
 const std::string kNominal = std::string(FOOTBENCH_SOURCE_DIR) + "/models/dhondt2024_4seg.toml";
 
-// Compare with a number as printed in the spec: exact when printed with >= 16 significant
-// digits (a copy), else within half a unit of the last printed decimal. `scale` converts the
-// spec's unit to the model's (mm^2 -> m^2: 1e-6).
+// Compare with a number as printed in the reference table: exact when printed with >= 16
+// significant digits (a copy), else within half a unit of the last printed decimal. `scale`
+// converts the
+// table's unit to the model's (mm^2 -> m^2: 1e-6).
 void expect_printed(double actual, const std::string& printed, double scale = 1.0) {
   const double value = std::strtod(printed.c_str(), nullptr);
   std::string digits;
@@ -43,10 +45,10 @@ void expect_printed(double actual, const std::string& printed, double scale = 1.
   const auto dot = printed.find('.');
   const int decimals = dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
   if (significant >= 16 && scale == 1.0) {
-    EXPECT_EQ(actual, value) << "spec prints " << printed;
+    EXPECT_EQ(actual, value) << "the table prints " << printed;
   } else {
     const double tol = 0.5 * std::pow(10.0, -decimals) * scale * (1 + 1e-9) + 1e-15 * std::abs(value * scale);
-    EXPECT_NEAR(actual, value * scale, tol) << "spec prints " << printed;
+    EXPECT_NEAR(actual, value * scale, tol) << "the table prints " << printed;
   }
 }
 
@@ -321,7 +323,8 @@ TEST_F(NominalImport, LigamentsMatchSpecTable61) {
     EXPECT_EQ(l["law"].value<std::string>(), "LigamentGefen2002ExponentialLinear");  // docs/decisions.md
     EXPECT_FALSE(l["wraps"]);
   }
-  // Paths: LongPlantar1 calcn -> midfoot -> forefoot, CCP1 calcn -> midfoot (D'Hondt et al. 2024 midtarsal ligaments).
+  // Paths: LongPlantar1 calcn -> midfoot -> forefoot, CCP1 calcn -> midfoot (D'Hondt et al. 2024
+  // midtarsal ligaments).
   const auto lp1 = entry(doc(), "ligaments", "LongPlantar1_r")["path"];
   ASSERT_EQ(lp1.as_array()->size(), 3u);
   expect_vec(lp1[0]["location"], {"0.03589548253", "-0.01009525184", "0.00200752147"});

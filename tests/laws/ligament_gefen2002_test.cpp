@@ -20,7 +20,7 @@ L make(const std::map<std::string, double>& p = {}) {
 // Gefen 2002 sigma table [MPa], printed to 3 decimals (tolerance 0.0005 MPa = 500 Pa); the
 // polynomial at 1.30 is printed "-86.8" (0.05 MPa) and at 1.0 "0". One entry differs from the
 // spec: the polynomial at 1.02 is 1.201490 MPa (independent evaluation), which rounds to 1.201;
-// the spec prints 1.202 (rounded twice, via 1.2015). We test 1.201.
+// the reference table prints 1.202 (rounded twice, via 1.2015). We test 1.201.
 TEST(LigamentGefen2002, StressMatchesSpecTableExpFitAndPolynomial) {
   const auto ex = make<LigamentGefen2002Exponential>();
   const auto poly = make<LigamentGefen2002Polynomial>();

@@ -32,7 +32,7 @@ TEST(DeGroote2016Muscle, TendonShiftMatchesSpec) {
 }
 
 // Zero tendon force at lT~ = 0.995 + ln(5 (0.25 - s_T)) / kT: 1.0013755 (kT 35; spec 1.001376)
-// and 1.0029961 (kT 17.5). The spec prints 1.002998 for kT 17.5, 1.9e-6 away from the closed
+// and 1.0029961 (kT 17.5). The reference table prints 1.002998 for kT 17.5, 1.9e-6 away from the closed
 // form, more than its rounding (5e-7): we test the closed form (docs/laws.md notes the digit).
 TEST(DeGroote2016Muscle, TendonCarriesNoForceAtItsZeroLength) {
   EXPECT_MATCHES_PRINTED(hill::tendon_length_norm(0.0, 35.0, 0.0), "1.001376", "kT 35");

@@ -20,9 +20,9 @@ double force_at_strain(const PathForceLaw& l, double strain, double area = kArea
 }
 
 // docs/laws.md reference table, A0 = 70 mm^2, l_s = 0.146 m. Tolerance: half a unit of the last
-// printed digit (0.005 N for two decimals, 0.05 N for "490.0"). One entry differs from the spec:
+// printed digit (0.005 N for two decimals, 0.05 N for "490.0"). One entry differs from the reference table:
 // linear at 0.5 % is 121.5945 N (E A0 strain S = 24500 N * 0.005 * 0.99261), which rounds to
-// 121.59; the spec prints 121.60 (rounded twice, via 121.595). We test 121.59.
+// 121.59; the table prints 121.60 (rounded twice, via 121.595). We test 121.59.
 TEST(PlantarFascia, ForcesMatchSpecTableNataliGefenSongLinear) {
   struct Row {
     double strain;
@@ -49,7 +49,7 @@ TEST(PlantarFascia, ForcesMatchSpecTableNataliGefenSongLinear) {
 }
 
 // docs/laws.md: Natali at 3 % strain with A0 = 24 / 70 / 140 / 210 mm^2 (printed to 0.1 N). The
-// spec's 2615.4 is 3 x the rounded 871.8; the force is 3 x 871.782 = 2615.347 -> we test 2615.3.
+// the table's 2615.4 is 3 x the rounded 871.8; the force is 3 x 871.782 = 2615.347 -> we test 2615.3.
 TEST(PlantarFascia, NataliAtThreePercentScalesWithCrossSection) {
   const PathForceLaw natali = law("PlantarFasciaNatali2010");
   const std::pair<double, const char*> cases[] = {

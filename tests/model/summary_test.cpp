@@ -86,7 +86,7 @@ TEST(NominalModel, LoadsWithThePublishedBodiesAndForces) {
   EXPECT_EQ(m.ligaments.size(), 12u);
   EXPECT_TRUE((m.plantar_fascia() != nullptr));
   EXPECT_EQ(m.contact_spheres.size(), 5u);
-  // Sum of the six masses of the D'Hondt et al. 2024 model, and the 10 digits the spec gives for
+  // Sum of the six masses of the D'Hondt et al. 2024 model, and the 10 digits the reference table gives for
   // it.
   const double spec_sum = 3.0056463803283915 + 0.1146107610586188 + 0.61234489257640645 +
                           0.29545720755743304 + 0.49884953688625716 + 0.27422978466560655;

@@ -11,7 +11,7 @@
 namespace footbench::ocp {
 namespace {
 
-// The spec's table (12 decimals, so equal to 1e-12).
+// The reference table (12 decimals, so equal to 1e-12).
 TEST(Radau3, MatchesSpecTable) {
   const CollocationScheme& s = radau3();
   ASSERT_EQ(s.degree(), 3);
