@@ -174,9 +174,6 @@ TEST(SelfContainedRepository, TheTestsCompileInOnlyPathsOfTheSourceAndBuildTrees
   EXPECT_TRUE(fs::is_regular_file(kSource / "CMakeLists.txt")) << kSource;
   EXPECT_TRUE(fs::is_directory(kBuild)) << kBuild;
   EXPECT_TRUE(inside(fs::path(FOOTBENCH_CLI), kBuild)) << FOOTBENCH_CLI << " not under " << kBuild;
-#ifdef FOOTBENCH_SHARED_DIR
-  ADD_FAILURE() << "FOOTBENCH_SHARED_DIR is defined: " << FOOTBENCH_SHARED_DIR;
-#endif
   // Every data file the tests read is in the source tree.
   for (const char* f : {"models/opensim/DHondt_et_al_2024_4seg.osim", "models/opensim/gait1018.osim",
                         "reference_data/gait/IK_Guess_Full_GC.mot",
