@@ -1,7 +1,9 @@
 // The files of `footbench gait analyze` (gait/analysis.hpp), in DIR:
 //   grf.mot       per foot: force, centre of pressure, free torque, in OpenSim's external-loads
-//                 layout and column names (ground_force_r_vx ... ground_torque_l_z), plus
-//                 grf_external_loads.xml applying them to calcn_r / calcn_l;
+//                 layout and column names (ground_force_r_vx ... ground_torque_l_z), then per
+//                 contact sphere its force and point (<sphere>_force_vx ... _force_pz), plus
+//                 grf_external_loads.xml applying each sphere's force to the sphere's body
+//                 (report/opensim_export.hpp, docs/opensim-export.md);
 //   contact.sto   every sphere's force on the foot (N) and indentation (m);
 //   id.sto        the net generalized force per coordinate, named as OpenSim's inverse dynamics
 //                 names them (<coordinate>_moment [N m], <coordinate>_force [N]);
@@ -9,17 +11,20 @@
 //                 (limit torques, springs, dampers) [N m];
 //   report.md, report.json   the summary (body weight, mean vertical GRF, stance per foot with
 //                 the threshold used, pelvis residuals, peak fascia force, how the trajectory was
-//                 differentiated);
+//                 filtered and differentiated, the ground offset applied), the load checks
+//                 (gait/load_checks.hpp) and "complete" / "shortfalls" as every verb's report;
 //   manifest.json provenance (model and trajectory hashes, settings, git revision).
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "gait/analysis.hpp"
+#include "gait/load_checks.hpp"
 #include "gait/trajectory.hpp"
 
 namespace footbench {
@@ -29,6 +34,11 @@ struct GaitAnalysisRun {
   std::vector<std::string> model_overrides;
   TrajectoryOptions options;
   std::string command_line;
+  std::string filter_setting;               // the --filter given: "auto", "none" or a cutoff in Hz
+  std::optional<double> ground_offset_m;    // added to the pelvis height (--ground-offset)
+  bool ground_offset_fitted = false;        // by --ground-offset auto
+  std::vector<LoadCheck> load_checks;       // gait/load_checks.hpp
+  Shortfalls shortfalls;                    // the failed checks (report.json "shortfalls")
 };
 
 // The summary as JSON (report.json).
