@@ -22,3 +22,4 @@ void add_sweep_command(CLI::App& app, VerbOutcome& outcome);     // sweep plan|r
 void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome);  // gait study STUDY ... (on `gait`)
 
 }  // namespace footbench::cli
+void add_gait_animate_command(CLI::App& gait);                   // gait animate DIR [--compare DIR2]
