@@ -83,7 +83,9 @@ std::string output_damage(const fs::path& dir, std::size_t index, const TaskStat
     const TaskKind* kind = find_task_kind(m.spec.command);
     if (!kind) return "task.json names no known command";
     const KeyResults r = kind->results(out);
-    for (const auto& [name, recorded] : s.results) {
+    for (const auto& result : s.results) {
+      const std::string& name = result.first;
+      const double recorded = result.second;
       const auto it = std::find_if(r.values.begin(), r.values.end(), [&](const auto& v) { return v.first == name; });
       if (it == r.values.end()) return "result " + name + " is no longer in " + out.string();
       if (!same_value(it->second, recorded))
