@@ -5,14 +5,17 @@
 //   plot ker1987|yawar2021|welte2018 [--from DIR] [--out FILE]  one panel as its own figure
 //   plot law NAME[:k=v,...] ... [--param k=v ...] [--range a:b] the curves of registered laws
 //   plot result FILE.csv ... --x COLUMN --y COLUMN[,COLUMN...]  any results column
+//   plot sto FILE.sto|.mot ... --y COLUMN[,COLUMN...]            any storage column over the gait cycle
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "plot/fig2.hpp"
+#include "plot/gait_plot.hpp"
 #include "plot/law_plot.hpp"
 #include "plot/result_plot.hpp"
+#include "plot/storage_plot.hpp"
 
 namespace footbench::cli {
 namespace {
@@ -127,6 +130,21 @@ void add_plot_command(CLI::App& app, VerbOutcome& outcome) {
     std::string cmd = "footbench plot result";
     for (const auto& f : o->files) cmd += " " + f;
     plot::draw_curves(fig, out, cmd + " --x " + o->x + " --y " + o->y);
+    report(out);
+  });
+
+  CLI::App* sto = plot->add_subcommand("sto", "any column of .sto/.mot files over the gait cycle, files overlaid");
+  sto->add_option("file", o->files, "storage file(s), e.g. DIR/id.sto DIR2/id.sto")->required();
+  sto->add_option("--y", o->y, "column(s), comma-separated, e.g. ankle_angle_r_moment")->required();
+  sto->add_option("--out", o->out, "output file; default plots/sto_<first column>.png");
+  sto->callback([o] {
+    std::vector<std::filesystem::path> files(o->files.begin(), o->files.end());
+    const std::vector<std::string> columns = plot::split_columns(o->y, "--y");
+    const plot::CycleFigure fig = plot::storage_cycle_figure(files, columns);
+    const auto out = plot::output_paths(o->out, "plots/sto_" + columns.front() + ".png");
+    std::string cmd = "footbench plot sto";
+    for (const auto& f : o->files) cmd += " " + f;
+    plot::draw_cycle_figure(fig, out, cmd + " --y " + o->y);
     report(out);
   });
 }

@@ -19,10 +19,72 @@ std::vector<std::pair<double, double>> stance_intervals(const std::vector<double
   return out;
 }
 
-void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std::string& command) {
+namespace {
+
+struct KeyEntry {
+  std::string label, colour;
+  int dash;
+  bool operator==(const KeyEntry& o) const { return label == o.label && colour == o.colour && dash == o.dash; }
+};
+
+std::string colour_of(const CycleCurve& c) {
+  const auto& pal = palette();
+  return c.colour < 0 ? pal.back() : pal[static_cast<std::size_t>(c.colour) % (pal.size() - 1)];
+}
+
+bool constant(const CyclePanel& p) {
+  bool any = false;
+  for (const CycleCurve& c : p.curves) {
+    if (c.y.empty()) continue;
+    any = true;
+    const auto [lo, hi] = std::minmax_element(c.y.begin(), c.y.end());
+    if (*hi - *lo > 1e-9 * (1 + std::abs(*hi))) return false;
+  }
+  return any;
+}
+
+}  // namespace
+
+void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const std::string& command) {
+  CycleFigure fig = fig_in;
+  if (fig.periodic)  // curves reach 100 %: the cycle's end is its start
+    for (CyclePanel& p : fig.panels)
+      for (CycleCurve& c : p.curves)
+        if (!c.percent.empty() && c.percent.front() <= 1e-9 && c.percent.back() < 100 - 1e-9 && c.y.size() == c.percent.size()) {
+          c.percent.push_back(100.0);
+          c.y.push_back(c.y.front());
+        }
+  // Key entries shared by panels go to the figure's key; a panel's own beside it.
+  std::vector<KeyEntry> entries;
+  std::vector<int> panels_with;
+  for (const CyclePanel& p : fig.panels) {
+    std::vector<KeyEntry> here;
+    for (const CycleCurve& c : p.curves) {
+      const KeyEntry e{c.label, colour_of(c), c.dash};
+      if (!c.percent.empty() && std::find(here.begin(), here.end(), e) == here.end()) here.push_back(e);
+    }
+    for (const KeyEntry& e : here) {
+      const auto it = std::find(entries.begin(), entries.end(), e);
+      if (it == entries.end()) entries.push_back(e), panels_with.push_back(1);
+      else ++panels_with[static_cast<std::size_t>(it - entries.begin())];
+    }
+  }
+  std::vector<KeyEntry> shared;
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    if (panels_with[k] >= 2 || fig.panels.size() == 1) shared.push_back(entries[k]);
+  const auto is_shared = [&](const CycleCurve& c) {
+    return std::find(shared.begin(), shared.end(), KeyEntry{c.label, colour_of(c), c.dash}) != shared.end();
+  };
   const int cols = std::max(1, fig.columns);
   const int rows = static_cast<int>((fig.panels.size() + cols - 1) / cols);
-  const FigureSize size{3.3 * cols, 2.0 * rows + 0.9};
+  // A margin for a panel's own key: its longest label at 6 pt (about 3.4 pt a character) and the
+  // sample.
+  std::size_t own_chars = 0;
+  for (const CyclePanel& p : fig.panels)
+    for (const CycleCurve& c : p.curves)
+      if (!is_shared(c)) own_chars = std::max(own_chars, c.label.size());
+  const double own_in = own_chars > 0 ? (3.4 * static_cast<double>(own_chars) + 26.0) / 72.0 : 0.0;
+  const FigureSize size{3.3 * cols + (own_in > 0 ? 0.5 * own_in * cols : 0.0), 2.0 * rows + 1.05};
   {
     Script s(out, size, command);
     std::vector<std::string> lines;
@@ -30,7 +92,7 @@ void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std
       for (const auto& l : wrap_text(c, caption_width(size))) lines.push_back(l);
     const double line_h = 0.13 / size.height_in;
     const double bottom0 = 0.02 + line_h * static_cast<double>(lines.size()) + 0.25 / size.height_in;
-    const double top0 = 1.0 - 0.35 / size.height_in;
+    const double top0 = 1.0 - 0.50 / size.height_in;
     s << "set multiplot";
     s << "set label 1 " + gp_quote(fig.title) + " at screen 0.02," + gp_number(1.0 - 0.18 / size.height_in) +
              " left font ',10'";
@@ -38,21 +100,24 @@ void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std
       s << "set label " + std::to_string(2 + i) + " " + gp_quote(lines[i]) + " at screen 0.02," +
                gp_number(0.02 + line_h * static_cast<double>(lines.size() - 1 - i)) + " left font ',7'";
     const double cell_h = (top0 - bottom0) / rows, cell_w = 1.0 / cols;
-    const auto& pal = palette();
+    const double own_w = own_in / size.width_in;
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
       const CyclePanel& panel = fig.panels[p];
+      bool own = false;
+      for (const CycleCurve& cc : panel.curves) own = own || (!cc.percent.empty() && !is_shared(cc));
       const int r = static_cast<int>(p) / cols, c = static_cast<int>(p) % cols;
       const double x0 = c * cell_w, y1 = top0 - r * cell_h;
+      const double right = x0 + cell_w - 0.02 - (own ? own_w : 0.0);
       s << "# panel " + std::to_string(p + 1) + ": " + panel.title;
       s << "set lmargin at screen " + gp_number(x0 + 0.11 * cell_w + 0.02) + "; set rmargin at screen " +
-               gp_number(x0 + cell_w - 0.02) + "; set tmargin at screen " + gp_number(y1 - 0.06 * cell_h) +
+               gp_number(right) + "; set tmargin at screen " + gp_number(y1 - 0.06 * cell_h) +
                "; set bmargin at screen " + gp_number(y1 - cell_h + 0.20 * cell_h);
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (const CycleCurve& cc : panel.curves)
         for (double v : cc.y)
           if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
       if (!(hi >= lo)) lo = 0, hi = 1;
-      if (hi - lo < 1e-9) lo -= 1, hi += 1;
+      if (hi - lo < 1e-9 * (1 + std::abs(hi))) lo -= 1, hi += 1;
       const AxisRange yr = nice_axis(lo, hi);
       s << "set xrange [0:100]; set xtics 20; set yrange [" + gp_number(yr.lo) + ":" + gp_number(yr.hi) +
                "]; set ytics " + gp_number(yr.step);
@@ -60,7 +125,13 @@ void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std
                " offset 0,0.5 font ',7'";
       s << "set ylabel " + gp_quote(panel.y_label) + " offset 1.2,0 font ',7'";
       s << "set title " + gp_quote(panel.title) + " offset 0,-0.6 font ',8'";
-      s << "set key top right samplen 1.5 spacing 0.9 font ',6' opaque box lc rgb '#ffffff'";
+      if (own)
+        s << "set key at screen " + gp_number(x0 + cell_w - 0.01) + "," + gp_number(y1 - 0.06 * cell_h) +
+                 " right top vertical samplen 1.5 spacing 0.9 font ',6'";
+      else
+        s << "unset key";
+      const char* note = panel.held_fixed ? "held fixed" : constant(panel) ? "constant over the cycle" : nullptr;
+      if (note) s << "set label 90 " + gp_quote(note) + " at graph 0.5, graph 0.85 center font ',7' front";
       s << "unset object";
       int obj = 1;
       for (const auto& [a, b] : fig.stance)
@@ -74,19 +145,33 @@ void draw_cycle_figure(const CycleFigure& fig, const OutputPaths& out, const std
       int drawn = 0;
       for (const CycleCurve& cc : panel.curves) {
         if (cc.percent.empty()) continue;
-        cmd += std::string(drawn++ ? ", " : "") + "'-' using 1:2 with lines lw 1.3 dt " +
-               std::to_string(cc.dash) + " lc rgb " +
-               gp_quote(cc.colour < 0 ? pal.back() : pal[static_cast<std::size_t>(cc.colour) % (pal.size() - 1)]) + " title " +
-               gp_quote(cc.label);
+        cmd += std::string(drawn++ ? ", " : "") + "'-' using 1:2 with lines lw 1.3 dt " + std::to_string(cc.dash) +
+               " lc rgb " + gp_quote(colour_of(cc)) + (is_shared(cc) ? std::string(" notitle") : " title " + gp_quote(cc.label));
       }
-      if (p == 0 && !fig.stance.empty())
-        cmd += std::string(drawn++ ? ", " : "") + "NaN with boxes fs solid fc rgb '#e8e8e8' title " +
-               gp_quote(fig.stance_label);
       if (drawn == 0) cmd += "NaN notitle";
       s << cmd;
       for (const CycleCurve& cc : panel.curves)
         if (!cc.percent.empty()) s.send(cc.percent, cc.y);
+      if (note) s << "unset label 90";
       if (p == 0) s << "unset label";  // title and caption are drawn once, with the first panel
+    }
+    // The figure's key: one row under the title, right-aligned.
+    if (!shared.empty() || !fig.stance.empty()) {
+      s << "# the figure's key";
+      s << "unset object; unset arrow 1; unset title; unset xlabel; unset ylabel; unset border; unset tics";
+      s << "set lmargin at screen 0.35; set rmargin at screen 0.98; set tmargin at screen " +
+               gp_number(1.0 - 0.04 / size.height_in) + "; set bmargin at screen " + gp_number(1.0 - 0.32 / size.height_in);
+      s << "set xrange [0:1]; set yrange [0:1]";
+      s << "set key at screen 0.98," + gp_number(1.0 - 0.07 / size.height_in) +
+               " right top horizontal samplen 1.5 spacing 0.9 width 1 font ',7'";
+      std::string cmd = "plot ";
+      int drawn = 0;
+      for (const KeyEntry& e : shared)
+        cmd += std::string(drawn++ ? ", " : "") + "NaN with lines lw 1.3 dt " + std::to_string(e.dash) + " lc rgb " +
+               gp_quote(e.colour) + " title " + gp_quote(e.label);
+      if (!fig.stance.empty())
+        cmd += std::string(drawn++ ? ", " : "") + "NaN with boxes fs solid fc rgb '#e8e8e8' title " + gp_quote(fig.stance_label);
+      s << cmd;
     }
     s << "unset multiplot";
     s.finish();
