@@ -8,7 +8,7 @@
 //     close the vertical momentum over the cycle exactly, but the mean over 2N mesh rows is
 //     another quadrature than the collocation's, so at N = 20 it is checked to 3 % (measured
 //     0.3 %);
-//   * every output file exists; gait.mot reads back (inDegrees=yes) with one column per
+//   * every output file exists; gait.mot reads back (inDegrees=yes, every collocation point) with one column per
 //     coordinate and starts at right initial contact (right vertical GRF at the threshold in
 //     row 0, below it in the last row);
 //   * a warm start from the solution converges again in a few iterations.
@@ -96,7 +96,10 @@ TEST(GaitPredict, PlanarGaitConvergesSymmetricAtTheTargetSpeed) {
   const StorageTable mot = read_storage(dir / "gait.mot");
   ASSERT_TRUE(mot.in_degrees.has_value());
   EXPECT_TRUE(*mot.in_degrees);
-  EXPECT_EQ(mot.rows(), 40);
+  EXPECT_EQ(mot.rows(), 120);  // 2 N intervals x (mesh point + 2 collocation points inside)
+  // Row 3 i is mesh row i (the analysis's rows in grf.mot): the same time.
+  const StorageTable grf_rows = read_storage(dir / "grf.mot");
+  for (Eigen::Index i = 0; i < grf_rows.rows(); ++i) EXPECT_NEAR(mot.data(3 * i, 0), grf_rows.data(i, 0), 1e-12);
   for (const char* c : {"pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r", "knee_angle_l", "ankle_angle_r", "lumbar_extension"}) {
     EXPECT_TRUE(mot.find_column(c).has_value()) << c;
   }
