@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -103,6 +104,16 @@ int run_program(const std::vector<std::string>& args, const fs::path& log, const
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error("waiting for " + args[0] + " failed");
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Whether `program` is an executable file in one of PATH's folders.
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':'))
+    if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+  return false;
 }
 
 std::string read_text(const fs::path& p) {
@@ -262,6 +273,8 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
   for (int i = 0; i < n_frames; ++i) percent[static_cast<std::size_t>(i)] = still ? o.still_percent : 100.0 * i / n_frames;
   if (!(o.fps > 0 && o.fps <= 100)) throw InputError("", "--fps", std::to_string(o.fps), "must be in (0, 100]");
   if (gaits.empty()) throw std::invalid_argument("write_gait_animation: no gait");
+  if (ext == ".mp4" && !on_path("ffmpeg"))
+    throw InputError("", "--out", out.string(), "an .mp4 needs ffmpeg (Debian package ffmpeg), which is not installed: write a .gif");
   const std::size_t G = gaits.size();
   // Every frame first (for the axis ranges).
   std::vector<std::vector<AnimationFrame>> frames(G);
