@@ -231,10 +231,13 @@ bool unpack(std::string_view bytes, const fs::path& root) {
   std::size_t at = 0;
   fs::path current;
   std::string content;
+  bool ok = true;
   const auto flush = [&] {
     if (current.empty()) return;
-    fs::create_directories((root / current).parent_path());
-    std::ofstream(root / current, std::ios::binary | std::ios::trunc) << content;
+    std::error_code ec;  // a path the file system refuses (too long, a file in the way): not unpacked
+    fs::create_directories((root / current).parent_path(), ec);
+    if (ec) ok = false;
+    else std::ofstream(root / current, std::ios::binary | std::ios::trunc) << content;
     content.clear();
   };
   while (at < bytes.size()) {
@@ -245,7 +248,7 @@ bool unpack(std::string_view bytes, const fs::path& root) {
     if (line.starts_with("--- ")) {
       flush();
       const fs::path p(std::string(line.substr(4)));
-      if (p.empty() || p.is_absolute() || p.filename().empty()) return false;
+      if (p.empty() || p.is_absolute() || p.filename().empty() || line.size() > 200) return false;
       for (const fs::path& part : p)
         if (part == ".." || part == ".") return false;
       current = p;
@@ -254,7 +257,7 @@ bool unpack(std::string_view bytes, const fs::path& root) {
     }
   }
   flush();
-  return true;
+  return ok;
 }
 
 // A sweep folder as `sweep collect` and `sweep resume` read it: the plan, every task's state with
