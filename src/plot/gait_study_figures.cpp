@@ -92,8 +92,8 @@ bool draw(const fs::path& study_dir, const FigureSpec& spec, const MeasuredGait*
     if (auto c = read_case(study_dir, n)) cases.push_back(std::move(*c));
     else missing.push_back(n);
   }
-  // Nothing to show without a condition (or, for fig 3, the nominal).
-  if (cases.empty() || (spec.cases.size() > 1 && cases.size() < 2)) return false;
+  // Nothing to show without a condition (fig 3: the nominal and the measured walking suffice).
+  if (cases.empty() || (spec.file != "fig3" && spec.cases.size() > 1 && cases.size() < 2)) return false;
   CycleFigure fig;
   fig.title = spec.title;
   fig.columns = spec.columns;

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "gait/gait_metrics.hpp"
+#include "laws/muscle_degroote2016.hpp"
+#include "model/load_model.hpp"
 
 namespace footbench {
 namespace {
@@ -95,6 +97,87 @@ TEST(GaitMetrics, PhasesOfAConstructedStancePattern) {
   const GaitPhases q = gait_phases(std::vector<bool>{false, true}, std::vector<bool>{true, false});
   EXPECT_FALSE(q.starts_in_stance);
   EXPECT_EQ(q.stance_end, 0);
+}
+
+
+// gait_quantities() on a constructed cycle of the planar model (models/gait1018.toml), whose
+// Achilles and heel-pad energies are known in closed form:
+//   * soleus_r's normalised tendon force rises from f1 = 0.1 to f2 = 1.0 and falls back (gastroc_r
+//     constant: no work). On the De Groote 2016 tendon curve lT = lTs (ln(5 (f + c)) / kT + 0.995),
+//     c = 0.25 - sT, the work of F = Fmax f along it is
+//       W = Fmax lTs / kT [ (f2 - f1) - c ln((f2 + c) / (f1 + c)) ],
+//     stored on the way up and returned on the way down (trapezoidal rule: 1e-6 relative at 4,000 rows);
+//   * the heel_r sphere compressed to d = 8 mm along F = k delta and released along F = k delta / 2:
+//     absorbed k d^2 / 2, returned k d^2 / 4, so half of it is dissipated; peak compression 8 mm.
+TEST(GaitMetrics, AchillesAndHeelPadEnergiesOfAConstructedCycle) {
+  const Model m = load_model(std::string(FOOTBENCH_SOURCE_DIR) + "/models/gait1018.toml");
+  const int rows = 4000, half = rows / 2;
+  const Eigen::Index nc = static_cast<Eigen::Index>(m.coordinates.size()), nm = static_cast<Eigen::Index>(m.muscles.size());
+  Eigen::VectorXd time = Eigen::VectorXd::LinSpaced(rows, 0.0, 1.0 - 1.0 / rows);
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(rows, nc), qd = Eigen::MatrixXd::Zero(rows, nc);
+  Eigen::MatrixXd fT = Eigen::MatrixXd::Constant(rows, nm, 0.1), act = Eigen::MatrixXd::Constant(rows, nm, 0.05);
+  const int sol = m.muscle_index("soleus_r");
+  ASSERT_GE(sol, 0);
+  const double f1 = 0.1, f2 = 1.0;
+  for (int i = 0; i <= half; ++i) fT(i, sol) = f1 + (f2 - f1) * i / half;
+  for (int i = half + 1; i < rows; ++i) fT(i, sol) = f2 - (f2 - f1) * (i - half) / half;
+  int heel = -1;
+  for (std::size_t s = 0; s < m.contact_spheres.size(); ++s)
+    if (m.contact_spheres[s].name == "heel_r") heel = static_cast<int>(s);
+  ASSERT_GE(heel, 0);
+  GaitAnalysis a;
+  a.body_mass_kg = 62.0;
+  a.body_weight_N = 62.0 * 9.81;
+  a.stance_threshold_N = 20.0;
+  const double k = 2e5, d = 0.008;
+  for (int i = 0; i < rows; ++i) {
+    GaitSample g;
+    g.time = time[i];
+    g.tau_id.assign(static_cast<std::size_t>(nc), 0.0);
+    g.sphere_force.assign(m.contact_spheres.size(), Vec3(0, 0, 0));
+    g.sphere_indentation.assign(m.contact_spheres.size(), 0.0);
+    // Loading rows 0..1000 up to d, the peak row repeated on the unloading line, unloading to
+    // row 2001, then free.
+    double delta = 0, force = 0;
+    if (i <= 1000) delta = d * i / 1000.0, force = k * delta;
+    else if (i <= 2001) delta = d * (2001 - i) / 1000.0, force = 0.5 * k * delta;
+    g.sphere_indentation[static_cast<std::size_t>(heel)] = delta;
+    g.sphere_force[static_cast<std::size_t>(heel)] = Vec3(0, force, 0);
+    g.feet[0].force = Vec3(0, i < half ? 600.0 : 0.0, 0);
+    g.feet[1].force = Vec3(0, i < half ? 0.0 : 600.0, 0);
+    a.samples.push_back(g);
+  }
+  a.stance_percent = {50.0, 50.0};
+  GaitMetricsInput in;
+  in.model = &m;
+  in.time = &time;
+  in.q = &q;
+  in.qdot = &qd;
+  in.tendon_force_norm = &fT;
+  in.activation = &act;
+  in.analysis = &a;
+  in.stride_time_s = 1.0;
+  in.stride_length_m = 1.3;
+  in.cost_of_transport_J_per_kg_m = 3.0;
+  const nlohmann::json j = gait_quantities(in);
+  const HillParameters& h = m.muscles[static_cast<std::size_t>(sol)].hill;
+  const double c = 0.25 - hill::tendon_shift(h.tendon_stiffness);
+  const double W = h.max_isometric_force * h.tendon_slack_length / h.tendon_stiffness *
+                   ((f2 - f1) - c * std::log((f2 + c) / (f1 + c)));
+  EXPECT_GT(W, 1.0);  // some joules
+  EXPECT_NEAR(j["achilles_energy_stored_J"].get<double>(), W, 1e-6 * W);
+  EXPECT_NEAR(j["achilles_energy_returned_J"].get<double>(), W, 1e-6 * W);
+  EXPECT_NEAR(j["peak_heel_compression_mm"].get<double>(), 8.0, 1e-12);
+  EXPECT_NEAR(j["heel_energy_absorbed_J"].get<double>(), 0.5 * k * d * d, 1e-12);
+  EXPECT_NEAR(j["heel_energy_dissipated_fraction"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(j["cadence_steps_per_min"].get<double>(), 120.0, 1e-12);
+  EXPECT_DOUBLE_EQ(j["cost_of_transport_J_per_kg_m"].get<double>(), 3.0);
+  // No midtarsal joint, no FDB in this model: null, not 0.
+  EXPECT_TRUE(j["midtarsal_range_stance_deg"].is_null());
+  EXPECT_TRUE(j["peak_intrinsic_muscle_force_N"].is_null());
+  // Stance is rows 0..1999: the vertical GRF's two halves of stance are flat at 600 N.
+  EXPECT_NEAR(j["peak_vertical_grf_first_bw"].get<double>(), 600.0 / a.body_weight_N, 1e-12);
+  EXPECT_FALSE(j["vertical_grf_m_shaped"].get<bool>());
 }
 
 }  // namespace
