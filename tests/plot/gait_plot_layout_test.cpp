@@ -5,7 +5,9 @@
 //   * the curves that several panels share (right, left) are keyed once for the figure; a panel's
 //     own curves are keyed beside it, outside every axes rectangle;
 //   * the curves reach 100 % of the cycle: in each panel a plotted line ends at the axes' right
-//     edge (to 0.5 pt), though the samples stop at 98 %.
+//     edge (to 0.5 pt), though the samples stop at 98 %;
+//   * plot sto's figure from two files, and the joint moment and power panels (per kg) against
+//     the analysis they come from.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +15,12 @@
 #include <fstream>
 #include <string>
 
+#include "gait/analysis.hpp"
+#include "gait/trajectory.hpp"
 #include "io/input_error.hpp"
 #include "io/storage.hpp"
+#include "model/load_model.hpp"
+#include "plot/gait_moment_panels.hpp"
 #include "plot/gait_plot.hpp"
 #include "plot/storage_plot.hpp"
 #include "svg_layout.hpp"
@@ -123,6 +129,42 @@ TEST(PlotSto, ColumnsOfSeveralFilesOverTheirCycles) {
   const fs::path base = test::process_temp_path("footbench_plot_sto_fig");
   draw_cycle_figure(fig, OutputPaths{base}, "test");
   EXPECT_TRUE(fs::exists(base.string() + ".png"));
+}
+
+}  // namespace
+}  // namespace footbench::plot
+
+namespace footbench::plot {
+namespace {
+
+// The moment and power panels: id.sto's moment and moment x speed, per kg, right and left, in
+// the order moments then powers; a locked coordinate's panels say held fixed.
+TEST(GaitMomentPanels, MomentAndPowerPerKgOfTheAnalysis) {
+  const fs::path model = fs::path(FOOTBENCH_SOURCE_DIR) / "models" / "dhondt2024_4seg_gait.toml";
+  const fs::path ik = fs::path(FOOTBENCH_SOURCE_DIR) / "reference_data" / "gait" / "IK_Guess_Full_GC.mot";
+  if (!fs::exists(model) || !fs::exists(ik)) GTEST_SKIP() << "no gait model or IK data";
+  const Model m = load_model(model, {"coordinates[mtj_angle_r].locked=true", "coordinates[mtj_angle_l].locked=true"});
+  TrajectoryOptions opt;
+  opt.hold_missing_at_default = true;
+  CoordinateTrajectory t = read_coordinate_trajectory(ik, m, opt);
+  differentiate(t, m, opt);
+  const GaitAnalysis a = analyze_gait(m, t);
+  std::vector<double> pct;
+  for (Eigen::Index i = 0; i < t.time.size(); ++i) pct.push_back(100.0 * i / static_cast<double>(t.time.size()));
+  const std::vector<CyclePanel> panels = joint_moment_power_panels(m, a, t.qdot, pct, {"ankle_angle", "mtj_angle", "no_such"});
+  ASSERT_EQ(panels.size(), 4u);
+  EXPECT_EQ(panels[0].title, "ankle_angle moment");
+  EXPECT_EQ(panels[3].title, "mtj_angle power");
+  EXPECT_FALSE(panels[0].held_fixed);
+  EXPECT_TRUE(panels[1].held_fixed);
+  EXPECT_TRUE(panels[3].held_fixed);
+  const int ankle_l = m.coordinate_index("ankle_angle_l");
+  ASSERT_EQ(panels[2].curves.size(), 2u);
+  for (int i : {0, 37, 99}) {
+    const double tau = a.samples[static_cast<std::size_t>(i)].tau_id[static_cast<std::size_t>(ankle_l)];
+    EXPECT_DOUBLE_EQ(panels[0].curves[1].y[static_cast<std::size_t>(i)], tau / a.body_mass_kg);
+    EXPECT_DOUBLE_EQ(panels[2].curves[1].y[static_cast<std::size_t>(i)], tau * t.qdot(i, ankle_l) / a.body_mass_kg);
+  }
 }
 
 }  // namespace
