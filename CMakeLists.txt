@@ -129,11 +129,13 @@ add_executable(footbench_bench_gait bench/bench_gait.cpp)
 target_compile_options(footbench_bench_gait PRIVATE ${FOOTBENCH_WARNINGS})
 target_link_libraries(footbench_bench_gait PRIVATE footbench_core)
 # The solver path of a gait solve (issue 25): it defines MUMPS's dmumps_c to time and read every
-# call IPOPT makes (bench/bench_solver.cpp), so that symbol is exported for IPOPT to bind to.
+# call IPOPT makes (bench/bench_solver.cpp), so that symbol is exported for IPOPT to bind to. The
+# libraries in footbench's order: naming IPOPT first put ATLAS's dgemm_ (Ceres's libf77blas) ahead
+# of OpenBLAS's for MUMPS, other rounding and speed than `footbench gait predict`.
 add_executable(footbench_bench_solver bench/bench_solver.cpp)
 target_compile_options(footbench_bench_solver PRIVATE ${FOOTBENCH_WARNINGS})
 target_include_directories(footbench_bench_solver SYSTEM PRIVATE /usr/include/mumps_seq)
-target_link_libraries(footbench_bench_solver PRIVATE footbench_core PkgConfig::IPOPT ${CMAKE_DL_LIBS})
+target_link_libraries(footbench_bench_solver PRIVATE footbench_core ${CMAKE_DL_LIBS})
 target_link_options(footbench_bench_solver PRIVATE -Wl,--export-dynamic-symbol=dmumps_c)
 
 # libFuzzer targets, one per reader (tests/fuzz/targets.hpp; run by scripts/fuzz.sh).

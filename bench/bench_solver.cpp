@@ -8,12 +8,14 @@
 // Usage: build/footbench_bench_solver STUDY/CASE [--mesh N] [--max-iter N] [--tol X]
 //            [--ordering NAME] [--hessian NAME] [--guess FILE|DIR] [--guess-missing default]
 //            [--ipopt NAME=VALUE ...] [--threads N] [--dgemm N,N,...] [--from-iteration K]
-//            [--csv FILE] [--progress]
+//            [--mumps-icntl K=V ...] [--csv FILE] [--progress]
 //   --from-iteration K  the "steady" columns count iterations K.. only (default 20: L-BFGS's
 //                       memory is full and the KKT system has its final size)
+//   --mumps-icntl K=V   MUMPS's ICNTL(K) = V before every call (an experiment: other iterates)
 //   --csv FILE          one row per MUMPS call (iteration, phase, time, order, entries, flops, pivots),
 //                       written as it ends
 //   --progress          IPOPT's progress lines on stderr
+//   --no-iterate-file   no .last_iterate kept during the solve (gait predict keeps one; see main)
 //
 // How MUMPS's numbers are obtained. IPOPT 3.11.9's MumpsSolverInterface keeps its MUMPS instance
 // private and prints none of MUMPS's statistics (it has no mumps_print_level; it silences MUMPS's
@@ -22,9 +24,12 @@
 // this program defines dmumps_c itself: the dynamic linker binds IPOPT's call to this definition
 // (exported from the executable, CMakeLists.txt), which times the call, reads INFOG/RINFOG from the
 // very structure IPOPT factorises, and calls MUMPS's dmumps_c (dlsym RTLD_NEXT). Nothing is
-// changed: the same arguments reach MUMPS, so the iterates are those of `gait predict` to the bit,
-// and src/ocp/ipopt_solver.cpp needs no option of its own for this. (Replaying a dumped KKT system
-// with MUMPS would measure one matrix, not every factorisation of the solve.)
+// changed: the same arguments reach MUMPS, and the program links its libraries in footbench's
+// order, so that MUMPS's BLAS is OpenBLAS as in `footbench gait predict` (not ATLAS's dgemm_,
+// which Ceres also brings); the iterates are then gait predict's to the bit (checked: 15
+// iterations of sagittal_4seg at 8 intervals, every progress line the same). src/ocp/
+// ipopt_solver.cpp needs no option of its own for this. (Replaying a dumped KKT system with MUMPS
+// would measure one matrix, not every factorisation of the solve.)
 //
 // MUMPS's quantities (MUMPS 5.5 user's guide, section "Information parameters"): RINFOG(1) the
 // flops the analysis estimates for the elimination, RINFOG(3) the flops of the elimination as done
@@ -34,6 +39,7 @@
 // pivots, INFOG(19)/INFOG(22) the memory (MB) estimated/used, in millions.
 #include <dlfcn.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -120,9 +126,16 @@ DmumpsC real_dmumps_c() {
 
 }  // namespace
 
+// --mumps-icntl K=V: MUMPS controls IPOPT 3.11.9 has no option for (e.g. ICNTL(12), the ordering
+// of symmetric indefinite matrices on the graph compressed by 2x2 pivots), set before every call.
+// An experiment: the iterates then differ from gait predict's.
+std::vector<std::pair<int, int>> g_icntl;
+
 // IPOPT's every call into MUMPS lands here (see the comment at the top).
 extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
   const int job = id->job;
+  if (job == 1 || job == 2 || job == 3)
+    for (const auto& [k, v] : g_icntl) id->icntl[k - 1] = v;
   const Clock::time_point t0 = Clock::now();
   real_dmumps_c()(id);
   const double seconds = seconds_between(t0, Clock::now());
@@ -230,7 +243,7 @@ int usage(const std::string& why) {
                "bench_solver: %s\nusage: footbench_bench_solver STUDY/CASE [--mesh N] [--max-iter N] [--tol X]\n"
                "  [--ordering NAME] [--hessian NAME] [--guess FILE|DIR] [--guess-missing default]\n"
                "  [--ipopt NAME=VALUE ...] [--threads N] [--dgemm N,N,...] [--from-iteration K]\n"
-               "  [--csv FILE] [--progress]\n",
+               "  [--mumps-icntl K=V ...] [--csv FILE] [--progress]\n",
                why.c_str());
   return 2;
 }
@@ -251,7 +264,7 @@ int main(int argc, char** argv) {
   std::string case_path, csv_file;
   std::vector<int> dgemm_sizes{1000, 1500, 2000};
   int from_iteration = 20;
-  bool echo_progress = false;
+  bool echo_progress = false, keep_iterate = true;
   GaitPredictionOptions o;
   o.out_root = "results";
   std::vector<std::string> ipopt_texts;
@@ -266,6 +279,8 @@ int main(int argc, char** argv) {
     int n = 0;
     if (a == "--progress") {
       echo_progress = true;
+    } else if (a == "--no-iterate-file") {
+      keep_iterate = false;
     } else if (a == "--mesh" || a == "--max-iter" || a == "--threads" || a == "--from-iteration") {
       if (!value(v) || !parse_int(v, n)) return usage(a + " needs a non-negative integer");
       if (a == "--mesh") o.mesh_intervals = n;
@@ -295,6 +310,16 @@ int main(int argc, char** argv) {
     } else if (a == "--ipopt") {
       if (!value(v)) return usage("--ipopt needs NAME=VALUE");
       ipopt_texts.push_back(v);
+    } else if (a == "--mumps-icntl") {
+      const std::size_t eq = i + 1 < argc ? std::string(argv[i + 1]).find('=') : std::string::npos;
+      int k = 0, val = 0;
+      if (!value(v) || eq == std::string::npos || !parse_int(v.substr(0, eq), k) || k < 1 || k > 60)
+        return usage("--mumps-icntl needs K=V with K in 1..60, not \"" + v + "\"");
+      char* end = nullptr;
+      const long lv = std::strtol(v.c_str() + eq + 1, &end, 10);
+      if (*end != '\0' || end == v.c_str() + eq + 1) return usage("--mumps-icntl: V must be an integer in \"" + v + "\"");
+      val = static_cast<int>(lv);
+      g_icntl.emplace_back(k, val);
     } else if (a == "--csv") {
       if (!value(csv_file)) return usage("--csv needs a file");
     } else if (a == "--dgemm") {
@@ -324,6 +349,8 @@ int main(int argc, char** argv) {
     if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr)
       if (void* set = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) reinterpret_cast<void (*)(int)>(set)(1);
     std::printf("case %s; load average before: %s (2 cores)\n", c.label().c_str(), load_average().c_str());
+    for (const auto& [k, v] : g_icntl)
+      std::printf("MUMPS ICNTL(%d) = %d before every call (not gait predict's iterates)\n", k, v);
     double peak = 0;
     for (int n : dgemm_sizes) {
       const double r = dgemm_gflops(n, 3);
@@ -339,12 +366,19 @@ int main(int argc, char** argv) {
                  "factor_entries_estimated,delayed_pivots,negative_pivots,memory_MB,GFLOP_per_s\n",
                  g_csv);
     }
+    // As `gait predict` runs it: the last iterate kept every 10 iterations, which has IPOPT hand
+    // over its multipliers at every iteration (IpoptOptions::capture_state). Measured: without
+    // it the iterates differ from gait predict's in the 8th digit from iteration 3 on
+    // (sagittal_4seg, 8 intervals), so it is kept, in a file of its own that is removed after.
+    const std::string iterate_file = "/tmp/footbench_bench_solver." + std::to_string(getpid()) + ".last_iterate";
+    if (keep_iterate) o.iterate_file = iterate_file;
     ProgressCounter counter(echo_progress);
     std::ostream progress(&counter);
     o.progress = &progress;
     const Clock::time_point t0 = Clock::now();
     const GaitPrediction p = predict_gait(c, o);
     const double whole_s = seconds_between(t0, Clock::now());
+    if (keep_iterate) std::remove(iterate_file.c_str());
     const ocp::SolveResult& s = p.solve;
 
     // Totals of MUMPS's phases, overall and from `from_iteration` on.
