@@ -21,6 +21,7 @@
 #include "gait/trajectory.hpp"
 #include "io/input_error.hpp"
 #include "model/load_model.hpp"
+#include "plot/gait_moment_panels.hpp"
 #include "plot/gait_plot.hpp"
 #include "report/gait_analysis_report.hpp"
 
@@ -83,12 +84,16 @@ void draw_analysis(const Model& m, const CoordinateTrajectory& t, const GaitAnal
     for (int f = 0; f < 2; ++f) {
       const int c = m.coordinate_index(std::string(joint) + "_" + (f == 0 ? "r" : "l"));
       if (c < 0) continue;
+      const std::string& name = m.coordinates[static_cast<std::size_t>(c)].name;
+      p.held_fixed = p.held_fixed || m.coordinates[static_cast<std::size_t>(c)].locked ||
+                     std::find(t.held_at_default.begin(), t.held_at_default.end(), name) != t.held_at_default.end();
       plot::CycleCurve cc{side_name[f], pct, {}, f, f == 0 ? 1 : 2};
       for (Eigen::Index i = 0; i < t.q.rows(); ++i) cc.y.push_back(t.q(i, c) * 180.0 / 3.14159265358979323846);
       p.curves.push_back(cc);
     }
     fig.panels.push_back(p);
   }
+  for (plot::CyclePanel& p : plot::joint_moment_power_panels(m, a, t.qdot, pct)) fig.panels.push_back(p);
   fig.caption.push_back("Grey: right-foot stance (vertical GRF above " +
                         std::to_string(static_cast<int>(std::lround(a.stance_threshold_N))) +
                         " N). GRF in body weights (" +

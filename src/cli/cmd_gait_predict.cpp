@@ -31,6 +31,7 @@
 #include "io/toml_reader.hpp"
 #include "ocp/ipopt_solver.hpp"
 #include "ocp/progress.hpp"
+#include "plot/gait_moment_panels.hpp"
 #include "plot/gait_plot.hpp"
 #include "report/gait_prediction_report.hpp"
 
@@ -100,6 +101,7 @@ void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGai
     const int ci = m.coordinate_index(std::string(joint) + "_r");
     if (ci < 0) continue;
     plot::CyclePanel panel{std::string(joint) + "_r", "angle (deg)", {}};
+    panel.held_fixed = m.coordinates[static_cast<std::size_t>(ci)].locked;
     plot::CycleCurve curve{p.gait_case.name, pct, {}, 0, 1};
     for (Eigen::Index i = 0; i < c.q.rows(); ++i) curve.y.push_back(c.q(i, ci) * kDeg);
     panel.curves.push_back(curve);
@@ -146,6 +148,7 @@ void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGai
     act.curves.push_back(cc);
   }
   fig.panels.push_back(act);
+  for (plot::CyclePanel& panel : plot::joint_moment_power_panels(m, a, c.qdot, pct)) fig.panels.push_back(panel);
   std::ostringstream cap;
   cap << "Grey: right-foot stance (vertical GRF above " << std::lround(a.stance_threshold_N)
       << " N); the cycle starts at right initial contact. Stride " << std::fixed

@@ -12,10 +12,13 @@
 //     nominal model indents 7.7 mm at most in walking (D'Hondt et al. 2024), a quarter of its
 //     32 mm radius, but the optimal gait1018 walk presses its 15 mm front sphere 23 mm deep;
 //   * no foot carries more than 5 BW (walking: about 1.2 BW, running about 2.5-3 BW).
-// Limits for the residuals follow the guideline of Hicks et al. (2015, J Biomech Eng 137:020905)
-// for a dynamically consistent simulation, widened for the measured kinematics that gait analyze
-// is fed: RMS pelvis residual force at most 10 % BW, RMS pelvis residual moment at most 5 % BW
-// times 1 m. A check that fails is a shortfall (exit status 3): the loads are written and marked.
+// Limits for the residuals start from the guideline of Hicks et al. (2015, J Biomech Eng
+// 137:020905) for a dynamically consistent simulation and are widened for what splining sampled
+// coordinates costs: a converged gait1018 prediction at 20 mesh intervals, analysed from its
+// collocation points, keeps 8.0 % BW of RMS residual force and 6.1 % BW m of moment (the measured
+// cycle of docs/gait-analyze.md, its height fitted: 37 % and 27 %). RMS pelvis residual force at
+// most 15 % BW, RMS pelvis residual moment at most 10 % BW times 1 m. A check that fails is a
+// shortfall (exit status 3): the loads are written and marked.
 #pragma once
 
 #include <string>
@@ -30,8 +33,8 @@ namespace footbench {
 
 struct LoadCheckLimits {
   double mean_vertical_grf_tolerance_bw = 0.05;  // |mean F_y / BW - 1|
-  double residual_force_rms_bw = 0.10;
-  double residual_moment_rms_bw_m = 0.05;        // per (BW x 1 m)
+  double residual_force_rms_bw = 0.15;
+  double residual_moment_rms_bw_m = 0.10;        // per (BW x 1 m)
   double indentation_over_radius = 2.0;
   double peak_foot_force_bw = 5.0;
 };

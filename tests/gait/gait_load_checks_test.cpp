@@ -146,8 +146,8 @@ TEST(GaitLoadChecks, HandMadeAnalysesPassAndFailWhereTheyShould) {
   GaitAnalysis a;
   a.body_weight_N = 600;
   a.mean_vertical_grf_N = 660;          // 1.10 BW: |1.10 - 1| = 0.10 > 0.05
-  a.pelvis_residual_rms_N = 30;         // 0.05 BW <= 0.10
-  a.pelvis_residual_moment_rms_Nm = 36; // 0.06 BW m > 0.05
+  a.pelvis_residual_rms_N = 30;         // 0.05 BW <= 0.15
+  a.pelvis_residual_moment_rms_Nm = 66; // 0.11 BW m > 0.10
   GaitSample g;
   g.time = 0.3;
   g.sphere_indentation.assign(m.contact_spheres.size(), 0.0);
@@ -161,7 +161,7 @@ TEST(GaitLoadChecks, HandMadeAnalysesPassAndFailWhereTheyShould) {
   EXPECT_FALSE(checks[0].passed);
   EXPECT_NEAR(checks[1].value, 0.05, 1e-12);
   EXPECT_TRUE(checks[1].passed);
-  EXPECT_NEAR(checks[2].value, 0.06, 1e-12);
+  EXPECT_NEAR(checks[2].value, 0.11, 1e-12);
   EXPECT_FALSE(checks[2].passed);
   EXPECT_NEAR(checks[3].value, 1.5, 1e-12);
   EXPECT_TRUE(checks[3].passed);

@@ -213,7 +213,7 @@ TEST_F(StorageFile, NamedErrorsForBadFiles) {
        "bad.csv: file = \"bad.csv\": an OpenSim storage file must end in .mot or .sto"},
   };
   for (const BadFile& c : cases) EXPECT_EQ(error_of(c.name, c.text), c.message);
-  EXPECT_EQ(error_reading(dir_ / "absent.sto", "absent.sto"), "absent.sto: file: cannot open for reading");
+  EXPECT_EQ(error_reading(dir_ / "absent.sto", "absent.sto"), "absent.sto: file: no such file");
 }
 
 }  // namespace

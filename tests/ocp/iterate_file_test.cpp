@@ -59,7 +59,11 @@ TEST(IterateFile, FilesThatDoNotFitGetNamedErrors) {
   write_text(file, "x\n");
   EXPECT_NE(error_of(file, 2).find("line 1 = x: must be \"# footbench NLP iterate\""), std::string::npos) << error_of(file, 2);
   fs::remove(file);
-  EXPECT_NE(error_of(file, 2).find("cannot be opened"), std::string::npos);
+  EXPECT_NE(error_of(file, 2).find("file: no such file"), std::string::npos) << error_of(file, 2);
+  // Only a regular file: a folder (or a FIFO, which would block) is refused before it is opened.
+  fs::create_directories(file);
+  EXPECT_NE(error_of(file, 2).find("not a file"), std::string::npos) << error_of(file, 2);
+  fs::remove(file);
 }
 
 TEST(IterateFile, ASolverStateReadsBackExactly) {

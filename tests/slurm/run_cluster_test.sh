@@ -162,7 +162,7 @@ set -e
 grep -q "^  - task 00007: missing" "$WORK/collect2.txt" || fail "collect does not name task 00007 missing: $(cat "$WORK/collect2.txt")"
 [ "$(grep -c '^  - task ' "$WORK/collect2.txt")" -eq 1 ] || fail "collect lists more than the cancelled task: $(cat "$WORK/collect2.txt")"
 "$FOOTBENCH" sweep resume "$WORK/cancel" > "$WORK/resume.txt"
-grep -q "resuming 1 tasks: 7" "$WORK/resume.txt" || fail "resume: $(cat "$WORK/resume.txt")"
+grep -q "resuming 1 task: 7" "$WORK/resume.txt" || fail "resume: $(cat "$WORK/resume.txt")"
 JOB3=$(job_of "$WORK/resume.txt")
 grep -q -- '--array=7$' "$WORK/cancel/resume-1.sbatch" || fail "resume-1.sbatch is not an array of index 7"
 wait_job "$JOB3"
