@@ -18,8 +18,8 @@ void add_plot_command(CLI::App& app, VerbOutcome& outcome);      // plot fig2|ke
 void add_validate_command(CLI::App& app, VerbOutcome& outcome);  // validate --law PART=LAW ...
 void add_fit_command(CLI::App& app, VerbOutcome& outcome);       // fit ...
 void add_gait_command(CLI::App& app, VerbOutcome& outcome);      // gait analyze TRAJECTORY.mot ...
+void add_gait_animate_command(CLI::App& gait);                   // gait animate DIR [--compare DIR2]
 void add_sweep_command(CLI::App& app, VerbOutcome& outcome);     // sweep plan|run|task|slurm|collect|resume
 void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome);  // gait study STUDY ... (on `gait`)
 
 }  // namespace footbench::cli
-void add_gait_animate_command(CLI::App& gait);                   // gait animate DIR [--compare DIR2]
