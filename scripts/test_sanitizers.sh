@@ -20,8 +20,10 @@ TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;f
 # one-second energy integrations of the forward dynamics and the Fig 2 layout renderings.
 # GaitPredict: planar gait predictions through the (instrumented) CLI, 1-2 min each uninstrumented;
 # the NLP they solve is covered under ASan by tests/predict/gait_problem_test.cpp (evaluations,
-# derivatives) and tests/ocp (IPOPT on small problems).
-ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.'
+# derivatives) and tests/ocp (IPOPT on small problems). GaitStudyRun: a tiny study of such
+# predictions end to end (about 30 s uninstrumented); its quantities and measured comparison run
+# under ASan in GaitMetrics and MeasuredGait.
+ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.|^GaitStudyRun\.'
 # Instrumented builds: warnings are the normal build's business (it treats them as errors).
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" -DFOOTBENCH_WERROR=OFF)
