@@ -340,10 +340,10 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
     << "set encoding utf8\n";
   if (gif)
     s << "set terminal gif animate delay " << std::max(1, static_cast<int>(std::lround(100.0 / o.fps)))
-      << " loop 0 optimize size " << W << "," << H << " font ',9'\n"
+      << " loop 0 optimize size " << W << "," << H << " font ',9' noenhanced\n"
       << "set output " << gp_quote((work / out.filename()).string()) << "\n";
   else
-    s << "set terminal pngcairo size " << W << "," << H << " font 'Helvetica,9'\n";
+    s << "set terminal pngcairo size " << W << "," << H << " font 'Helvetica,9' noenhanced\n";
   s << "set border lw 0.8\nset tics out nomirror scale 0.6 font ',8'\nunset key\n";
   const double row_h = 1.0 / static_cast<double>(G);
   const double sag_w = (x_hi - x_lo) / ((x_hi - x_lo) + 2 * z_half);
