@@ -238,7 +238,7 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
     if (a && b) c.holds = std::abs(*a) < std::abs(*b);
     else c.why_not = "a compliant-contact case or its base is missing or not converged";
     out.push_back(combine("compliant_contact_3seg", "compliant contact, 3-segment: little effect", "little effect",
-                          "|change| smaller than the 4-segment model's", {c}));
+                          "abs(change) smaller than the 4-segment model's", {c}));
   }
   out.push_back(combine("heel_pad_compression", "stiff (nominal) contact: peak heel-pad compression", "7.7 mm",
                         "± 2 mm", {near(cs, n4, "peak_heel_compression_mm", 7.7, 2.0)}));
