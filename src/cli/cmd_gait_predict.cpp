@@ -52,7 +52,8 @@ std::string written_files(const std::filesystem::path& dir) {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    names.push_back(e.path().filename().string() + (e.is_directory(ec) ? "/" : ""));
+    if (e.path().filename().string().front() != '.')  // not the folder's marker (io/output_dir.hpp)
+      names.push_back(e.path().filename().string() + (e.is_directory(ec) ? "/" : ""));
   std::sort(names.begin(), names.end());
   std::string s = dir.string() + "/{";
   for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];

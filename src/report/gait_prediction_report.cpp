@@ -231,7 +231,8 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"peak_mtp_extension_deg", nullable(mtp, mtp >= 0 ? max_of(c.q.col(mtp)) * kDeg : 0.0)},
       {"midtarsal_range_deg",
        mtj_free ? json((c.q.col(mtj).maxCoeff() - c.q.col(mtj).minCoeff()) * kDeg) : json(nullptr)},
-      {"peak_plantar_fascia_force_N", a.peak_plantar_fascia_force_N},
+      {"peak_plantar_fascia_force_N",
+       p.model->plantar_fasciae.empty() ? json(nullptr) : json(a.peak_plantar_fascia_force_N)},  // none: null
       {"peak_ankle_power_W_per_kg", nullable(ankle, peak_ankle_power)},
       {"model_overrides", run.model_overrides},
       {"laws", run.laws},

@@ -112,7 +112,8 @@ TEST(CountedMessages, OneMissingResultIsSingular) {
   EXPECT_THAT(err.str(), HasSubstr("incomplete: 1 requested result missing (listed"));
 }
 
-// The console's "written:" list is the folder's contents (gait1018, 4 mesh intervals, 3 iterations).
+// The console's "written:" list is the folder's contents (gait1018, 4 mesh intervals, 3 iterations),
+// but for the hidden marker that says footbench wrote the folder (io/output_dir.hpp).
 TEST(GaitPredictConsole, TheWrittenListNamesEveryFileOfTheFolder) {
   test::CliDir dir("option_ranges_written");
   const test::CliRun r =
@@ -125,6 +126,10 @@ TEST(GaitPredictConsole, TheWrittenListNamesEveryFileOfTheFolder) {
   const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
   int files = 0;
   for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().filename().string().front() == '.') {
+      EXPECT_THAT(line, Not(HasSubstr(e.path().filename().string()))) << line;
+      continue;
+    }
     ++files;
     EXPECT_THAT(line, HasSubstr(e.path().filename().string())) << line;
   }
