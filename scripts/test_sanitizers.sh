@@ -22,8 +22,10 @@ TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;f
 # the NLP they solve is covered under ASan by tests/predict/gait_problem_test.cpp (evaluations,
 # derivatives) and tests/ocp (IPOPT on small problems). GaitStudyRun: a tiny study of such
 # predictions end to end (about 30 s uninstrumented); its quantities and measured comparison run
-# under ASan in GaitMetrics and MeasuredGait.
-ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.|^GaitStudyRun\.'
+# under ASan in GaitMetrics and MeasuredGait. ValidateGait: `validate --gait`, a static validation
+# and two such predictions through the CLI (398 s under ASan, the tier's longest by far); its static
+# half runs under ASan in the validate tests.
+ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.|^GaitStudyRun\.|^ValidateGait\.'
 # Instrumented builds: warnings are the normal build's business (it treats them as errors).
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" -DFOOTBENCH_WERROR=OFF)
