@@ -328,7 +328,8 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
   if (!options.filter_auto && options.filter_cutoff_hz > 0) {
     if (!t.evenly_sampled)
       throw InputError(t.file, "time", "uneven steps",
-                       "a Butterworth filter needs evenly spaced samples (use --filter auto or none)");
+                       "a Butterworth filter needs evenly spaced samples: resample the file evenly, or do not "
+                       "filter it (gait analyze --filter auto or none)");
     if (!(options.filter_cutoff_hz >= 1.0 && options.filter_cutoff_hz < 0.45 * t.sample_rate_hz))
       throw InputError("command line", "--filter", number(options.filter_cutoff_hz) + " Hz",
                        "must lie between 1 Hz (below it the filter removes the gait cycle itself) and "
