@@ -195,15 +195,9 @@ void add_gait_command(CLI::App& app, VerbOutcome& outcome) {
     run.command_line = "footbench gait analyze " + o->trajectory;
     const auto report = write_gait_analysis(model, t, a, run);
     draw_analysis(model, t, a, out.path() / "analysis.png", run.command_line);
-    std::vector<std::string> written;
-    for (const auto& e : std::filesystem::directory_iterator(out.path()))
-      if (e.path().filename().string()[0] != '.') written.push_back(e.path().filename().string());
-    std::sort(written.begin(), written.end());
     out.commit();
     std::cout << gait_analysis_markdown(report);
-    std::cout << "\nwritten: " << o->out << "/{";
-    for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
-    std::cout << "}\n";
+    std::cout << "\nwritten: " << written_files(o->out) << "\n";
     outcome.add(run.shortfalls);
   });
 }

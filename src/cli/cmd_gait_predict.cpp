@@ -47,18 +47,6 @@ std::vector<double> percent_of(const Eigen::VectorXd& time, double period) {
   return pct;
 }
 
-// "DIR/{a, b, sub/}": what the folder holds, sorted (the files the verb wrote, as they are).
-std::string written_files(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
-    if (e.path().filename().string().front() != '.')  // not the folder's marker (io/output_dir.hpp)
-      names.push_back(e.path().filename().string() + (e.is_directory(ec) ? "/" : ""));
-  std::sort(names.begin(), names.end());
-  std::string s = dir.string() + "/{";
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
-  return s + "}";
-}
 
 }  // namespace
 
@@ -363,6 +351,19 @@ void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {
                   "IPOPT did not converge: " + res.prediction.solve.status +
                       " (the last iterate is written, marked as not converged)");
   });
+}
+
+// "DIR/{a, b, sub/}": what the folder holds, sorted (the files the verb wrote, as they are).
+std::string written_files(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().filename().string().front() != '.')  // not the folder's marker (io/output_dir.hpp)
+      names.push_back(e.path().filename().string() + (e.is_directory(ec) ? "/" : ""));
+  std::sort(names.begin(), names.end());
+  std::string s = dir.string() + "/{";
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s + "}";
 }
 
 }  // namespace footbench::cli

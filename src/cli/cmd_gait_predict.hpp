@@ -77,4 +77,7 @@ void draw_gait_prediction(const GaitPrediction& p, const std::vector<ComparedGai
 
 void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome);
 
+// "DIR/{a, b, sub/}": the files a verb wrote into DIR, sorted, its hidden marker left out.
+std::string written_files(const std::filesystem::path& dir);
+
 }  // namespace footbench::cli

@@ -325,7 +325,10 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
   t.evenly_sampled = true;
   for (Eigen::Index i = 0; i + 1 < n; ++i)
     if (std::abs(t.time[i + 1] - t.time[i] - dt) > 0.01 * dt) t.evenly_sampled = false;
-  if (!options.filter_auto && options.filter_cutoff_hz > 0) {
+  // A prediction's cycle at its collocation points (uneven steps) is smooth: not filtered.
+  const bool fixed_filter = !options.filter_auto && options.filter_cutoff_hz > 0 &&
+                            !(t.from_prediction && !t.evenly_sampled);
+  if (fixed_filter) {
     if (!t.evenly_sampled)
       throw InputError(t.file, "time", "uneven steps",
                        "a Butterworth filter needs evenly spaced samples: resample the file evenly, or do not "
@@ -337,7 +340,7 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
                            number(0.45 * t.sample_rate_hz) + " Hz)");
   }
   // The cutoff of each coordinate (0: not filtered).
-  t.filter_cutoff_hz.assign(static_cast<std::size_t>(nc), options.filter_auto ? 0.0 : options.filter_cutoff_hz);
+  t.filter_cutoff_hz.assign(static_cast<std::size_t>(nc), fixed_filter ? options.filter_cutoff_hz : 0.0);
   // Low-pass of the columns of x at their cutoffs, with the filter `lowpass` (periodic or not).
   auto filter_columns = [&](const Eigen::VectorXd& knots, Eigen::MatrixXd& x, auto lowpass) {
     for (Eigen::Index c = 0; c < nc; ++c) {
@@ -364,7 +367,7 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
                : t.evenly_sampled  ? "@FILTERED@"
                                    : "none: the samples are not evenly spaced")
            << "), then ";
-  } else if (options.filter_cutoff_hz > 0) {
+  } else if (fixed_filter) {
     method << "2nd-order Butterworth low-pass at " << options.filter_cutoff_hz
            << " Hz forward and backward, then ";
   }

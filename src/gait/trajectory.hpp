@@ -43,7 +43,8 @@ enum class Periodicity { kAuto, kYes, kNo };
 
 struct TrajectoryOptions {
   bool hold_missing_at_default = false;  // false: a missing unlocked coordinate is an error
-  double filter_cutoff_hz = 6.0;          // 0: no filter (ignored when filter_auto)
+  double filter_cutoff_hz = 6.0;          // 0: no filter (ignored when filter_auto, and for a
+                                          // prediction's cycle at uneven collocation points)
   // Each coordinate's cutoff chosen from its data by Winter's residual analysis
   // (signal/residual_analysis.hpp); a coordinate without noise to find, a trajectory whose
   // samples are not evenly spaced (e.g. collocation points), and a solution of footbench gait

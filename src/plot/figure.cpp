@@ -226,26 +226,12 @@ std::string read_text(const fs::path& p) {
 int run_gnuplot(const fs::path& script, const std::string& fmt, const fs::path& base,
                 const fs::path& log) {
   const std::string vars = "fmt=" + gp_quote(fmt) + "; out=" + gp_quote(base.string());
-  const std::string script_s = script.string();
-  std::vector<char*> argv = {const_cast<char*>("gnuplot"), const_cast<char*>("-e"),
-                             const_cast<char*>(vars.c_str()),
-                             const_cast<char*>(script_s.c_str()), nullptr};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw std::runtime_error(std::string("cannot start gnuplot (") + std::strerror(rc) +
+  int spawn_error = 0;
+  const int status = run_program({"gnuplot", "-e", vars, script.string()}, log, spawn_error);
+  if (status < 0)
+    throw std::runtime_error(std::string("cannot start gnuplot (") + std::strerror(spawn_error) +
                              "); install the Debian package gnuplot-nox");
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waiting for gnuplot failed");
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return status;
 }
 
 }  // namespace
@@ -254,6 +240,26 @@ void write_figure(const OutputPaths& out, const std::function<void(const OutputP
   StagedFiles staged({out.png(), out.svg(), out.pdf(), out.script()}, {});
   draw(OutputPaths{staged.dir() / out.base.filename()});
   staged.commit();
+}
+
+int run_program(const std::vector<std::string>& args, const fs::path& log, int& spawn_error) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("waiting for " + args[0] + " failed");
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 void render(const OutputPaths& out) {

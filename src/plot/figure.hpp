@@ -88,6 +88,11 @@ class Script {
   std::unique_ptr<Impl> impl_;
 };
 
+// Runs args[0] (found on PATH) with standard input from /dev/null and standard output and error
+// into `log`, and waits for it: its exit status (128 + the signal that ended it). When it cannot be
+// started: -1, with posix_spawnp's error number in `spawn_error`.
+int run_program(const std::vector<std::string>& args, const std::filesystem::path& log, int& spawn_error);
+
 // Runs gnuplot on out.script() for png, svg and pdf. A gnuplot error or warning, or a missing or
 // empty output file, throws std::runtime_error with gnuplot's message.
 void render(const OutputPaths& out);

@@ -83,27 +83,15 @@ std::string colour_of(int side) {
   return side == 0 ? "29362" : side == 1 ? "13983232" : "0";
 }
 
-// Runs argv[0] with stdout and stderr into `log`; returns the exit status. InputError naming
-// the package when the program is missing.
+// Runs args[0] with stdout and stderr into `log` (plot/figure.hpp run_program); returns the exit
+// status. InputError naming the package when the program is missing.
 int run_program(const std::vector<std::string>& args, const fs::path& log, const std::string& package) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw InputError("", "--out", args[0], std::string("cannot start ") + args[0] + " (" + std::strerror(rc) +
-                                               "): install the Debian package " + package);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waiting for " + args[0] + " failed");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  int spawn_error = 0;
+  const int status = plot::run_program(args, log, spawn_error);
+  if (status < 0)
+    throw InputError("", "--out", args[0], std::string("cannot start ") + args[0] + " (" +
+                                               std::strerror(spawn_error) + "): install the Debian package " + package);
+  return status;
 }
 
 // Whether `program` is an executable file in one of PATH's folders.

@@ -230,13 +230,6 @@ ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
       opt.hold_missing_at_default = o.guess_hold_missing;  // Falisse et al. 2019, data-informed guess holds e.g. mtj at 0
       opt.periodic = Periodicity::kNo;
       CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
-      // A prediction's gait.mot at its collocation points (uneven steps) is smooth: not filtered.
-      bool even = true;
-      const Eigen::Index n = t.time.size();
-      const double mean_step = (t.time[n - 1] - t.time[0]) / static_cast<double>(n - 1);
-      for (Eigen::Index i = 0; i + 1 < n; ++i)
-        if (std::abs(t.time[i + 1] - t.time[i] - mean_step) > 0.01 * mean_step) even = false;
-      if (t.from_prediction && !even) opt.filter_cutoff_hz = 0;
       differentiate(t, ocp.model(), opt);
       std::string held;
       for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
