@@ -65,7 +65,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 set(FOOTBENCH_GIT_REVISION_CPP ${CMAKE_BINARY_DIR}/generated/git_revision.cpp)
 add_custom_target(footbench_git_revision ALL
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${FOOTBENCH_GIT_REVISION_CPP}
-          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+          -P ${CMAKE_SOURCE_DIR}/src/util/git_revision.cmake
   BYPRODUCTS ${FOOTBENCH_GIT_REVISION_CPP}
   COMMENT "git revision")
 

@@ -11,6 +11,7 @@
 #include "io/input_error.hpp"
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
+#include "util/trim.hpp"
 
 namespace footbench::fit {
 namespace {
@@ -32,13 +33,6 @@ std::string join(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
   return out;
-}
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t");
-  return s.substr(a, b - a + 1);
 }
 
 // A finite number filling the whole text, or nothing.
@@ -140,10 +134,10 @@ LawChoice parse_law_choice(const std::string& text, const std::filesystem::path&
     throw InputError(kCommandLine, key, quote(text), "must read PART=LAW[:NAME=VALUE,...]");
   LawChoice c;
   c.text = text;
-  c.part = parse_part(trim(text.substr(0, eq)), kCommandLine, key, text);
+  c.part = parse_part(std::string(trim(std::string_view(text).substr(0, eq))), kCommandLine, key, text);
   const std::string rest = text.substr(eq + 1);
   const auto colon = rest.find(':');
-  c.law = trim(rest.substr(0, colon));
+  c.law = trim(std::string_view(rest).substr(0, colon));
   const std::vector<std::string> names = law_names(c.part);
   if (std::find(names.begin(), names.end(), c.law) == names.end())
     throw InputError(kCommandLine, key, quote(text),
@@ -157,15 +151,15 @@ LawChoice parse_law_choice(const std::string& text, const std::filesystem::path&
   std::size_t start = 0;
   while (start <= list.size()) {
     const auto comma = list.find(',', start);
-    const std::string item = trim(list.substr(start, comma == std::string::npos ? std::string::npos
-                                                                                 : comma - start));
+    const std::string item(trim(std::string_view(list).substr(start, comma == std::string::npos ? std::string::npos
+                                                                                 : comma - start)));
     start = comma == std::string::npos ? list.size() + 1 : comma + 1;
     const auto ieq = item.find('=');
     if (ieq == std::string::npos || ieq == 0)
       throw InputError(kCommandLine, key, quote(text),
                        "parameter \"" + item + "\" must read NAME=VALUE");
-    const std::string name = trim(item.substr(0, ieq));
-    const std::string value = trim(item.substr(ieq + 1));
+    const std::string name(trim(std::string_view(item).substr(0, ieq)));
+    const std::string value(trim(std::string_view(item).substr(ieq + 1)));
     if (c.parameters.count(name) || c.text_parameters.count(name))
       throw InputError(kCommandLine, key, quote(text), "parameter \"" + name + "\" given twice");
     if (find_param(specs, name)) {
@@ -199,15 +193,15 @@ FitParameter parse_fit_parameter(const std::string& text) {
     throw InputError(kCommandLine, key, quote(text), "must read PART.NAME=START:LO:HI");
   FitParameter p;
   p.text = text;
-  p.part = parse_part(trim(text.substr(0, dot)), kCommandLine, key, text);
-  p.name = trim(text.substr(dot + 1, eq - dot - 1));
+  p.part = parse_part(std::string(trim(std::string_view(text).substr(0, dot))), kCommandLine, key, text);
+  p.name = trim(std::string_view(text).substr(dot + 1, eq - dot - 1));
   if (p.name.empty()) throw InputError(kCommandLine, key, quote(text), "parameter name is empty");
   const std::string values = text.substr(eq + 1);
   std::vector<std::string> fields;
   std::size_t start = 0;
   while (true) {
     const auto c = values.find(':', start);
-    fields.push_back(trim(values.substr(start, c == std::string::npos ? std::string::npos : c - start)));
+    fields.emplace_back(trim(std::string_view(values).substr(start, c == std::string::npos ? std::string::npos : c - start)));
     if (c == std::string::npos) break;
     start = c + 1;
   }

@@ -1,6 +1,6 @@
 #include "fit/validate.hpp"
-#include "report/git_revision.hpp"
-#include "report/number_text.hpp"
+#include "util/git_revision.hpp"
+#include "util/number_text.hpp"
 
 #include <chrono>
 #include <cmath>

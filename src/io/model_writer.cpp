@@ -1,5 +1,6 @@
 // Writer of the footbench model format; see model_writer.hpp and docs/model-format.md.
 #include "io/model_writer.hpp"
+#include "util/toml_string.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -65,7 +66,7 @@ std::string entry_label(const ModelSectionSpec& s, const toml::table& t, std::si
 }
 
 std::string scalar_text(const toml::node& v, const std::string& where) {
-  if (auto s = v.as_string()) return quote_toml_string(s->get());
+  if (auto s = v.as_string()) return quote(s->get());
   if (auto f = v.as_floating_point()) return format_float(f->get());
   if (auto i = v.as_integer()) return std::to_string(i->get());
   if (auto b = v.as_boolean()) return b->get() ? "true" : "false";
@@ -95,10 +96,10 @@ std::string scalar_text(const toml::node& v, const std::string& where) {
 // key = "long string" wrapped as a multi-line basic string with line-ending backslashes, which
 // TOML reads back as the same one-line string.
 std::string string_assignment(const std::string& key, const std::string& s) {
-  const std::string one_line = key + " = " + quote_toml_string(s);
+  const std::string one_line = key + " = " + quote(s);
   if (one_line.size() <= kWrapColumn) return one_line;
   // Escape as in a basic string (quotes included, so no """ can occur inside).
-  std::string esc = quote_toml_string(s);
+  std::string esc = quote(s);
   esc = esc.substr(1, esc.size() - 2);
   std::string out = key + " = \"\"\"\\\n";
   std::string line = "  ";
@@ -562,28 +563,6 @@ std::string format_float(double v) {
           std::to_string(e);
   }
   return negative ? "-" + out : out;
-}
-
-std::string quote_toml_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", static_cast<unsigned char>(c));
-          out += esc;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
 }
 
 std::string write_model_toml(const toml::table& doc, const std::vector<std::string>& header_lines) {

@@ -43,9 +43,6 @@ std::string allowed_keys_text(const ModelSectionSpec& section);
 // "1.0e7", "5.5256486373949365e-5". -0.0 is written as 0.0.
 std::string format_float(double v);
 
-// TOML basic string literal with escapes ("a\"b").
-std::string quote_toml_string(std::string_view s);
-
 // The model file text: `header_lines` as "# ..." comment lines, then the document.
 // Paths are written one inline point per line, or, when a point moves (OpenSim MovingPathPoint:
 // functions with spline knots), as [[SECTION.path]] tables after the entry's keys. A custom

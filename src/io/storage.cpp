@@ -1,6 +1,7 @@
 #include "io/storage.hpp"
 
 #include "io/input_file.hpp"
+#include "util/trim.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -15,12 +16,6 @@ namespace footbench {
 namespace {
 
 constexpr std::string_view kWhitespace = " \t\r\f\v";
-
-std::string_view trim(std::string_view s) {
-  const std::size_t b = s.find_first_not_of(kWhitespace);
-  if (b == std::string_view::npos) return {};
-  return s.substr(b, s.find_last_not_of(kWhitespace) - b + 1);
-}
 
 std::string in_quotes(std::string_view s) {
   std::string out(1, '"');  // appended piecewise: GCC 12 warns (-Wrestrict) on "\"" + string

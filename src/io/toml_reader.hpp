@@ -21,6 +21,7 @@
 #include <toml++/toml.h>
 
 #include "io/input_error.hpp"
+#include "util/toml_string.hpp"  // quote(): a string in TOML basic-string quotes, for messages
 
 namespace footbench {
 
@@ -29,8 +30,6 @@ std::string number_text(double v);
 // "[a, b, c]" of numbers, for messages.
 std::string numbers_text(const double* v, std::size_t n);
 inline std::string vec3_text(const Eigen::Vector3d& v) { return numbers_text(v.data(), 3); }
-// A string in TOML basic-string quotes, for messages: "calcaneus" -> "\"calcaneus\"".
-std::string quote(std::string_view s);
 // Text of a TOML node for messages, in TOML syntax: -1, 1.5, "text", true, [0, 0, 0],
 // {a = 1}. Long texts are cut at about 80 characters and end in "...".
 std::string node_text(const toml::node& n);

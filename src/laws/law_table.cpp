@@ -1,6 +1,7 @@
 #include "laws/law_table.hpp"
 
 #include "io/input_file.hpp"
+#include "util/trim.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -20,20 +21,13 @@ LawTableColumns law_table_columns(LawTableKind kind) {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 // Splits at commas, trimming each field.
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.emplace_back(trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -92,11 +86,11 @@ LawTable parse_law_table(const std::string& text, const std::string& path, LawTa
   int line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
-    const std::string line = trim(raw);
+    const std::string line(trim(raw));
     if (line.empty()) continue;
     if (line[0] == '#') {
       if (!have_header) {
-        t.comments.push_back(trim(line.substr(1)));
+        t.comments.emplace_back(trim(std::string_view(line).substr(1)));
         continue;
       }
       throw InputError(path, "line " + std::to_string(line_no), "\"" + line + "\"",

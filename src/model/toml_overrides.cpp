@@ -6,6 +6,7 @@
 #include "io/input_error.hpp"
 #include "io/model_writer.hpp"
 #include "model/law_defaults.hpp"
+#include "util/trim.hpp"
 
 namespace footbench {
 namespace {
@@ -14,13 +15,6 @@ struct Segment {
   std::string name;                    // table key
   std::vector<std::string> selectors;  // [SEL] after it, in order
 };
-
-std::string trim(std::string_view s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
-}
 
 bool is_bare_word(std::string_view s) {
   if (s.empty()) return false;
@@ -117,8 +111,8 @@ void apply_override(toml::table& root, std::string_view assignment, const std::s
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos)
     throw InputError(file, "--set", std::string(assignment), "must be KEY=VALUE");
-  const std::string key = trim(assignment.substr(0, eq));
-  const std::string text = trim(assignment.substr(eq + 1));
+  const std::string key(trim(assignment.substr(0, eq)));
+  const std::string text(trim(assignment.substr(eq + 1)));
   const std::vector<Segment> segs = parse_key(key, file, text);
   const toml::table value_table = parse_value(text, file, key);
   const toml::node& value = *value_table.get("value");

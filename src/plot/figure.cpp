@@ -1,5 +1,5 @@
 #include "plot/figure.hpp"
-#include "report/git_revision.hpp"
+#include "util/git_revision.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

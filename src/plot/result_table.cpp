@@ -9,22 +9,16 @@
 
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
+#include "util/trim.hpp"
 
 namespace footbench::plot {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(s);
-  while (std::getline(in, cell, sep)) out.push_back(trim(cell));
+  while (std::getline(in, cell, sep)) out.emplace_back(trim(cell));
   if (!s.empty() && s.back() == sep) out.emplace_back();
   return out;
 }
@@ -67,7 +61,7 @@ ResultTable ResultTable::read(const std::filesystem::path& file) {
       --line_no;
       break;
     }
-    const std::string body = trim(line.substr(1));
+    const std::string body(trim(std::string_view(line).substr(1)));
     if (line_no == 1) {
       const std::string want = std::string("format ") + kResultsFormat;
       if (body.find(want) == std::string::npos)
@@ -79,7 +73,7 @@ ResultTable ResultTable::read(const std::filesystem::path& file) {
     }
     const auto colon = body.find(':');
     if (colon == std::string::npos) continue;  // free comment
-    t.meta_[trim(body.substr(0, colon))] = trim(body.substr(colon + 1));
+    t.meta_[std::string(trim(std::string_view(body).substr(0, colon)))] = trim(std::string_view(body).substr(colon + 1));
   }
   if (!format_seen)
     throw InputError(f, "line 1", "", std::string("missing format line (\"# footbench results, "
@@ -169,10 +163,10 @@ std::vector<std::pair<std::string, std::string>> ResultTable::structures() const
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& item : split(meta("structures"), ',')) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos || trim(item.substr(0, eq)).empty())
+    if (eq == std::string::npos || trim(std::string_view(item).substr(0, eq)).empty())
       throw InputError(file_.string(), "structures", "\"" + item + "\"",
                        "each entry must read name=value");
-    out.emplace_back(trim(item.substr(0, eq)), trim(item.substr(eq + 1)));
+    out.emplace_back(trim(std::string_view(item).substr(0, eq)), trim(std::string_view(item).substr(eq + 1)));
   }
   return out;
 }

@@ -10,7 +10,7 @@
 #include "io/sha256.hpp"
 #include "io/storage.hpp"
 #include "report/opensim_export.hpp"
-#include "report/git_revision.hpp"
+#include "util/git_revision.hpp"
 
 namespace footbench {
 namespace {

@@ -15,7 +15,7 @@
 #include "ocp/radau.hpp"
 #include "predict/gait_quantities.hpp"
 #include "report/gait_analysis_report.hpp"
-#include "report/git_revision.hpp"
+#include "util/git_revision.hpp"
 #include "report/opensim_export.hpp"
 
 namespace footbench {

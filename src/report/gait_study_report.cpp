@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "gait/gait_metrics.hpp"
-#include "report/git_revision.hpp"
+#include "util/git_revision.hpp"
 
 namespace footbench {
 namespace {

@@ -6,16 +6,10 @@
 #include <sstream>
 
 #include "io/storage.hpp"
+#include "util/trim.hpp"
 
 namespace footbench {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t#");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
 
 // XML text with &, <, > and quotes escaped.
 std::string xml_text(const std::string& s) {
@@ -42,7 +36,7 @@ std::optional<OsimSource> osim_source_of(const std::filesystem::path& model_file
   while (std::getline(in, line)) {
     if (line.empty() || line[0] != '#') break;
     header += ' ';
-    header.append(trim(line));
+    header.append(trim(std::string_view(line).substr(1)));  // the text after the '#'
   }
   const std::string key = "OpenSim model: ";
   const auto at = header.find(key);

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "io/toml_reader.hpp"
-#include "report/number_text.hpp"
+#include "util/number_text.hpp"
 #include "sweep/atomic_file.hpp"
 #include "sweep/csv_text.hpp"
 #include "sweep/sweep_figure.hpp"

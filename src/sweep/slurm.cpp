@@ -11,6 +11,7 @@
 #include "io/input_error.hpp"
 #include "sweep/atomic_file.hpp"
 #include "sweep/process.hpp"
+#include "util/trim.hpp"
 
 namespace footbench::sweep {
 namespace {
@@ -25,13 +26,6 @@ std::string sh_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
-}
-
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
 }
 
 json options_json(const SlurmOptions& o) {
@@ -130,9 +124,9 @@ SlurmSubmission submit_array(const fs::path& dir_in, const std::vector<std::size
   if (!c.started || !c.exit.exited || c.exit.code != 0) {
     std::error_code ec;
     fs::remove(sub.script, ec);
-    throw std::runtime_error("sbatch failed (" + (c.started ? c.exit.text() : "not started: " + c.err) + "): " + trim(c.err));
+    throw std::runtime_error("sbatch failed (" + (c.started ? c.exit.text() : "not started: " + c.err) + "): " + std::string(trim(c.err)));
   }
-  const std::string out = trim(c.out);
+  const std::string out(trim(c.out));
   sub.job_id = out.substr(0, out.find(';'));  // "<id>" or "<id>;<cluster>"
   json record = json::object();
   {
