@@ -52,7 +52,7 @@ void add_fit_command(CLI::App& app, VerbOutcome& outcome) {
     for (const auto& f : files) req.experiments.push_back(load_experiment(f));
     req.target_tokens = opt->targets;
     for (const std::string& l : opt->laws)
-      req.laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
+      req.laws.push_back(parse_law_choice(l, std::filesystem::current_path()));
     for (const std::string& p : opt->params) req.parameters.push_back(fit::parse_fit_parameter(p));
     req.options.algorithm = opt->algorithm;
     req.options.max_evals = opt->max_evals;
@@ -61,7 +61,7 @@ void add_fit_command(CLI::App& app, VerbOutcome& outcome) {
     req.options.analyse = !opt->no_analysis;
     std::vector<std::filesystem::path> inputs = {req.settings.model_path(), req.settings.reference_path()};
     inputs.insert(inputs.end(), files.begin(), files.end());
-    for (const fit::LawChoice& c : req.laws)
+    for (const LawChoice& c : req.laws)
       for (const auto& [k, v] : c.text_parameters) inputs.push_back(v);
     OutputDir staged(opt->out, inputs);  // a bad --out is refused before the fit
     std::vector<ExperimentResult> fitted;

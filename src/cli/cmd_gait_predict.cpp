@@ -24,11 +24,11 @@
 
 #include "cli/option_checks.hpp"
 #include "cli/stop_signal.hpp"
-#include "fit/law_edits.hpp"
 #include "gait/trajectory.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
 #include "io/toml_reader.hpp"
+#include "model/law_choice.hpp"
 #include "ocp/ipopt_solver.hpp"
 #include "ocp/progress.hpp"
 #include "plot/gait_moment_panels.hpp"
@@ -211,13 +211,8 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   if (!r.model.empty()) c.model_file = r.model;
   GaitPredictionOptions o;
   o.model_overrides = r.overrides;
-  if (!r.laws.empty()) {
-    // The laws' edits, found on the case's model as it is before them.
-    const Model base = load_case_model(c, r.overrides);
-    const std::vector<std::string> law_edits =
-        fit::model_law_overrides(base, r.laws, std::filesystem::current_path());
-    o.model_overrides.insert(o.model_overrides.end(), law_edits.begin(), law_edits.end());
-  }
+  // The --law choices (a relative table path from the working directory), installed by the model.
+  for (const std::string& l : r.laws) o.laws.push_back(parse_law_choice(l, std::filesystem::current_path()));
   o.mesh_intervals = r.mesh;
   o.tolerance = r.tolerance;
   o.max_iterations = r.max_iterations;
@@ -254,7 +249,8 @@ GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
   GaitPrediction& p = result.prediction;
   GaitPredictionRun run;
   run.command_line = r.command_line;
-  run.model_overrides = o.model_overrides;
+  run.model_overrides = o.model_overrides;  // then the edits that installed the --law choices
+  run.model_overrides.insert(run.model_overrides.end(), p.model->law_overrides.begin(), p.model->law_overrides.end());
   run.laws = r.laws;
   run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.coarse_stage = r.coarse_stage;

@@ -45,8 +45,8 @@ void add_run_command(CLI::App& app, VerbOutcome& outcome) {
     req.experiment_overrides = opt->case_set;
     req.out_dir = opt->out;
     if (!opt->laws.empty()) {
-      std::vector<fit::LawChoice> laws;
-      for (const std::string& l : opt->laws) laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
+      std::vector<LawChoice> laws;
+      for (const std::string& l : opt->laws) laws.push_back(parse_law_choice(l, std::filesystem::current_path()));
       fit::StudySettings st;
       st.model_file = req.settings.model_file;
       st.model_overrides = opt->set;

@@ -150,7 +150,7 @@ void add_validate_command(CLI::App& app, VerbOutcome& outcome) {
     apply_study_options(opt->study, req.settings);
     req.experiment_files = fit::experiment_files(opt->experiments);
     for (const std::string& l : opt->laws)
-      req.laws.push_back(fit::parse_law_choice(l, std::filesystem::current_path()));
+      req.laws.push_back(parse_law_choice(l, std::filesystem::current_path()));
     req.candidate_name = opt->name;
     req.out_dir = opt->out;
     req.figure = !opt->no_figure;

@@ -156,7 +156,7 @@ std::vector<std::string> reproduce_laws(const FitRequest& req, const FitResult& 
   for (const LawChoice& c : req.laws) {
     auto& e = by_part[c.part];
     e.first = c.law;
-    for (const auto& [k, v] : c.parameters) e.second.push_back(k + "=" + value_text(v));
+    for (const auto& [k, v] : c.parameters) e.second.push_back(k + "=" + law_value_text(v));
     for (const auto& [k, v] : c.text_parameters) e.second.push_back(k + "=" + v);
   }
   for (const ParameterReport& pr : r.parameters) {
@@ -170,7 +170,7 @@ std::vector<std::string> reproduce_laws(const FitRequest& req, const FitResult& 
     }
     // A fitted value replaces a value the law choice gave.
     std::erase_if(e.second, [&](const std::string& s) { return s.rfind(p.name + "=", 0) == 0; });
-    e.second.push_back(p.name + "=" + value_text(pr.fitted));
+    e.second.push_back(p.name + "=" + law_value_text(pr.fitted));
   }
   std::vector<std::string> out;
   for (const auto& [part, e] : by_part) {

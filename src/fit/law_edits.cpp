@@ -1,11 +1,8 @@
 #include "fit/law_edits.hpp"
 
-#include <cmath>
-#include <cstdio>
-#include <charconv>
-#include <cstdlib>
 #include <algorithm>
-#include <filesystem>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 
 #include "io/input_error.hpp"
@@ -17,17 +14,6 @@ namespace footbench::fit {
 namespace {
 
 constexpr const char* kCommandLine = "command line";
-
-struct PartName {
-  Part part;
-  const char* name;
-};
-constexpr PartName kParts[] = {
-    {Part::kPlantarFascia, "plantar_fascia"}, {Part::kLongPlantar, "long_plantar"},
-    {Part::kShortPlantar, "short_plantar"},   {Part::kSpring, "spring"},
-    {Part::kOther, "other"},                  {Part::kLigaments, "ligaments"},
-    {Part::kContact, "contact"},
-};
 
 std::string join(const std::vector<std::string>& v) {
   std::string out;
@@ -44,18 +30,9 @@ std::optional<double> parse_number(const std::string& s) {
   return v;
 }
 
-std::vector<std::string> law_names(Part part) {
-  return is_contact(part) ? contact_law_names() : path_force_law_names();
-}
-
 std::span<const ParamSpec> law_params(Part part, const std::string& law) {
   return is_contact(part) ? contact_law_parameters(law, kCommandLine)
                           : path_force_law_parameters(law, kCommandLine);
-}
-
-std::span<const TextParamSpec> law_text_params(Part part, const std::string& law) {
-  if (is_contact(part)) return contact_law_text_parameters(law, kCommandLine);
-  return path_force_law_text_parameters(law, kCommandLine);
 }
 
 const ParamSpec* find_param(std::span<const ParamSpec> specs, const std::string& name) {
@@ -64,126 +41,7 @@ const ParamSpec* find_param(std::span<const ParamSpec> specs, const std::string&
   return nullptr;
 }
 
-std::string known_params(Part part, const std::string& law) {
-  std::vector<std::string> names;
-  for (const ParamSpec& s : law_params(part, law)) names.emplace_back(s.name);
-  for (const TextParamSpec& s : law_text_params(part, law)) names.emplace_back(s.name);
-  return names.empty() ? "none" : join(names);
-}
-
-// The ligament groups a part covers.
-bool part_covers_group(Part part, const std::string& group) {
-  switch (part) {
-    case Part::kLongPlantar: return group == "long_plantar";
-    case Part::kShortPlantar: return group == "short_plantar";
-    case Part::kSpring: return group == "spring";
-    case Part::kOther: return group == "other";
-    case Part::kLigaments: return true;
-    default: return false;
-  }
-}
-
-bool parts_overlap(Part a, Part b) {
-  if (a == b) return true;
-  const bool la = a != Part::kPlantarFascia && !is_contact(a);
-  const bool lb = b != Part::kPlantarFascia && !is_contact(b);
-  return la && lb && (a == Part::kLigaments || b == Part::kLigaments);
-}
-
-// Override key prefix of element `name` of `part`.
-// A model with one plantar fascia has the [plantar_fascia] table; the gait models (one per foot)
-// have [[plantar_fascia]] entries, selected by name.
-std::string element_key(const Model& m, Part part, const std::string& name) {
-  if (part == Part::kPlantarFascia)
-    return m.plantar_fasciae.size() > 1 ? "plantar_fascia[" + name + "]" : "plantar_fascia";
-  if (is_contact(part)) return "contact_spheres[" + name + "]";
-  return "ligaments[" + name + "]";
-}
-
 }  // namespace
-
-const char* to_string(Part p) {
-  for (const PartName& n : kParts)
-    if (n.part == p) return n.name;
-  return "?";
-}
-
-bool is_contact(Part p) { return p == Part::kContact; }
-
-Part parse_part(const std::string& text, const std::string& file, const std::string& key,
-                const std::string& whole) {
-  for (const PartName& n : kParts)
-    if (text == n.name) return n.part;
-  std::vector<std::string> names;
-  for (const PartName& n : kParts) names.emplace_back(n.name);
-  throw InputError(file, key, quote(whole),
-                   "unknown part \"" + text + "\" (known: " + join(names) + ")");
-}
-
-std::string value_text(double v) {
-  // Shortest text that reads back as the same double (TOML reads "3.5e+08" and "254020000").
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-LawChoice parse_law_choice(const std::string& text, const std::filesystem::path& cwd) {
-  const std::string key = "--law";
-  const auto eq = text.find('=');
-  if (eq == std::string::npos)
-    throw InputError(kCommandLine, key, quote(text), "must read PART=LAW[:NAME=VALUE,...]");
-  LawChoice c;
-  c.text = text;
-  c.part = parse_part(std::string(trim(std::string_view(text).substr(0, eq))), kCommandLine, key, text);
-  const std::string rest = text.substr(eq + 1);
-  const auto colon = rest.find(':');
-  c.law = trim(std::string_view(rest).substr(0, colon));
-  const std::vector<std::string> names = law_names(c.part);
-  if (std::find(names.begin(), names.end(), c.law) == names.end())
-    throw InputError(kCommandLine, key, quote(text),
-                     std::string("unknown ") + (is_contact(c.part) ? "contact" : "path-force") +
-                         " law \"" + c.law + "\" for part " + to_string(c.part) +
-                         " (known: " + join(names) + ")");
-  if (colon == std::string::npos) return c;
-  const std::span<const ParamSpec> specs = law_params(c.part, c.law);
-  const std::span<const TextParamSpec> text_specs = law_text_params(c.part, c.law);
-  std::string list = rest.substr(colon + 1);
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const auto comma = list.find(',', start);
-    const std::string item(trim(std::string_view(list).substr(start, comma == std::string::npos ? std::string::npos
-                                                                                 : comma - start)));
-    start = comma == std::string::npos ? list.size() + 1 : comma + 1;
-    const auto ieq = item.find('=');
-    if (ieq == std::string::npos || ieq == 0)
-      throw InputError(kCommandLine, key, quote(text),
-                       "parameter \"" + item + "\" must read NAME=VALUE");
-    const std::string name(trim(std::string_view(item).substr(0, ieq)));
-    const std::string value(trim(std::string_view(item).substr(ieq + 1)));
-    if (c.parameters.count(name) || c.text_parameters.count(name))
-      throw InputError(kCommandLine, key, quote(text), "parameter \"" + name + "\" given twice");
-    if (find_param(specs, name)) {
-      const auto v = parse_number(value);
-      if (!v)
-        throw InputError(kCommandLine, key, quote(text),
-                         "parameter " + name + " of " + c.law + " = \"" + value +
-                             "\": must be a finite number");
-      c.parameters[name] = *v;
-      continue;
-    }
-    bool is_text = false;
-    for (const TextParamSpec& s : text_specs) is_text |= name == s.name;
-    if (!is_text)
-      throw InputError(kCommandLine, key, quote(text),
-                       "unknown parameter \"" + name + "\" of " + c.law +
-                           " (known: " + known_params(c.part, c.law) + ")");
-    std::string v = value;
-    if (name == "table" && !cwd.empty() && std::filesystem::path(v).is_relative())
-      v = (cwd / v).lexically_normal().string();
-    c.text_parameters[name] = v;
-  }
-  return c;
-}
 
 FitParameter parse_fit_parameter(const std::string& text) {
   const std::string key = "--param";
@@ -193,7 +51,7 @@ FitParameter parse_fit_parameter(const std::string& text) {
     throw InputError(kCommandLine, key, quote(text), "must read PART.NAME=START:LO:HI");
   FitParameter p;
   p.text = text;
-  p.part = parse_part(std::string(trim(std::string_view(text).substr(0, dot))), kCommandLine, key, text);
+  p.part = parse_law_part(std::string(trim(std::string_view(text).substr(0, dot))), kCommandLine, key, text);
   p.name = trim(std::string_view(text).substr(dot + 1, eq - dot - 1));
   if (p.name.empty()) throw InputError(kCommandLine, key, quote(text), "parameter name is empty");
   const std::string values = text.substr(eq + 1);
@@ -220,74 +78,13 @@ FitParameter parse_fit_parameter(const std::string& text) {
   p.start = v[0], p.lo = v[1], p.hi = v[2];
   if (!(p.lo < p.hi))
     throw InputError(kCommandLine, key, quote(text),
-                     "bounds must satisfy LO < HI (LO = " + value_text(p.lo) + ", HI = " +
-                         value_text(p.hi) + ")");
+                     "bounds must satisfy LO < HI (LO = " + law_value_text(p.lo) + ", HI = " +
+                         law_value_text(p.hi) + ")");
   if (!(p.lo <= p.start && p.start <= p.hi))
     throw InputError(kCommandLine, key, quote(text),
-                     "START = " + value_text(p.start) + " is outside the bounds [" +
-                         value_text(p.lo) + ", " + value_text(p.hi) + "]");
+                     "START = " + law_value_text(p.start) + " is outside the bounds [" +
+                         law_value_text(p.lo) + ", " + law_value_text(p.hi) + "]");
   return p;
-}
-
-std::vector<std::string> part_elements(const Model& m, Part part, const std::string& key,
-                                       const std::string& whole) {
-  std::vector<std::string> out;
-  if (part == Part::kPlantarFascia) {
-    for (const PathForceElement& f : m.plantar_fasciae) out.push_back(f.name);
-  } else if (is_contact(part)) {
-    for (const ContactSphere& s : m.contact_spheres) out.push_back(s.name);
-  } else {
-    for (const PathForceElement& e : m.ligaments)
-      if (part_covers_group(part, e.group)) out.push_back(e.name);
-  }
-  if (out.empty())
-    throw InputError(kCommandLine, key, quote(whole),
-                     std::string("part ") + to_string(part) + " has no element in model " + m.file);
-  return out;
-}
-
-std::vector<std::string> part_laws(const Model& m, Part part, const std::vector<LawChoice>& laws) {
-  std::vector<std::string> out;
-  const std::vector<std::string> names = part_elements(m, part, "--param", to_string(part));
-  for (const std::string& n : names) {
-    std::string law;
-    int group_rank = -1;  // a choice for the element's own group is more specific than `ligaments`
-    if (part == Part::kPlantarFascia) {
-      for (const PathForceElement& f : m.plantar_fasciae)
-        if (f.name == n) law = f.law_spec.name;
-    } else if (is_contact(part)) {
-      for (const ContactSphere& s : m.contact_spheres)
-        if (s.name == n) law = s.law_spec.name;
-    } else {
-      for (const PathForceElement& e : m.ligaments)
-        if (e.name == n) {
-          law = e.law_spec.name;
-          for (const LawChoice& c : laws) {
-            if (c.part == Part::kPlantarFascia || is_contact(c.part)) continue;
-            if (!part_covers_group(c.part, e.group)) continue;
-            const int rank = c.part == Part::kLigaments ? 0 : 1;
-            if (rank >= group_rank) law = c.law, group_rank = rank;
-          }
-        }
-    }
-    if (part == Part::kPlantarFascia || is_contact(part))
-      for (const LawChoice& c : laws)
-        if (c.part == part) law = c.law;
-    out.push_back(law);
-  }
-  return out;
-}
-
-void check_law_choices(const Model& m, const std::vector<LawChoice>& laws) {
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    part_elements(m, laws[i].part, "--law", laws[i].text);
-    for (std::size_t j = 0; j < i; ++j)
-      if (parts_overlap(laws[i].part, laws[j].part))
-        throw InputError(kCommandLine, "--law", quote(laws[i].text),
-                         std::string("part ") + to_string(laws[i].part) + " overlaps part " +
-                             to_string(laws[j].part) + " of --law " + laws[j].text +
-                             ": give each element one law");
-  }
 }
 
 void check_fit_parameter(const Model& m, const std::vector<LawChoice>& laws, FitParameter& p) {
@@ -321,10 +118,10 @@ void check_fit_parameter(const Model& m, const std::vector<LawChoice>& laws, Fit
     const bool lo_ok = s->min_open ? p.lo > s->min : p.lo >= s->min;
     if (!lo_ok || p.hi > s->max)
       throw InputError(kCommandLine, key, quote(p.text),
-                       "bounds [" + value_text(p.lo) + ", " + value_text(p.hi) +
+                       "bounds [" + law_value_text(p.lo) + ", " + law_value_text(p.hi) +
                            "] leave the admissible range of " + law + "." + p.name + " (" +
-                           (s->min_open ? "> " : ">= ") + value_text(s->min) + ", <= " +
-                           value_text(s->max) + ")");
+                           (s->min_open ? "> " : ">= ") + law_value_text(s->min) + ", <= " +
+                           law_value_text(s->max) + ")");
   }
 }
 
@@ -340,32 +137,17 @@ ModelEdits law_choice_edits(const Model& m, const std::vector<LawChoice>& laws) 
   for (const LawChoice* c : order) {
     std::vector<std::string>& out =
         c->part == Part::kPlantarFascia ? edits.nominal_fascia_cases : edits.every_case;
-    for (const std::string& name : part_elements(m, c->part, "--law", c->text)) {
-      const std::string k = element_key(m, c->part, name);
-      out.push_back(k + ".law=" + quote(c->law));
-      for (const auto& [pn, v] : c->parameters) out.push_back(k + ".parameters." + pn + "=" + value_text(v));
-      for (const auto& [pn, v] : c->text_parameters) out.push_back(k + ".parameters." + pn + "=" + quote(v));
-    }
+    for (const std::string& name : part_elements(m, c->part, "--law", c->text))
+      for (std::string& o : law_choice_overrides(law_element_key(m, c->part, name), *c)) out.push_back(std::move(o));
   }
   return edits;
-}
-
-std::vector<std::string> model_law_overrides(const Model& m, const std::vector<std::string>& law_texts,
-                                             const std::filesystem::path& cwd) {
-  std::vector<LawChoice> choices;
-  for (const std::string& text : law_texts) choices.push_back(parse_law_choice(text, cwd));
-  check_law_choices(m, choices);
-  const ModelEdits edits = law_choice_edits(m, choices);
-  std::vector<std::string> out = edits.every_case;
-  out.insert(out.end(), edits.nominal_fascia_cases.begin(), edits.nominal_fascia_cases.end());
-  return out;
 }
 
 void add_parameter_edits(const Model& m, const FitParameter& p, double value, ModelEdits& edits) {
   std::vector<std::string>& out =
       p.part == Part::kPlantarFascia ? edits.nominal_fascia_cases : edits.every_case;
   for (const std::string& name : part_elements(m, p.part, "--param", p.text))
-    out.push_back(element_key(m, p.part, name) + ".parameters." + p.name + "=" + value_text(value));
+    out.push_back(law_element_key(m, p.part, name) + ".parameters." + p.name + "=" + law_value_text(value));
 }
 
 Experiment apply_edits(Experiment e, const std::string& nominal_fascia_law, const ModelEdits& edits,

@@ -1,16 +1,9 @@
-// Candidate laws and fitted parameters as edits of the model: the command-line forms
-//   --law   PART=LAW[:NAME=VALUE,...]      (validate, fit)
+// Candidate laws and fitted parameters as edits of the experiments' models: the command-line forms
+//   --law   PART=LAW[:NAME=VALUE,...]      (validate, fit; the law choice of model/law_choice.hpp)
 //   --param PART.NAME=START:LO:HI          (fit)
 // are checked against the law registry and the model, then turned into model overrides
-// ("KEY=VALUE", model/toml_overrides.hpp) so that a candidate meets exactly the rules of a law
-// written in the model file. Nothing in the model or the laws is changed in code.
-//
-// PART is one of
-//   plantar_fascia                               the [plantar_fascia] element
-//   long_plantar, short_plantar, spring, other   every ligament bundle of that group
-//   ligaments                                    every ligament bundle
-//   contact                                      every contact sphere (hallux included)
-// Path-force laws serve the first three kinds, contact laws the last.
+// ("KEY=VALUE", model/toml_overrides.hpp) of the experiment cases, so that a candidate meets
+// exactly the rules of a law written in the model file.
 //
 // The plantar fascia needs care: every experiment case names its own fascia law
 // (`plantar_fascia_law`, applied after the run's model overrides). A fascia edit therefore goes
@@ -18,10 +11,9 @@
 // nominal model); cases that remove the fascia ("none") or name another law on purpose (Ker's
 // `2_intact_gefen`) are left as they are. Ligament and contact edits go into every case.
 //
-// Errors are InputError("command line", "--law" or "--param", the text given, rule): unknown
-// part, unknown law, unknown parameter (with the known ones listed), a value that is not a
-// number, bounds with lo >= hi or not containing the start, bounds outside the law's admissible
-// range, a part with no element in the model.
+// Errors are InputError("command line", "--law" or "--param", the text given, rule): those of
+// model/law_choice.hpp, and for --param a value that is not a number, bounds with lo >= hi or not
+// containing the start, bounds outside the law's admissible range.
 #pragma once
 
 #include <map>
@@ -29,31 +21,13 @@
 #include <vector>
 
 #include "experiments/experiment.hpp"
+#include "model/law_choice.hpp"
 #include "model/model.hpp"
 
 namespace footbench::fit {
 
-enum class Part { kPlantarFascia, kLongPlantar, kShortPlantar, kSpring, kOther, kLigaments, kContact };
-
-const char* to_string(Part p);
-// "plantar_fascia", ... ; InputError(file, key, quote(text), rule listing the parts).
-Part parse_part(const std::string& text, const std::string& file, const std::string& key,
-                const std::string& whole);
-bool is_contact(Part p);
-
-// A candidate law for one part, parameters as given (defaults of the law fill the rest).
-struct LawChoice {
-  std::string text;  // as given on the command line
-  Part part = Part::kPlantarFascia;
-  std::string law;
-  std::map<std::string, double> parameters;
-  std::map<std::string, std::string> text_parameters;  // table laws: table file, extrapolation
-};
-
-// Parses and checks "PART=LAW[:NAME=VALUE,...]". VALUE is a number for a numeric parameter and
-// text for a text parameter (a table file; a relative path is made absolute against `cwd` so it
-// does not depend on the model file's folder). Unknown law or parameter: InputError.
-LawChoice parse_law_choice(const std::string& text, const std::filesystem::path& cwd = {});
+// The part of a law choice, under fit's name.
+using Part = LawPart;
 
 // One fitted parameter: a numeric parameter of the law of every element of `part`.
 struct FitParameter {
@@ -70,22 +44,10 @@ struct FitParameter {
 // Parses "PART.NAME=START:LO:HI" (syntax and bounds only; see check_fit_parameter).
 FitParameter parse_fit_parameter(const std::string& text);
 
-// Names of the model elements a part covers (fascia name, ligament names, sphere names).
-// InputError when the part has no element in the model.
-std::vector<std::string> part_elements(const Model& m, Part part, const std::string& key,
-                                       const std::string& whole);
-
-// The law each element of `part` has once the choices are applied (model law otherwise).
-std::vector<std::string> part_laws(const Model& m, Part part, const std::vector<LawChoice>& laws);
-
 // Checks a fit parameter against the model and the laws: the name must be a numeric parameter
 // of the law of every element of the part; [lo, hi] must lie in the law's admissible range.
 // Fills unit, law, law_min, law_max.
 void check_fit_parameter(const Model& m, const std::vector<LawChoice>& laws, FitParameter& p);
-
-// Checks the law choices against the model (every part has elements; one choice per part and
-// no choice overlapping another, e.g. `ligaments` and `spring`).
-void check_law_choices(const Model& m, const std::vector<LawChoice>& laws);
 
 // Model overrides, split by where they go (see the header comment).
 struct ModelEdits {
@@ -96,10 +58,6 @@ struct ModelEdits {
 
 // The overrides that install the law choices.
 ModelEdits law_choice_edits(const Model& m, const std::vector<LawChoice>& laws);
-// For a model without experiment cases (gait): parses and checks the "--law" texts against `m`
-// and returns every override that installs them (the fascia's included).
-std::vector<std::string> model_law_overrides(const Model& m, const std::vector<std::string>& law_texts,
-                                             const std::filesystem::path& cwd = {});
 // Adds the overrides that set parameter `p` to `value` (after any law choice: later edits win).
 void add_parameter_edits(const Model& m, const FitParameter& p, double value, ModelEdits& edits);
 
@@ -108,8 +66,5 @@ void add_parameter_edits(const Model& m, const FitParameter& p, double value, Mo
 // receives, per case, whether any edit was added.
 Experiment apply_edits(Experiment e, const std::string& nominal_fascia_law, const ModelEdits& edits,
                        std::vector<bool>* changed = nullptr);
-
-// Full-precision text of a parameter value for an override ("2.5402e+08").
-std::string value_text(double v);
 
 }  // namespace footbench::fit

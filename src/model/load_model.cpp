@@ -2,6 +2,8 @@
 // are checked afterwards, in one place (validate_model.cpp).
 #include "model/load_model.hpp"
 
+#include "io/input_file.hpp"
+#include "io/sha256.hpp"
 #include "io/toml_reader.hpp"
 #include "model/toml_overrides.hpp"
 #include "model/validate_model.hpp"
@@ -145,26 +147,8 @@ DocPathForce read_path_force(const TableReader& r) {
 const std::vector<std::string> kPathForceKeys =
     keys({"name", "group", "slack_length", "area", "law", "parameters", "path", "wraps"});
 
-}  // namespace
-
-ModelDocument read_model_document(const toml::table& root, const std::string& file) {
-  // The format tag first: a file of another format is not reported key by key.
-  if (!root.contains("format")) throw InputError(file, "format", "", "missing key");
-  const std::string format = node_string(*root.get("format"), file, "format");
-  if (format != kFormat)
-    throw InputError(file, "format", quote(format), std::string("must be ") + quote(kFormat));
-
-  const TableReader top(root, file, "",
-                        {"format", "name", "source", "gravity", "bodies", "frames", "joints",
-                         "coordinates", "stations", "wrap_cylinders", "floor", "contact_spheres",
-                         "plantar_fascia", "ligaments", "muscles", "coordinate_moments",
-                         "actuators", "static_test", "gait"});
-  ModelDocument doc;
-  doc.file = file;
-  doc.name = top.get_string("name");
-  doc.source = read_source(top);
-  doc.gravity = top.get_vec3("gravity");
-
+// [[bodies]], then [[frames]] (bodies without mass).
+void read_bodies(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("bodies")) {
     TableReader r(*e.table, file, e.path, keys({"name", "mass", "com", "inertia"}));
     DocBody b;
@@ -186,6 +170,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     b.source = read_source(r);
     doc.bodies.push_back(b);
   }
+}
+
+// [[joints]], with a custom joint's transform axes.
+void read_joints(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("joints")) {
     TableReader r(*e.table, file, e.path,
                   keys({"name", "type", "parent", "child", "location_in_parent",
@@ -221,6 +209,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     }
     doc.joints.push_back(j);
   }
+}
+
+// [[coordinates]].
+void read_coordinates(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("coordinates")) {
     TableReader r(*e.table, file, e.path,
                   keys({"name", "default", "range", "clamped", "locked"}));
@@ -236,6 +228,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     c.locked = r.get_bool("locked");
     doc.coordinates.push_back(c);
   }
+}
+
+// [[stations]] and [[wrap_cylinders]].
+void read_stations_and_cylinders(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("stations", /*optional=*/true)) {
     TableReader r(*e.table, file, e.path, keys({"name", "body", "location", "description"}));
     read_source(r);
@@ -263,6 +259,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     c.quadrant = r.get_string("quadrant");
     doc.cylinders.push_back(c);
   }
+}
+
+// [floor], [[contact_spheres]] and the plantar fascia.
+void read_floor_contact_and_fasciae(const TableReader& top, const std::string& file, ModelDocument& doc) {
   if (top.has("floor")) {  // required when there are contact spheres (validation)
     const TableReader r = top.get_table("floor", keys({"height"}));
     read_source(r);
@@ -296,6 +296,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
             read_path_force(TableReader(*e.table, file, e.path, kPathForceKeys)));
     }
   }
+}
+
+// [[ligaments]] and [[muscles]].
+void read_ligaments_and_muscles(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("ligaments", /*optional=*/true))
     doc.ligaments.push_back(read_path_force(TableReader(*e.table, file, e.path, kPathForceKeys)));
   for (const TableEntry& e : top.get_table_array("muscles", /*optional=*/true)) {
@@ -328,6 +332,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     m.path = read_path(r);
     doc.muscles.push_back(m);
   }
+}
+
+// [[coordinate_moments]] and [[actuators]].
+void read_moments_and_actuators(const TableReader& top, const std::string& file, ModelDocument& doc) {
   for (const TableEntry& e : top.get_table_array("coordinate_moments", /*optional=*/true)) {
     TableReader r(*e.table, file, e.path,
                   keys({"name", "coordinate", "law", "parameters", "in_static_tests", "in_gait"}));
@@ -356,6 +364,10 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     a.max_control = r.get_float("max_control");
     doc.actuators.push_back(a);
   }
+}
+
+// [static_test] and [gait].
+void read_settings(const TableReader& top, const std::string& file, ModelDocument& doc) {
   if (top.has("static_test")) {
     const TableReader r = top.get_table(
         "static_test", keys({"knee_angle", "mtp_coupling", "body_mass", "body_weight_gravity",
@@ -387,6 +399,36 @@ ModelDocument read_model_document(const toml::table& root, const std::string& fi
     g.midtarsal_ligaments = r.get_string("midtarsal_ligaments");
     g.conditional_point_blend_width = r.get_float("conditional_point_blend_width");
   }
+}
+
+}  // namespace
+
+ModelDocument read_model_document(const toml::table& root, const std::string& file) {
+  // The format tag first: a file of another format is not reported key by key.
+  if (!root.contains("format")) throw InputError(file, "format", "", "missing key");
+  const std::string format = node_string(*root.get("format"), file, "format");
+  if (format != kFormat)
+    throw InputError(file, "format", quote(format), std::string("must be ") + quote(kFormat));
+
+  const TableReader top(root, file, "",
+                        {"format", "name", "source", "gravity", "bodies", "frames", "joints",
+                         "coordinates", "stations", "wrap_cylinders", "floor", "contact_spheres",
+                         "plantar_fascia", "ligaments", "muscles", "coordinate_moments",
+                         "actuators", "static_test", "gait"});
+  ModelDocument doc;
+  doc.file = file;
+  doc.name = top.get_string("name");
+  doc.source = read_source(top);
+  doc.gravity = top.get_vec3("gravity");
+
+  read_bodies(top, file, doc);
+  read_joints(top, file, doc);
+  read_coordinates(top, file, doc);
+  read_stations_and_cylinders(top, file, doc);
+  read_floor_contact_and_fasciae(top, file, doc);
+  read_ligaments_and_muscles(top, file, doc);
+  read_moments_and_actuators(top, file, doc);
+  read_settings(top, file, doc);
   return doc;
 }
 
@@ -394,18 +436,32 @@ std::filesystem::path default_model_path() {
   return std::filesystem::path(FOOTBENCH_SOURCE_DIR) / "models" / "dhondt2024_4seg.toml";
 }
 
-Model load_model_from_string(std::string_view toml_text, const std::string& file_label,
-                             const std::vector<std::string>& overrides) {
-  toml::table root = parse_toml(toml_text, file_label);
-  apply_overrides(root, overrides, file_label);
-  return validate_model(read_model_document(root, file_label));
+ModelFileDocument parse_model_file(const std::filesystem::path& file, const std::string& label) {
+  const std::string text = read_input_file(file, label);
+  return {parse_toml(text, label), sha256_hex(text)};
 }
 
-Model load_model(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+Model model_from_document(const toml::table& root, const std::string& label, const std::string& sha256,
+                          const std::vector<LawChoice>& laws) {
+  ModelDocument doc = read_model_document(root, label);
+  doc.file_sha256 = sha256;
+  doc.law_overrides = install_law_choices(doc, laws);
+  return validate_model(doc);
+}
+
+Model load_model_from_string(std::string_view toml_text, const std::string& file_label,
+                             const std::vector<std::string>& overrides, const std::vector<LawChoice>& laws) {
+  toml::table root = parse_toml(toml_text, file_label);
+  apply_overrides(root, overrides, file_label);
+  return model_from_document(root, file_label, sha256_hex(toml_text), laws);
+}
+
+Model load_model(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                 const std::vector<LawChoice>& laws) {
   const std::string label = file.string();
-  toml::table root = parse_toml_file(file, label);
-  apply_overrides(root, overrides, label);
-  return validate_model(read_model_document(root, label));
+  ModelFileDocument parsed = parse_model_file(file, label);
+  apply_overrides(parsed.root, overrides, label);
+  return model_from_document(parsed.root, label, parsed.sha256, laws);
 }
 
 }  // namespace footbench

@@ -248,6 +248,11 @@ struct GaitSettings {
 struct Model {
   std::string name;
   std::string file;  // where it was read from (for messages)
+  // What it was made from, for manifests: the SHA-256 of the bytes parsed (not of the file as it
+  // is later), and the law choices installed at load (model/law_choice.hpp) as the `--set` edits
+  // that make the same model from those bytes.
+  std::string file_sha256;
+  std::vector<std::string> law_overrides;
   Vec3 gravity{0, -9.80665, 0};  // m/s^2
 
   std::vector<Body> bodies;  // bodies[0] is ground; topological order (parents first)

@@ -157,8 +157,10 @@ double total_body_mass(const Model& model) {
   return total;
 }
 
-std::string model_summary(const Model& m) {
-  std::ostringstream out;
+namespace {
+
+// Name, gravity, floor and the bodies.
+void write_bodies(std::ostringstream& out, const Model& m) {
   out << "Model " << m.name << " (" << m.file << ")\n";
   out << "gravity " << vec(m.gravity) << " m/s^2; floor: y < " << num(m.floor.height) << " m\n";
 
@@ -180,7 +182,10 @@ std::string model_summary(const Model& m) {
     }
     t.print(out);
   }
+}
 
+// The joints, custom transforms and rotated joint frames.
+void write_joints(std::ostringstream& out, const Model& m) {
   out << "\nJoints: " << m.joints.size() << "\n";
   {
     Table t({"name", "type", "parent -> child", "axis (parent frame)", "in parent [m]",
@@ -211,7 +216,10 @@ std::string model_summary(const Model& m) {
       line += cat(line.empty() ? "" : "; ", "frame in child rotated ", rotation_text(j.R_child_B));
     if (!line.empty()) out << "  " << j.name << ": " << line << "\n";
   }
+}
 
+// Coordinates, stations and wrap cylinders.
+void write_coordinates_and_geometry(std::ostringstream& out, const Model& m) {
   out << "\nCoordinates: " << m.coordinates.size() << "\n";
   {
     Table t({"name", "joint", "kind", "default", "range", "range [deg]", "clamped", "locked"});
@@ -247,7 +255,10 @@ std::string model_summary(const Model& m) {
     }
     t.print(out);
   }
+}
 
+// Contact spheres, the plantar fascia and the ligaments.
+void write_passive_elements(std::ostringstream& out, const Model& m) {
   out << "\nContact spheres: " << m.contact_spheres.size() << "\n";
   if (!m.contact_spheres.empty()) {
     Table t({"name", "body", "center [m]", "radius [m]", "static tests", "law"});
@@ -277,7 +288,10 @@ std::string model_summary(const Model& m) {
     for (const PathForceElement& e : m.ligaments) l.push_back(&e);
     path_forces(out, m, l);
   }
+}
 
+// Muscles, coordinate moments and actuators.
+void write_actuation(std::ostringstream& out, const Model& m) {
   double muscle_mass = 0;
   for (const Muscle& mu : m.muscles) muscle_mass += mu.mass();
   out << "\nMuscles: " << m.muscles.size() << " (De Groote 2016 Hill model), total mass "
@@ -315,7 +329,10 @@ std::string model_summary(const Model& m) {
              cat("[", num(a.min_control), ", ", num(a.max_control), "]")});
     t.print(out);
   }
+}
 
+// The [gait] and [static_test] settings.
+void write_settings(std::ostringstream& out, const Model& m) {
   const GaitSettings& g = m.gait;
   out << "\nGait:\n";
   std::string no_moment;
@@ -327,7 +344,7 @@ std::string model_summary(const Model& m) {
 
   if (!m.has_static_test) {
     out << "\nStatic test: none (no [static_test]: the static experiments cannot run this model)\n";
-    return out.str();
+    return;
   }
   const StaticTestSettings& s = m.static_test;
   out << "\nStatic test:\n";
@@ -342,6 +359,18 @@ std::string model_summary(const Model& m) {
   for (const auto& [c, b] : s.bounds)
     out << "    " << m.coordinates[c].name << " [" << num(b.first) << ", " << num(b.second)
         << "]\n";
+}
+
+}  // namespace
+
+std::string model_summary(const Model& m) {
+  std::ostringstream out;
+  write_bodies(out, m);
+  write_joints(out, m);
+  write_coordinates_and_geometry(out, m);
+  write_passive_elements(out, m);
+  write_actuation(out, m);
+  write_settings(out, m);
   return out.str();
 }
 

@@ -35,6 +35,8 @@ class Validator {
   Model run() {
     model_.name = doc_.name;
     model_.file = doc_.file;
+    model_.file_sha256 = doc_.file_sha256;
+    model_.law_overrides = doc_.law_overrides;
     plausible("gravity", doc_.gravity, plausible::kGravity);
     model_.gravity = doc_.gravity;
     check_bodies();
@@ -299,6 +301,56 @@ class Validator {
   }
 
   // Joints are checked against the doc bodies; indices become model indices in build_tree().
+  // The joint's type into `out`; returns the number of coordinates the type has (a custom
+  // joint's come from its transform).
+  std::size_t check_joint_type(const DocJoint& j, Joint& out) {
+    std::size_t n_coordinates = 0;
+    if (j.type == "pin") {
+      out.type = JointType::kPin;
+      n_coordinates = 1;
+    } else if (j.type == "weld") {
+      out.type = JointType::kWeld;
+    } else if (j.type == "rig6") {
+      out.type = JointType::kRig6;
+      n_coordinates = 6;
+    } else if (j.type == "planar") {
+      out.type = JointType::kPlanar;
+      n_coordinates = 3;
+    } else if (j.type == "custom") {
+      out.type = JointType::kCustom;
+    } else {
+      fail(j.key + ".type", quote(j.type),
+           "must be \"pin\", \"weld\", \"rig6\", \"planar\" or \"custom\"");
+    }
+    return n_coordinates;
+  }
+
+  // A standard joint's coordinates: the count of the type, each existing and owned by this joint
+  // only (joint index `ji`), translations marked.
+  void check_joint_coordinates(const DocJoint& j, int ji, std::size_t n_coordinates, Joint& out) {
+    const std::vector<std::string> none;
+    const std::vector<std::string>& names_q = j.coordinates ? *j.coordinates : none;
+    const char* counts = out.type == JointType::kPin  ? "a pin joint has exactly 1 coordinate"
+                         : out.type == JointType::kRig6 ? "a rig6 joint has exactly 6 coordinates "
+                                                          "(tilt, list, rotation, tx, ty, tz)"
+                         : out.type == JointType::kPlanar
+                             ? "a planar joint has exactly 3 coordinates (rz, tx, ty)"
+                             : "a weld joint has no coordinates";
+    if (!j.coordinates && n_coordinates > 0)
+      fail(j.key + ".coordinates", "", std::string("missing key (") + counts + ")");
+    if (names_q.size() != n_coordinates)
+      fail(j.key + ".coordinates", strings_text(names_q), counts);
+    for (std::size_t k = 0; k < names_q.size(); ++k) {
+      const std::string key = index_key(j.key + ".coordinates", k);
+      const int c = claim_coordinate(key, names_q[k], ji);
+      if (std::find(out.coordinates.begin(), out.coordinates.end(), c) != out.coordinates.end())
+        fail(key, quote(names_q[k]), "is named twice by this joint");
+      model_.coordinates[c].is_translation =
+          (out.type == JointType::kRig6 && k >= 3) || (out.type == JointType::kPlanar && k >= 1);
+      out.coordinates.push_back(c);
+    }
+  }
+
   void check_joints() {
     std::map<std::string, std::string> names;
     parent_joint_of_doc_.assign(doc_.bodies.size(), -1);
@@ -307,24 +359,7 @@ class Validator {
       check_name(j.key, j.name, names);
       Joint out;
       out.name = j.name;
-      std::size_t n_coordinates = 0;
-      if (j.type == "pin") {
-        out.type = JointType::kPin;
-        n_coordinates = 1;
-      } else if (j.type == "weld") {
-        out.type = JointType::kWeld;
-      } else if (j.type == "rig6") {
-        out.type = JointType::kRig6;
-        n_coordinates = 6;
-      } else if (j.type == "planar") {
-        out.type = JointType::kPlanar;
-        n_coordinates = 3;
-      } else if (j.type == "custom") {
-        out.type = JointType::kCustom;
-      } else {
-        fail(j.key + ".type", quote(j.type),
-             "must be \"pin\", \"weld\", \"rig6\", \"planar\" or \"custom\"");
-      }
+      const std::size_t n_coordinates = check_joint_type(j, out);
       // Parent and child, as doc body indices (-1 = ground) for now.
       if (j.parent != "ground" && doc_body_index(j.parent) < 0)
         fail(j.key + ".parent", quote(j.parent), "no body or frame named " + quote(j.parent));
@@ -367,28 +402,7 @@ class Validator {
       }
       if (j.transform)
         fail(j.key + ".transform", "", "only a custom joint has a transform");
-      // Coordinates: the count of the type, each existing and owned by this joint only.
-      const std::vector<std::string> none;
-      const std::vector<std::string>& names_q = j.coordinates ? *j.coordinates : none;
-      const char* counts = out.type == JointType::kPin  ? "a pin joint has exactly 1 coordinate"
-                           : out.type == JointType::kRig6 ? "a rig6 joint has exactly 6 coordinates "
-                                                            "(tilt, list, rotation, tx, ty, tz)"
-                           : out.type == JointType::kPlanar
-                               ? "a planar joint has exactly 3 coordinates (rz, tx, ty)"
-                               : "a weld joint has no coordinates";
-      if (!j.coordinates && n_coordinates > 0)
-        fail(j.key + ".coordinates", "", std::string("missing key (") + counts + ")");
-      if (names_q.size() != n_coordinates)
-        fail(j.key + ".coordinates", strings_text(names_q), counts);
-      for (std::size_t k = 0; k < names_q.size(); ++k) {
-        const std::string key = index_key(j.key + ".coordinates", k);
-        const int c = claim_coordinate(key, names_q[k], static_cast<int>(ji));
-        if (std::find(out.coordinates.begin(), out.coordinates.end(), c) != out.coordinates.end())
-          fail(key, quote(names_q[k]), "is named twice by this joint");
-        model_.coordinates[c].is_translation =
-            (out.type == JointType::kRig6 && k >= 3) || (out.type == JointType::kPlanar && k >= 1);
-        out.coordinates.push_back(c);
-      }
+      check_joint_coordinates(j, static_cast<int>(ji), n_coordinates, out);
       out.transform = standard_joint_transform(out);
       model_.joints.push_back(out);
     }

@@ -154,6 +154,8 @@ struct DocGait {
 
 struct ModelDocument {
   std::string file, name, source;
+  std::string file_sha256;                 // of the bytes parsed (Model::file_sha256)
+  std::vector<std::string> law_overrides;  // the law choices installed (Model::law_overrides)
   Vec3 gravity{0, 0, 0};
   std::vector<DocBody> bodies;  // [[bodies]] in file order, then [[frames]] in file order
   std::vector<DocJoint> joints;

@@ -362,7 +362,7 @@ GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
   settings.differenced_hessian = hessian == "finite_difference";
   settings.label = c.label();
   p.gait_case.ocp = settings;
-  p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides));
+  p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides, o.laws));
   p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
   const ocp::NlpIterate start = starting_point_for(*p.ocp, c, o, p.guess_description);
   p.ocp->set_starting_point(start.x);

@@ -30,7 +30,8 @@
 namespace footbench {
 
 struct GaitPredictionOptions {
-  std::vector<std::string> model_overrides;  // --set and --law edits, after the case's own
+  std::vector<std::string> model_overrides;  // --set edits, after the case's own
+  std::vector<LawChoice> laws;  // --law choices, installed after them (model/law_choice.hpp)
   std::optional<int> mesh_intervals;
   std::optional<double> tolerance;
   std::optional<int> max_iterations;

@@ -8,6 +8,7 @@
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
 #include "model/law_defaults.hpp"
+#include "model/load_model.hpp"
 #include "model/toml_overrides.hpp"
 #include "model/validate_model.hpp"
 #include "ocp/ipopt_solver.hpp"
@@ -494,9 +495,11 @@ GaitCase find_gait_case(const std::string& text) {
   return study.at(text.substr(slash + 1));
 }
 
-Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides) {
+Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides,
+                      const std::vector<LawChoice>& laws) {
   const std::string label = c.model_file.string();
-  toml::table root = parse_toml_file(c.model_file, label);
+  ModelFileDocument parsed = parse_model_file(c.model_file, label);
+  toml::table& root = parsed.root;
   std::vector<std::string> edits = c.model_overrides;
   for (const auto& [coordinate, value] : c.lock) {
     edits.push_back("coordinates[" + coordinate + "].locked=true");
@@ -545,7 +548,7 @@ Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_o
     }
   }
   apply_overrides(root, extra_overrides, label);
-  return validate_model(read_model_document(root, label));
+  return model_from_document(root, label, parsed.sha256, laws);
 }
 
 }  // namespace footbench

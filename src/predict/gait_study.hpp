@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "model/law_choice.hpp"
 #include "model/model.hpp"
 #include "predict/gait_problem.hpp"
 
@@ -90,7 +91,9 @@ GaitStudy parse_gait_study(std::string_view text, const std::filesystem::path& f
 GaitCase find_gait_case(const std::string& study_slash_case);
 
 // The case's model: its file with the case's edits, then `extra_overrides` (the command line's
-// --set and --law edits, applied last), read and validated like any model file.
-Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides = {});
+// --set edits) and the law choices (--law, model/law_choice.hpp), applied last, read and
+// validated like any model file (model/load_model.hpp).
+Model load_case_model(const GaitCase& c, const std::vector<std::string>& extra_overrides = {},
+                      const std::vector<LawChoice>& laws = {});
 
 }  // namespace footbench

@@ -276,7 +276,7 @@ json write_gait_analysis(const Model& m, const CoordinateTrajectory& t, const Ga
                          {"git_revision", git_revision()},
                          {"command", run.command_line},
                          {"model_file", run.model_file.string()},
-                         {"model_sha256", sha256_file(run.model_file)},
+                         {"model_sha256", m.file_sha256},  // of the bytes the model was loaded from
                          {"model_overrides", run.model_overrides},
                          {"trajectory_file", run.trajectory_file.string()},
                          {"trajectory_sha256", sha256_file(run.trajectory_file)},

@@ -447,7 +447,7 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
                    {"study", p.gait_case.study},
                    {"case", p.gait_case.name},
                    {"model_file", p.gait_case.model_file.string()},
-                   {"model_sha256", sha256_file(p.gait_case.model_file)},
+                   {"model_sha256", p.model->file_sha256},  // of the bytes the model was loaded from
                    {"case_model_edits", p.gait_case.model_overrides},
                    {"model_overrides", run.model_overrides},
                    {"laws", run.laws},

@@ -10,7 +10,9 @@
 #include "fit/law_edits.hpp"
 #include "io/sha256.hpp"
 #include "io/toml_reader.hpp"
+#include "model/law_choice.hpp"
 #include "model/load_model.hpp"
+#include "model/toml_overrides.hpp"
 #include "sweep/atomic_file.hpp"
 #include "sweep/csv_text.hpp"
 
@@ -112,17 +114,9 @@ std::vector<std::string> expand_key(const toml::table& doc, const std::string& m
 // ---- law parameters -------------------------------------------------------------------------
 
 struct LawTarget {
-  fit::Part part;
+  LawPart part;
   std::string name, law;
 };
-
-std::string law_text(const fit::LawChoice& c) {
-  std::string t = std::string(fit::to_string(c.part)) + "=" + c.law;
-  std::string args;
-  for (const auto& [k, v] : c.parameters) args += (args.empty() ? "" : ",") + k + "=" + fit::value_text(v);
-  for (const auto& [k, v] : c.text_parameters) args += (args.empty() ? "" : ",") + k + "=" + v;
-  return args.empty() ? t : t + ":" + args;
-}
 
 double min_value(const Parameter& p) {
   if (p.has_range) return p.lo;
@@ -245,6 +239,92 @@ std::string saltelli_matrix_name(const Plan& plan, std::size_t matrix) {
   return "AB_" + plan.parameters.at(matrix - 2).name;
 }
 
+// The model as the study's fixed settings make it; the parameters' set keys with [*] expanded
+// against its document.
+Model base_model_with_keys(const Study& study, const std::string& file, Plan& plan) {
+  const fs::path model_path = study.task.model.empty() ? default_model_path() : study.task.model;
+  const std::string model_label = model_path.string();
+  std::optional<ModelFileDocument> parsed;  // the file as read, for [*]
+  std::optional<Model> base;
+  try {
+    parsed.emplace(parse_model_file(model_path, model_label));
+    toml::table edited = parsed->root;
+    apply_overrides(edited, study.task.set, model_label);
+    base.emplace(model_from_document(edited, model_label, parsed->sha256));
+  } catch (const InputError& e) {
+    throw InputError(file, study.task.model.empty() ? "task.set" : "task.model", "", e.what());
+  }
+  for (Parameter& p : plan.parameters) {
+    std::vector<std::string> keys;
+    for (const std::string& k : p.set_keys)
+      for (std::string& x : expand_key(parsed->root, model_label, k, file, p.key + ".set")) keys.push_back(std::move(x));
+    p.set_keys = std::move(keys);
+  }
+  return std::move(*base);
+}
+
+// The study's fixed law choices (table paths relative to the study file), also written back to
+// plan.task.laws as canonical texts.
+std::vector<LawChoice> fixed_law_choices(const Study& study, const std::string& file, Plan& plan) {
+  const fs::path study_dir = fs::absolute(study.file).parent_path();
+  std::vector<LawChoice> fixed;
+  for (std::size_t i = 0; i < study.task.laws.size(); ++i) {
+    try {
+      fixed.push_back(parse_law_choice(study.task.laws[i], study_dir));
+    } catch (const InputError& e) {
+      throw InputError(file, index_key("task.laws", i), quote(study.task.laws[i]), e.rule());
+    }
+  }
+  plan.task.laws.clear();
+  for (const LawChoice& c : fixed) plan.task.laws.push_back(law_choice_text(c));
+  return fixed;
+}
+
+// The law each law parameter varies (its part's law in the fixed choices, else the model's),
+// checked against the law's admissible range; nothing for a parameter that is not a law's.
+std::vector<std::optional<LawTarget>> law_targets(const Plan& plan, const TaskKind& kind, const Model& base_model,
+                                                  const std::vector<LawChoice>& fixed, const std::string& file) {
+  std::vector<std::optional<LawTarget>> targets(plan.parameters.size());
+  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+    const Parameter& p = plan.parameters[i];
+    if (p.law.empty()) continue;
+    const std::string key = p.key + ".law";
+    if (!kind.takes_laws)
+      throw InputError(file, key, quote(p.law), "task command " + kind.name + " takes no law parameters");
+    const std::size_t dot = p.law.find('.');
+    LawTarget t{parse_law_part(p.law.substr(0, dot), file, key, p.law), p.law.substr(dot + 1), ""};
+    try {
+      for (const LawChoice& c : fixed)
+        if (c.part == t.part) t.law = c.law;
+      if (t.law.empty()) {
+        const std::vector<std::string> laws = part_laws(base_model, t.part, fixed);
+        for (const std::string& l : laws)
+          if (l != laws.front())
+            throw InputError(file, key, quote(p.law),
+                             std::string("the elements of ") + to_string(t.part) +
+                                 " have different laws; give the part one in task.laws");
+        t.law = laws.front();
+      }
+      fit::FitParameter fp;
+      fp.text = p.law;
+      fp.part = t.part;
+      fp.name = t.name;
+      fp.lo = min_value(p);
+      fp.hi = max_value(p);
+      fp.start = fp.lo;
+      fit::check_fit_parameter(base_model, fixed, fp);
+    } catch (const InputError& e) {
+      if (e.file() == file) throw;
+      throw InputError(file, key, quote(p.law), e.rule());
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (targets[j] && targets[j]->part == t.part && targets[j]->name == t.name)
+        throw InputError(file, key, quote(p.law), "is varied by " + plan.parameters[j].key + " too");
+    targets[i] = t;
+  }
+  return targets;
+}
+
 Plan make_plan(const Study& study) {
   const std::string file = study.file.string();
   const TaskKind& kind = *find_task_kind(study.task.command);
@@ -261,73 +341,9 @@ Plan make_plan(const Study& study) {
   plan.collect = study.collect;
   plan.parameters = study.parameters;
 
-  // The model as the fixed settings make it, and its document for [*].
-  const fs::path model_path = study.task.model.empty() ? default_model_path() : study.task.model;
-  const std::string model_label = model_path.string();
-  std::optional<Model> base;
-  try {
-    base.emplace(load_model(model_path, study.task.set));
-  } catch (const InputError& e) {
-    throw InputError(file, study.task.model.empty() ? "task.set" : "task.model", "", e.what());
-  }
-  const toml::table doc = parse_toml_file(model_path, model_label);
-  for (Parameter& p : plan.parameters) {
-    std::vector<std::string> keys;
-    for (const std::string& k : p.set_keys)
-      for (std::string& x : expand_key(doc, model_label, k, file, p.key + ".set")) keys.push_back(std::move(x));
-    p.set_keys = std::move(keys);
-  }
-
-  // Fixed law choices (table paths relative to the study file) and the law parameters' targets.
-  const fs::path study_dir = fs::absolute(study.file).parent_path();
-  std::vector<fit::LawChoice> fixed;
-  for (std::size_t i = 0; i < study.task.laws.size(); ++i) {
-    try {
-      fixed.push_back(fit::parse_law_choice(study.task.laws[i], study_dir));
-    } catch (const InputError& e) {
-      throw InputError(file, index_key("task.laws", i), quote(study.task.laws[i]), e.rule());
-    }
-  }
-  plan.task.laws.clear();
-  for (const fit::LawChoice& c : fixed) plan.task.laws.push_back(law_text(c));
-  std::vector<std::optional<LawTarget>> targets(plan.parameters.size());
-  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
-    const Parameter& p = plan.parameters[i];
-    if (p.law.empty()) continue;
-    const std::string key = p.key + ".law";
-    if (!kind.takes_laws)
-      throw InputError(file, key, quote(p.law), "task command " + kind.name + " takes no law parameters");
-    const std::size_t dot = p.law.find('.');
-    LawTarget t{fit::parse_part(p.law.substr(0, dot), file, key, p.law), p.law.substr(dot + 1), ""};
-    try {
-      for (const fit::LawChoice& c : fixed)
-        if (c.part == t.part) t.law = c.law;
-      if (t.law.empty()) {
-        const std::vector<std::string> laws = fit::part_laws(*base, t.part, fixed);
-        for (const std::string& l : laws)
-          if (l != laws.front())
-            throw InputError(file, key, quote(p.law),
-                             std::string("the elements of ") + fit::to_string(t.part) +
-                                 " have different laws; give the part one in task.laws");
-        t.law = laws.front();
-      }
-      fit::FitParameter fp;
-      fp.text = p.law;
-      fp.part = t.part;
-      fp.name = t.name;
-      fp.lo = min_value(p);
-      fp.hi = max_value(p);
-      fp.start = fp.lo;
-      fit::check_fit_parameter(*base, fixed, fp);
-    } catch (const InputError& e) {
-      if (e.file() == file) throw;
-      throw InputError(file, key, quote(p.law), e.rule());
-    }
-    for (std::size_t j = 0; j < i; ++j)
-      if (targets[j] && targets[j]->part == t.part && targets[j]->name == t.name)
-        throw InputError(file, key, quote(p.law), "is varied by " + plan.parameters[j].key + " too");
-    targets[i] = t;
-  }
+  const Model base = base_model_with_keys(study, file, plan);
+  const std::vector<LawChoice> fixed = fixed_law_choices(study, file, plan);
+  const std::vector<std::optional<LawTarget>> targets = law_targets(plan, kind, base, fixed, file);
 
   std::vector<std::optional<SaltelliRow>> rows;
   const std::vector<std::vector<ParameterValue>> values = sample(study, rows);
@@ -337,14 +353,14 @@ Plan make_plan(const Study& study) {
     t.values = values[r];
     t.saltelli = rows[r];
     t.edits.set = plan.task.set;
-    std::vector<fit::LawChoice> choices = fixed;
+    std::vector<LawChoice> choices = fixed;
     for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
       const Parameter& p = plan.parameters[i];
       for (const std::string& k : p.set_keys) t.edits.set.push_back(k + "=" + t.values[i].text);
       if (!targets[i]) continue;
-      auto c = std::find_if(choices.begin(), choices.end(), [&](const fit::LawChoice& x) { return x.part == targets[i]->part; });
+      auto c = std::find_if(choices.begin(), choices.end(), [&](const LawChoice& x) { return x.part == targets[i]->part; });
       if (c == choices.end()) {
-        fit::LawChoice n;
+        LawChoice n;
         n.part = targets[i]->part;
         n.law = targets[i]->law;
         choices.push_back(n);
@@ -352,7 +368,7 @@ Plan make_plan(const Study& study) {
       }
       c->parameters[targets[i]->name] = t.values[i].number;
     }
-    for (const fit::LawChoice& c : choices) t.edits.laws.push_back(law_text(c));
+    for (const LawChoice& c : choices) t.edits.laws.push_back(law_choice_text(c));
     try {
       kind.check_edits(plan.task, t.edits);
     } catch (const InputError& e) {

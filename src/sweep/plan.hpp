@@ -14,7 +14,7 @@
 // `set` keys may use [*] for every entry of an array of tables (muscles[*].passive_shift); it is
 // expanded against the model file, by entry name, when the study is planned. A law parameter
 // (`law = "PART.NAME"`) becomes a --law choice PART=LAW:NAME=VALUE, LAW being the law the study
-// gives the part in task.laws, else the model's law of the part (fit/law_edits.hpp).
+// gives the part in task.laws, else the model's law of the part (model/law_choice.hpp).
 //
 // The folder is written under a temporary name and renamed into place: a bad study leaves
 // nothing, and an existing folder is refused unless `force` (and then replaced as a whole, only

@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/experiment.hpp"
-#include "fit/law_edits.hpp"
 #include "fit/study.hpp"
 #include "io/toml_reader.hpp"
+#include "model/law_choice.hpp"
 #include "model/load_model.hpp"
 #include "plot/result_table.hpp"
 #include "predict/gait_study.hpp"
@@ -42,8 +42,8 @@ void check_model_edits(const TaskSpec& spec, const TaskEdits& e) {
     load_model(st.model_path(), e.set);
     return;
   }
-  std::vector<fit::LawChoice> laws;
-  for (const std::string& t : e.laws) laws.push_back(fit::parse_law_choice(t));
+  std::vector<LawChoice> laws;
+  for (const std::string& t : e.laws) laws.push_back(parse_law_choice(t));
   fit::check_candidate_laws(st, laws);
 }
 
@@ -275,12 +275,9 @@ const std::vector<TaskKind>& task_kinds() {
     gait.check_edits = [](const TaskSpec& s, const TaskEdits& e) {
       GaitCase c = find_gait_case(s.gait_case);
       if (!s.model.empty()) c.model_file = s.model;
-      const Model base = load_case_model(c, e.set);
-      if (e.laws.empty()) return;
-      std::vector<std::string> all = e.set;
-      const std::vector<std::string> law_edits = fit::model_law_overrides(base, e.laws);
-      all.insert(all.end(), law_edits.begin(), law_edits.end());
-      (void)load_case_model(c, all);
+      std::vector<LawChoice> laws;
+      for (const std::string& t : e.laws) laws.push_back(parse_law_choice(t));
+      (void)load_case_model(c, e.set, laws);
     };
     gait.arguments = [](const TaskSpec& s, const TaskEdits& e, int threads, const fs::path& out) {
       std::vector<std::string> a = {"gait", "predict", s.gait_case};

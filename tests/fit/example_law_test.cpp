@@ -71,7 +71,7 @@ TEST(UserLaw, QuadraticLigamentJetDerivativeIsTheHandDerivative) {
 // Ker intact (8 loads) with every ligament bundle given `law_text` (a --law PART=LAW[:...] value).
 ExperimentResult run_ker_with(const std::string& law_text) {
   const Model nominal = load_model(default_model_path());
-  const fit::LawChoice c = fit::parse_law_choice(law_text);
+  const LawChoice c = parse_law_choice(law_text);
   const Experiment e = fit::apply_edits(fit::test::ker_intact_8_loads(), "PlantarFasciaNatali2010",
                                         fit::law_choice_edits(nominal, {c}));
   return run_experiment(e, RunSettings{});
