@@ -110,6 +110,97 @@ struct Sample {
   std::vector<double> g, grad, jt_lambda;  // jt_lambda: block-major, n per block
 };
 
+// Evaluates the problem at x for the differences (jvalues: scratch of the Jacobian's size).
+Sample sample_at(Nlp& nlp, std::span<const double> x, bool hessian, const SparsityPattern& jp,
+                 const BlockMap& rows, std::span<const double> lambda, std::vector<double>& jvalues) {
+  const std::size_t un = x.size(), um = lambda.size();
+  Sample s;
+  s.g.resize(um);
+  nlp.new_point(x);
+  s.f = nlp.objective(x);
+  nlp.constraints(x, s.g);
+  if (hessian) {
+    s.grad.resize(un);
+    nlp.objective_gradient(x, s.grad);
+    nlp.jacobian_values(x, jvalues);
+    s.jt_lambda.assign(static_cast<std::size_t>(rows.size()) * un, 0.0);
+    for (std::size_t k = 0; k < jp.size(); ++k) {
+      const auto r = static_cast<std::size_t>(jp.rows[k]);
+      const auto b = static_cast<std::size_t>(rows.of(jp.rows[k]));
+      s.jt_lambda[b * un + static_cast<std::size_t>(jp.cols[k])] += lambda[r] * jvalues[k];
+    }
+  }
+  return s;
+}
+
+// The columns to difference: the options' list, else every variable or a sample spread evenly
+// over each block (and every variable in none); each checked to be a variable.
+std::vector<int> columns_to_difference(const DerivativeCheckOptions& opt, const BlockMap& variables, int n) {
+  std::vector<int> columns = opt.columns;
+  if (columns.empty()) {
+    for (int j = 0; j < n; ++j)
+      if (opt.columns_per_block <= 0 || variables.block(variables.of(j)).name == "(no block)")
+        columns.push_back(j);
+    if (opt.columns_per_block > 0)
+      for (int b = 0; b < variables.size(); ++b) {
+        const Block& blk = variables.block(b);
+        if (blk.name == "(no block)") continue;
+        const int k = std::min(blk.count, opt.columns_per_block);
+        for (int i = 0; i < k; ++i)
+          columns.push_back(blk.first + static_cast<int>(static_cast<long long>(i) * blk.count / k));
+      }
+    std::sort(columns.begin(), columns.end());
+    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  }
+  for (int j : columns)
+    if (j < 0 || j >= n)
+      throw std::invalid_argument("check_derivatives: column " + std::to_string(j) +
+                                  " is not a variable (n = " + std::to_string(n) + ")");
+  return columns;
+}
+
+// The analytic derivatives at x: Jacobian values, gradient, and with the Hessian its objective
+// part, then one part per constraint block (the multipliers on that block's rows only).
+struct Analytic {
+  std::vector<double> jac, grad;
+  std::vector<std::vector<double>> hess;
+};
+Analytic analytic_at(Nlp& nlp, std::span<const double> x0, std::size_t jacobian_size,
+                     std::size_t hessian_size, bool hessian, const BlockMap& rows,
+                     std::span<const double> lambda) {
+  const std::size_t un = x0.size(), um = lambda.size();
+  Analytic a;
+  nlp.new_point(x0);
+  a.jac.resize(jacobian_size);
+  a.grad.resize(un);
+  nlp.jacobian_values(x0, a.jac);
+  nlp.objective_gradient(x0, a.grad);
+  if (!hessian) return a;
+  std::vector<double> zero(um, 0.0), v(hessian_size);
+  nlp.hessian_values(x0, 1.0, zero, v);
+  a.hess.push_back(v);
+  for (int b = 0; b < rows.size(); ++b) {
+    std::vector<double> lb(um, 0.0);
+    for (std::size_t r = 0; r < um; ++r)
+      if (rows.of(static_cast<int>(r)) == b) lb[r] = lambda[r];
+    nlp.hessian_values(x0, 0.0, lb, v);
+    a.hess.push_back(v);
+  }
+  return a;
+}
+
+// The result's blocks: the constraint blocks, the objective gradient, the Hessian's parts.
+DerivativeCheck result_blocks(const BlockMap& rows, bool hessian) {
+  DerivativeCheck check;
+  for (int b = 0; b < rows.size(); ++b) check.blocks.push_back(named(rows.block(b).name));
+  check.blocks.push_back(named("objective gradient"));
+  if (hessian) {
+    check.blocks.push_back(named("Hessian: objective"));
+    for (int b = 0; b < rows.size(); ++b) check.blocks.push_back(named("Hessian: " + rows.block(b).name));
+  }
+  return check;
+}
+
 }  // namespace
 
 double DerivativeCheck::worst_error() const {
@@ -133,30 +224,7 @@ DerivativeCheck check_derivatives(Nlp& nlp, std::span<const double> x0,
                                 " values, the problem " + std::to_string(n) + " variables");
   const BlockMap rows(nlp.constraint_blocks(), m), variables(nlp.variable_blocks(), n);
   const bool hessian = opt.check_hessian && nlp.has_hessian();
-
-  // Columns to difference.
-  std::vector<int> columns = opt.columns;
-  if (columns.empty()) {
-    // Every variable, or a sample spread evenly over each block (and every variable in none).
-    for (int j = 0; j < n; ++j)
-      if (opt.columns_per_block <= 0 || variables.block(variables.of(j)).name == "(no block)")
-        columns.push_back(j);
-    if (opt.columns_per_block > 0)
-      for (int b = 0; b < variables.size(); ++b) {
-        const Block& blk = variables.block(b);
-        if (blk.name == "(no block)") continue;
-        const int k = std::min(blk.count, opt.columns_per_block);
-        for (int i = 0; i < k; ++i)
-          columns.push_back(blk.first + static_cast<int>(static_cast<long long>(i) * blk.count / k));
-      }
-    std::sort(columns.begin(), columns.end());
-    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
-  }
-  for (int j : columns)
-    if (j < 0 || j >= n)
-      throw std::invalid_argument("check_derivatives: column " + std::to_string(j) +
-                                  " is not a variable (n = " + std::to_string(n) + ")");
-
+  const std::vector<int> columns = columns_to_difference(opt, variables, n);
   std::vector<double> lo(un), hi(un);
   nlp.variable_bounds(lo, hi);
 
@@ -171,59 +239,10 @@ DerivativeCheck check_derivatives(Nlp& nlp, std::span<const double> x0,
   SparsityPattern hp;
   if (hessian) hp = nlp.hessian_pattern();
   const ColumnIndex hcols(hp, n, n, true, "Hessian pattern");
-
-  // Everything a point contributes.
   std::vector<double> jvalues(jp.size());
-  auto sample = [&](std::span<const double> x) {
-    Sample s;
-    s.g.resize(um);
-    nlp.new_point(x);
-    s.f = nlp.objective(x);
-    nlp.constraints(x, s.g);
-    if (hessian) {
-      s.grad.resize(un);
-      nlp.objective_gradient(x, s.grad);
-      nlp.jacobian_values(x, jvalues);
-      s.jt_lambda.assign(static_cast<std::size_t>(rows.size()) * un, 0.0);
-      for (std::size_t k = 0; k < jp.size(); ++k) {
-        const auto r = static_cast<std::size_t>(jp.rows[k]);
-        const auto b = static_cast<std::size_t>(rows.of(jp.rows[k]));
-        s.jt_lambda[b * un + static_cast<std::size_t>(jp.cols[k])] += lambda[r] * jvalues[k];
-      }
-    }
-    return s;
-  };
-
-  // Analytic derivatives at x.
-  nlp.new_point(x0);
-  std::vector<double> jac(jp.size()), grad(un);
-  nlp.jacobian_values(x0, jac);
-  nlp.objective_gradient(x0, grad);
-  std::vector<std::vector<double>> hess;  // objective part, then one per constraint block
-  if (hessian) {
-    std::vector<double> zero(um, 0.0), v(hp.size());
-    nlp.hessian_values(x0, 1.0, zero, v);
-    hess.push_back(v);
-    for (int b = 0; b < rows.size(); ++b) {
-      std::vector<double> lb(um, 0.0);
-      for (int r = 0; r < m; ++r)
-        if (rows.of(r) == b) lb[static_cast<std::size_t>(r)] = lambda[static_cast<std::size_t>(r)];
-      nlp.hessian_values(x0, 0.0, lb, v);
-      hess.push_back(v);
-    }
-  }
-
-  // Result blocks: constraint blocks, objective gradient, Hessian parts.
-  DerivativeCheck check;
-  for (int b = 0; b < rows.size(); ++b) check.blocks.push_back(named(rows.block(b).name));
-  const int gradient_block = rows.size();
-  check.blocks.push_back(named("objective gradient"));
-  const int hessian_block = rows.size() + 1;
-  if (hessian) {
-    check.blocks.push_back(named("Hessian: objective"));
-    for (int b = 0; b < rows.size(); ++b)
-      check.blocks.push_back(named("Hessian: " + rows.block(b).name));
-  }
+  const Analytic an = analytic_at(nlp, x0, jp.size(), hp.size(), hessian, rows, lambda);
+  DerivativeCheck check = result_blocks(rows, hessian);
+  const int gradient_block = rows.size(), hessian_block = rows.size() + 1;
 
   std::vector<double> scratch(std::max(um, un), 0.0), fd(std::max(um, un));
   std::vector<char> touched(std::max(um, un), 0);
@@ -245,31 +264,31 @@ DerivativeCheck check_derivatives(Nlp& nlp, std::span<const double> x0,
     const double xp = x0[uj] + h <= hi[uj] ? x0[uj] + h : x0[uj];
     const double xm = x0[uj] - h >= lo[uj] ? x0[uj] - h : x0[uj];
     x[uj] = xp;
-    const Sample sp = sample(x);
+    const Sample sp = sample_at(nlp, x, hessian, jp, rows, lambda, jvalues);
     x[uj] = xm;
-    const Sample sm = sample(x);
+    const Sample sm = sample_at(nlp, x, hessian, jp, rows, lambda, jvalues);
     x[uj] = x0[uj];
     const double dx = xp - xm;
     check.columns_checked++;
 
     // Jacobian column.
     for (std::size_t r = 0; r < um; ++r) fd[r] = (sp.g[r] - sm.g[r]) / dx;
-    compare_column(j, std::span(fd).first(um), jcols, jac, rows, 0, opt, scratch, touched,
+    compare_column(j, std::span(fd).first(um), jcols, an.jac, rows, 0, opt, scratch, touched,
                    check.blocks, variables, false);
     // Gradient entry.
     fd[0] = (sp.f - sm.f) / dx;
-    compare_column(j, std::span(fd).first(1), gcols, grad, one_row, 0, opt, scratch, touched,
+    compare_column(j, std::span(fd).first(1), gcols, an.grad, one_row, 0, opt, scratch, touched,
                    check.blocks, variables, false, gradient_block);
     // Hessian columns: objective part and each block's part.
     if (hessian) {
       for (std::size_t i = 0; i < un; ++i) fd[i] = (sp.grad[i] - sm.grad[i]) / dx;
-      compare_column(j, std::span(fd).first(un), hcols, hess[0], variables, 0, opt, scratch,
+      compare_column(j, std::span(fd).first(un), hcols, an.hess[0], variables, 0, opt, scratch,
                      touched, check.blocks, variables, true, hessian_block);
       for (int b = 0; b < rows.size(); ++b) {
         const std::size_t off = static_cast<std::size_t>(b) * un;
         for (std::size_t i = 0; i < un; ++i)
           fd[i] = (sp.jt_lambda[off + i] - sm.jt_lambda[off + i]) / dx;
-        compare_column(j, std::span(fd).first(un), hcols, hess[static_cast<std::size_t>(b) + 1],
+        compare_column(j, std::span(fd).first(un), hcols, an.hess[static_cast<std::size_t>(b) + 1],
                        variables, 0, opt, scratch, touched, check.blocks, variables, true,
                        hessian_block + 1 + b);
       }

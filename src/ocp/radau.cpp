@@ -1,6 +1,7 @@
 #include "ocp/radau.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -78,6 +79,7 @@ const CollocationScheme& radau3() {
   static const CollocationScheme scheme = [] {
     const double r6 = std::sqrt(6.0);
     const double tau[] = {0.0, (4.0 - r6) / 10.0, (4.0 + r6) / 10.0, 1.0};
+    static_assert(std::size(tau) == kRadau3Degree + 1, "radau3: the mesh point and kRadau3Degree points");
     return make_collocation_scheme(tau);
   }();
   return scheme;

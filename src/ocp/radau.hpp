@@ -37,7 +37,9 @@ struct CollocationScheme {
 // least two points (std::invalid_argument otherwise).
 CollocationScheme make_collocation_scheme(std::span<const double> tau);
 
-// Radau IIA, degree 3 (computed once).
+// Radau IIA of degree kRadau3Degree = 3 (computed once). The constant is its degree for layouts
+// that need it at compile time (predict/gait_problem.hpp takes its collocation degree from it).
+inline constexpr int kRadau3Degree = 3;
 const CollocationScheme& radau3();
 
 // The Lagrange basis through the points tau at t: l_i(t) for each i (they sum to 1; at a point

@@ -80,12 +80,12 @@ GaitCycle mirror_half_cycle(const GaitOcp& ocp, const GaitTrajectories& h) {
   c.stride_length_m = 2 * d;
   const double step = h.final_time / N;
   c.time = Eigen::VectorXd::LinSpaced(2 * N, 0.0, step * (2 * N - 1));
-  // Accelerations and tendon force rates at mesh point k = 1..N: collocation point 3 of interval
-  // k - 1; mesh point 0 takes the mirror of mesh point N's (docs/gait.md step 2).
+  // Accelerations and tendon force rates at mesh point k = 1..N: the last collocation point of
+  // interval k - 1; mesh point 0 takes the mirror of mesh point N's (docs/gait.md step 2).
   Eigen::MatrixXd qdd_mesh(N + 1, n), dfT_mesh(N + 1, nm);
   for (int k = 1; k <= N; ++k) {
-    qdd_mesh.row(k) = h.qddot_col.row(3 * (k - 1) + 2);
-    dfT_mesh.row(k) = h.dfT_col.row(3 * (k - 1) + 2);
+    qdd_mesh.row(k) = h.qddot_col.row(GaitOcp::point(k - 1, kCollocationDegree));
+    dfT_mesh.row(k) = h.dfT_col.row(GaitOcp::point(k - 1, kCollocationDegree));
   }
   {
     Eigen::RowVectorXd mq(n), mqd(n), mqdd(n);

@@ -19,6 +19,21 @@
 namespace footbench {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The limit torques (coordinate-moment indices `which`) at q [N m] and their derivatives in their
+// coordinate [N m/rad], for the objective's limit-torque term. The point evaluation sums the same
+// moments into the dynamics; this is the one place the objective evaluates them.
+void limit_torques_at(const Model& m, const std::vector<int>& which, std::span<const double> q,
+                      std::vector<double>& torque, std::vector<double>& torque_dq) {
+  torque.resize(which.size());
+  torque_dq.resize(which.size());
+  for (std::size_t l = 0; l < which.size(); ++l) {
+    const CoordinateMoment& cm = m.coordinate_moments[which[l]];
+    const ceres::Jet<double, 1> t = coordinate_moment(cm.law, ceres::Jet<double, 1>(q[cm.coordinate], 0));
+    torque[l] = t.a;
+    torque_dq[l] = t.v[0];
+  }
+}
 }  // namespace
 
 // What one evaluation of the collocation points keeps.
@@ -30,16 +45,31 @@ struct GaitOcp::PointCache {
     std::vector<std::vector<double>> distance_dq;  // per distance: d/dq per free coordinate it uses
     std::vector<double> limit_torque, limit_torque_dq;  // per limit torque [N m], d/dq
   };
-  std::vector<Point> points;  // 3N, index 3k + j - 1
+  std::vector<Point> points;  // kCollocationDegree N, index point(k, j)
 };
 
 GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
-    : model_(model), settings_(std::move(settings)), radau_(ocp::radau3()) {
-  const Model& m = model_;
+    : model_(model), settings_(std::move(settings)), radau_(gait_collocation()) {
   N_ = settings_.mesh_intervals;
   if (N_ < 1) throw InputError(settings_.label, "mesh_intervals", std::to_string(N_), "must be >= 1");
   if (!(settings_.speed > 0)) throw InputError(settings_.label, "speed", std::to_string(settings_.speed), "must be > 0 m/s");
-  for (const Body& b : m.bodies) body_mass_ += b.is_frame ? 0.0 : b.mass;
+  for (const Body& b : model_.bodies) body_mass_ += b.is_frame ? 0.0 : b.mass;
+  select_coordinates();
+  derive_structure();
+  lay_out_variables();
+  lay_out_constraints();
+  cache_ = std::make_unique<PointCache>();
+  cache_->points.resize(static_cast<std::size_t>(kCollocationDegree * N_));
+  objective_layout_ = {this,      &model_, &point_model_, scale_, free_slot_, arm_, limit_torques_,
+                       body_mass_, nm_,    nq_,           na_};
+  terms_ = make_objective_terms(settings_.weights, objective_layout_);
+  x0_ = quasi_random_guess();
+  if (settings_.differenced_hessian)
+    hessian_ = std::make_unique<ocp::DifferencedHessian>(*this, hessian_recovery());
+}
+
+void GaitOcp::select_coordinates() {
+  const Model& m = model_;
   free_slot_.assign(m.coordinates.size(), -1);
   for (std::size_t c = 0; c < m.coordinates.size(); ++c)
     if (!m.coordinates[c].locked) {
@@ -70,7 +100,11 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
     if (cm.in_gait && cm.law_spec.name == "CoordinateLimitTorque" && free_slot_[cm.coordinate] >= 0)
       limit_torques_.push_back(static_cast<int>(i));
   }
-  // Structure: coordinates that share a kinematic chain, and the muscles' spans.
+}
+
+void GaitOcp::derive_structure() {
+  const Model& m = model_;
+  // Coordinates that share a kinematic chain, and the muscles' spans.
   auto moves = [&](int j, int c) {  // does coordinate j move the body of coordinate c's joint?
     const int body = m.joints[m.coordinates[c].joint].child;
     const std::vector<int>& bc = m.body_coordinates[body];
@@ -110,7 +144,10 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
         if (free_slot_[c] >= 0) cs.insert(free_slot_[c]);
     distance_coords_.emplace_back(cs.begin(), cs.end());
   }
-  // Layout of the variables: t_f, then the blocks of variable_layout().
+}
+
+void GaitOcp::lay_out_variables() {
+  // t_f, then the blocks of variable_layout().
   int o = 1;
   for (const VariableBlock& b : variable_layout()) {
     this->*b.offset = o;
@@ -126,7 +163,7 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
     }
     if (k == N_) continue;
     for (int i = 0; i < nm_; ++i) scale_[i_va(i, k)] = settings_.activation_rate_scale;
-    for (int j = 1; j <= 3; ++j) {
+    for (int j = 1; j <= kCollocationDegree; ++j) {
       for (int i = 0; i < nm_; ++i) {
         scale_[i_fc(i, k, j)] = settings_.tendon_force_scale;
         scale_[i_df(i, k, j)] = settings_.tendon_rate_scale;
@@ -138,24 +175,24 @@ GaitOcp::GaitOcp(const Model& model, GaitOcpSettings settings)
       }
     }
   }
+}
+
+void GaitOcp::lay_out_constraints() {
+  // Per point: 2 nm collocations (a, fT), 2 nq (q, qdot), na (a_act), nq dynamics, nm Hill, 2 nm
+  // activation-rate inequalities, the distances; per interval also the continuity rows.
   rows_per_point_ = 5 * nm_ + 3 * nq_ + na_ + nd_;
-  rows_per_interval_ = 3 * rows_per_point_ + 2 * nm_ + 2 * nq_ + na_;
+  rows_per_interval_ = kCollocationDegree * rows_per_point_ + 2 * nm_ + 2 * nq_ + na_;
   off_sym_ = N_ * rows_per_interval_;
   int sym = 0;
   for (int c : free_) sym += symmetry_.kind[c] == Symmetry::kForward ? 1 : 2;
   sym += 2 * nm_ + na_;
   row_speed_ = off_sym_ + sym;
   n_cons_ = row_speed_ + 1;
-  cache_ = std::make_unique<PointCache>();
-  cache_->points.resize(3 * N_);
-  x0_ = quasi_random_guess();
-  if (settings_.differenced_hessian)
-    hessian_ = std::make_unique<ocp::DifferencedHessian>(*this, hessian_recovery());
 }
 
 GaitOcp::~GaitOcp() = default;
 
-int GaitOcp::num_inequalities() const { return N_ * 3 * (2 * nm_ + nd_); }
+int GaitOcp::num_inequalities() const { return N_ * kCollocationDegree * (2 * nm_ + nd_); }
 int GaitOcp::num_equalities() const { return n_cons_ - num_inequalities(); }
 
 void GaitOcp::variable_bounds(std::span<double> lo, std::span<double> hi) const {
@@ -176,7 +213,7 @@ void GaitOcp::variable_bounds(std::span<double> lo, std::span<double> hi) const 
           set(i_va(i, k), 0.0, 0.0);
         else
           set(i_va(i, k), -1.0 / tau_d, 1.0 / tau_a);
-        for (int j = 1; j <= 3; ++j) {
+        for (int j = 1; j <= kCollocationDegree; ++j) {
           set(i_ac(i, k, j), settings_.activation_lower, a_hi);
           set(i_fc(i, k, j), 0.0, settings_.tendon_force_upper);
           set(i_df(i, k, j), -settings_.tendon_rate_bound, settings_.tendon_rate_bound);
@@ -188,7 +225,7 @@ void GaitOcp::variable_bounds(std::span<double> lo, std::span<double> hi) const 
       set(i_q(c, k), b.q_lo, b.q_hi);
       set(i_qd(c, k), b.qdot_lo, b.qdot_hi);
       if (k < N_)
-        for (int j = 1; j <= 3; ++j) {
+        for (int j = 1; j <= kCollocationDegree; ++j) {
           set(i_qc(c, k, j), b.q_lo, b.q_hi);
           set(i_qdc(c, k, j), b.qdot_lo, b.qdot_hi);
           set(i_qdd(c, k, j), b.qddot_lo, b.qddot_hi);
@@ -199,7 +236,7 @@ void GaitOcp::variable_bounds(std::span<double> lo, std::span<double> hi) const 
       set(i_aa(a, k), act.min_control, act.max_control);
       if (k < N_) {
         set(i_ea(a, k), act.min_control, act.max_control);
-        for (int j = 1; j <= 3; ++j) set(i_aac(a, k, j), act.min_control, act.max_control);
+        for (int j = 1; j <= kCollocationDegree; ++j) set(i_aac(a, k, j), act.min_control, act.max_control);
       }
     }
   }
@@ -212,7 +249,7 @@ void GaitOcp::constraint_bounds(std::span<double> lo, std::span<double> hi) cons
   std::fill(lo.begin(), lo.end(), 0.0);
   std::fill(hi.begin(), hi.end(), 0.0);
   for (int k = 0; k < N_; ++k)
-    for (int j = 1; j <= 3; ++j) {
+    for (int j = 1; j <= kCollocationDegree; ++j) {
       const int r0 = k * rows_per_interval_ + (j - 1) * rows_per_point_ + 3 * nm_ + 3 * nq_ + na_;
       for (int i = 0; i < nm_; ++i) {
         lo[r0 + i] = 0.0;  // v_A + a / tau_deact >= 0
@@ -295,7 +332,7 @@ std::vector<double> GaitOcp::quasi_random_guess() const {
     if (k == N_) continue;
     for (int i = 0; i < nm_; ++i) x[i_va(i, k)] = 0.01;
     for (int a = 0; a < na_; ++a) x[i_ea(a, k)] = 0.1;
-    for (int j = 1; j <= 3; ++j) {
+    for (int j = 1; j <= kCollocationDegree; ++j) {
       for (int i = 0; i < nm_; ++i) {
         x[i_ac(i, k, j)] = 0.1;
         x[i_fc(i, k, j)] = 0.1;
@@ -329,7 +366,7 @@ std::vector<double> GaitOcp::antiphase_guess(double amplitude) const {
     const int c = free_slot_[mc];
     const double w = std::numbers::pi / tf;
     for (int k = 0; k <= N_; ++k)
-      for (int i = 0; i <= (k < N_ ? 3 : 0); ++i) {
+      for (int i = 0; i <= (k < N_ ? kCollocationDegree : 0); ++i) {
         const double t = tf * (k + radau_.tau[static_cast<std::size_t>(i)]) / N_;
         const int iq = i_q_at(c, k, i), iqd = i_qd_at(c, k, i);
         x[iq] = sign * amplitude * std::cos(w * t) / scale_of(iq);
@@ -380,7 +417,7 @@ void GaitOcp::evaluate_points(std::span<const double> x, bool jacobian) {
   if (x_cached_.size() != x.size() || !std::equal(x.begin(), x.end(), x_cached_.begin())) new_point(x);
   if (jacobian ? jacobian_ok_ : values_ok_) return;
   const Model& m = model_;
-  const int points = 3 * N_;
+  const int points = kCollocationDegree * N_;
   std::atomic<int> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -390,7 +427,7 @@ void GaitOcp::evaluate_points(std::span<const double> x, bool jacobian) {
     Kinematics<double> kin;
     for (int p = next++; p < points; p = next++) {
       try {
-        const int k = p / 3, j = p % 3 + 1;
+        const int k = p / kCollocationDegree, j = p % kCollocationDegree + 1;
         PointCache::Point& pt = cache_->points[p];
         const GaitPointInput in = point_input(x, k, j, store);
         if (jacobian)
@@ -416,15 +453,7 @@ void GaitOcp::evaluate_points(std::span<const double> x, bool jacobian) {
             pt.distance_dq[d].push_back(2 * dp.x() * dd.x() + 2 * dp.z() * dd.z());
           }
         }
-        // Limit torques and their derivatives.
-        pt.limit_torque.resize(limit_torques_.size());
-        pt.limit_torque_dq.resize(limit_torques_.size());
-        for (std::size_t l = 0; l < limit_torques_.size(); ++l) {
-          const CoordinateMoment& cm = m.coordinate_moments[limit_torques_[l]];
-          const ceres::Jet<double, 1> t = coordinate_moment(cm.law, ceres::Jet<double, 1>(in.q[cm.coordinate], 0));
-          pt.limit_torque[l] = t.a;
-          pt.limit_torque_dq[l] = t.v[0];
-        }
+        limit_torques_at(m, limit_torques_, in.q, pt.limit_torque, pt.limit_torque_dq);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -450,44 +479,27 @@ void GaitOcp::evaluate_points(std::span<const double> x, bool jacobian) {
 
 // ---- objective -------------------------------------------------------------------------------
 
+double GaitOcp::distance_walked(std::span<const double> x) const {
+  const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
+  return (x[i_q(tx, N_)] - x[i_q(tx, 0)]) * scale_of(i_q(tx, 0));
+}
+
+ObjectivePoint GaitOcp::objective_point(std::span<const double> x, int k, int j, double h, double d,
+                                        bool jacobian) const {
+  const PointCache::Point& pt = cache_->points[point(k, j)];
+  return {objective_layout_, x, k, j, h * radau_.B[j] / d, pt.values,
+          jacobian ? &pt.jacobian : nullptr, pt.limit_torque, pt.limit_torque_dq};
+}
+
 ObjectiveTerms GaitOcp::objective_terms(std::span<const double> x) {
   evaluate_points(x, false);
-  const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
-  const double tf = x[i_tf()], h = tf / N_;
-  const double d = (x[i_q(tx, N_)] - x[i_q(tx, 0)]) * scale_of(i_q(tx, 0));
-  const GaitWeights& w = settings_.weights;
-  int n_na = 0, n_arm = 0;
-  for (int c = 0; c < nq_; ++c) (arm_[c] ? n_arm : n_na)++;
   ObjectiveTerms t;
+  for (const auto& term : terms_) t.terms.push_back({term->name(), 0.0});
+  const double h = x[i_tf()] / N_, d = distance_walked(x);
   for (int k = 0; k < N_; ++k)
-    for (int j = 1; j <= 3; ++j) {
-      const PointCache::Point& pt = cache_->points[3 * k + j - 1];
-      const double f = h * radau_.B[j] / d;
-      double e2 = 0, a2 = 0, va2 = 0, df2 = 0;
-      for (int i = 0; i < nm_; ++i) {
-        e2 += pt.values.metabolic[i] * pt.values.metabolic[i];
-        a2 += x[i_ac(i, k, j)] * x[i_ac(i, k, j)];
-        va2 += x[i_va(i, k)] * x[i_va(i, k)];
-        df2 += x[i_df(i, k, j)] * x[i_df(i, k, j)];
-      }
-      t.metabolic += f * w.metabolic / nm_ * e2 / body_mass_;
-      t.activation += f * w.activation / nm_ * a2;
-      t.activation_rate += f * w.slack / nm_ * va2;
-      t.tendon_rate += f * w.slack / nm_ * df2;
-      double qn = 0, qa = 0;
-      for (int c = 0; c < nq_; ++c) (arm_[c] ? qa : qn) += x[i_qdd(c, k, j)] * x[i_qdd(c, k, j)];
-      if (n_na) t.joint_acceleration += f * w.joint_acceleration / n_na * qn;
-      if (n_arm) t.arm_acceleration += f * w.slack / n_arm * qa;
-      if (!limit_torques_.empty()) {
-        double l2 = 0;
-        for (double v : pt.limit_torque) l2 += v * v;
-        t.limit_torque += f * w.limit_torque / static_cast<double>(limit_torques_.size()) * l2;
-      }
-      if (na_) {
-        double e = 0;
-        for (int a = 0; a < na_; ++a) e += x[i_ea(a, k)] * x[i_ea(a, k)];
-        t.arm_excitation += f * w.arm_excitation / na_ * e;
-      }
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const ObjectivePoint p = objective_point(x, k, j, h, d, false);
+      for (std::size_t i = 0; i < terms_.size(); ++i) t.terms[i].value += terms_[i]->value(p);
     }
   return t;
 }
@@ -501,50 +513,26 @@ void GaitOcp::objective_gradient(std::span<const double> x, std::span<double> g)
   const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
   const double tf = x[i_tf()], h = tf / N_;
   const double s_tx = scale_of(i_q(tx, 0));
-  const double d = (x[i_q(tx, N_)] - x[i_q(tx, 0)]) * s_tx;
+  const double d = distance_walked(x);
   // J = (h / d) sum B L: through t_f and d.
   g[i_tf()] += J / tf;
   g[i_q(tx, N_)] += -J / d * s_tx;
   g[i_q(tx, 0)] += J / d * s_tx;
-  const GaitWeights& w = settings_.weights;
-  int n_na = 0, n_arm = 0;
-  for (int c = 0; c < nq_; ++c) (arm_[c] ? n_arm : n_na)++;
+  // Through the points' variables, point by point, each entry summed in the terms' order.
   for (int k = 0; k < N_; ++k)
-    for (int j = 1; j <= 3; ++j) {
-      const PointCache::Point& pt = cache_->points[3 * k + j - 1];
-      const double f = h * radau_.B[j] / d;
-      for (int i = 0; i < nm_; ++i) {
-        // Metabolic: d/dvar of E^2 = 2 E dE/dvar.
-        const double ce = f * w.metabolic / nm_ * 2 * pt.values.metabolic[i] / body_mass_;
-        const GaitPointJacobian::MuscleRow& r = pt.jacobian.metabolic[i];
-        g[i_ac(i, k, j)] += ce * r.d_a;
-        g[i_fc(i, k, j)] += ce * r.d_fT * scale_of(i_fc(i, k, j));
-        g[i_df(i, k, j)] += ce * r.d_dfT * scale_of(i_df(i, k, j));
-        const std::vector<int>& span = point_model_.muscle_span[i];
-        for (std::size_t s = 0; s < span.size(); ++s) {
-          const int c = free_slot_[span[s]];
-          if (c < 0) continue;
-          g[i_qc(c, k, j)] += ce * r.d_q[s] * scale_of(i_qc(c, k, j));
-          g[i_qdc(c, k, j)] += ce * r.d_qdot[s] * scale_of(i_qdc(c, k, j));
-        }
-        g[i_ac(i, k, j)] += f * w.activation / nm_ * 2 * x[i_ac(i, k, j)];
-        g[i_va(i, k)] += f * w.slack / nm_ * 2 * x[i_va(i, k)];
-        g[i_df(i, k, j)] += f * w.slack / nm_ * 2 * x[i_df(i, k, j)];
-      }
-      for (int c = 0; c < nq_; ++c) {
-        if (arm_[c]) {
-          if (n_arm) g[i_qdd(c, k, j)] += f * w.slack / n_arm * 2 * x[i_qdd(c, k, j)];
-        } else if (n_na) {
-          g[i_qdd(c, k, j)] += f * w.joint_acceleration / n_na * 2 * x[i_qdd(c, k, j)];
-        }
-      }
-      for (std::size_t l = 0; l < limit_torques_.size(); ++l) {
-        const int c = free_slot_[model_.coordinate_moments[limit_torques_[l]].coordinate];
-        g[i_qc(c, k, j)] += f * w.limit_torque / static_cast<double>(limit_torques_.size()) * 2 *
-                            pt.limit_torque[l] * pt.limit_torque_dq[l] * scale_of(i_qc(c, k, j));
-      }
-      for (int a = 0; a < na_; ++a) g[i_ea(a, k)] += f * w.arm_excitation / na_ * 2 * x[i_ea(a, k)];
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const ObjectivePoint p = objective_point(x, k, j, h, d, true);
+      for (const auto& term : terms_) term->add_gradient(p, g);
     }
+}
+
+void GaitOcp::term_gradient(std::span<const double> x, int term, std::span<double> g) {
+  evaluate_points(x, true);
+  std::fill(g.begin(), g.end(), 0.0);
+  const double h = x[i_tf()] / N_, d = distance_walked(x);
+  for (int k = 0; k < N_; ++k)
+    for (int j = 1; j <= kCollocationDegree; ++j)
+      terms_.at(static_cast<std::size_t>(term))->add_gradient(objective_point(x, k, j, h, d, true), g);
 }
 
 // ---- constraints -----------------------------------------------------------------------------
@@ -555,35 +543,35 @@ void GaitOcp::constraints(std::span<const double> x, std::span<double> g) {
   const Eigen::MatrixXd& C = radau_.C;
   const double tf = x[i_tf()], h = tf / N_;
   for (int k = 0; k < N_; ++k) {
-    for (int j = 1; j <= 3; ++j) {
-      const PointCache::Point& pt = cache_->points[3 * k + j - 1];
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const PointCache::Point& pt = cache_->points[point(k, j)];
       int r = k * rows_per_interval_ + (j - 1) * rows_per_point_;
       for (int i = 0; i < nm_; ++i) {  // activation collocation
         double s = h * x[i_va(i, k)] * scale_of(i_va(i, k));
-        for (int p = 0; p <= 3; ++p) s -= C(p, j) * x[i_a_at(i, k, p)];
+        for (int p = 0; p <= kCollocationDegree; ++p) s -= C(p, j) * x[i_a_at(i, k, p)];
         g[r++] = s;
       }
       for (int i = 0; i < nm_; ++i) {  // tendon force collocation, / 5
         double s = h * x[i_df(i, k, j)] * scale_of(i_df(i, k, j));
-        for (int p = 0; p <= 3; ++p) s -= C(p, j) * x[i_f_at(i, k, p)] * scale_of(i_f(i, k));
+        for (int p = 0; p <= kCollocationDegree; ++p) s -= C(p, j) * x[i_f_at(i, k, p)] * scale_of(i_f(i, k));
         g[r++] = s / settings_.tendon_force_scale;
       }
       for (int c = 0; c < nq_; ++c) {  // position collocation, / s_q
         const double sq = scale_of(i_q(c, k));
         double s = h * x[i_qdc(c, k, j)] * scale_of(i_qdc(c, k, j));
-        for (int p = 0; p <= 3; ++p) s -= C(p, j) * x[i_q_at(c, k, p)] * sq;
+        for (int p = 0; p <= kCollocationDegree; ++p) s -= C(p, j) * x[i_q_at(c, k, p)] * sq;
         g[r++] = s / sq;
       }
       for (int c = 0; c < nq_; ++c) {  // velocity collocation, / s_qdot
         const double sv = scale_of(i_qd(c, k));
         double s = h * x[i_qdd(c, k, j)] * scale_of(i_qdd(c, k, j));
-        for (int p = 0; p <= 3; ++p) s -= C(p, j) * x[i_qd_at(c, k, p)] * sv;
+        for (int p = 0; p <= kCollocationDegree; ++p) s -= C(p, j) * x[i_qd_at(c, k, p)] * sv;
         g[r++] = s / sv;
       }
       for (int a = 0; a < na_; ++a) {  // actuator activation collocation
         const double tau = m.actuators[actuators_[a]].activation_time;
         double s = h * (x[i_ea(a, k)] - x[i_aac(a, k, j)]) / tau;
-        for (int p = 0; p <= 3; ++p) s -= C(p, j) * x[i_aa_at(a, k, p)];
+        for (int p = 0; p <= kCollocationDegree; ++p) s -= C(p, j) * x[i_aa_at(a, k, p)];
         g[r++] = s;
       }
       for (int c = 0; c < nq_; ++c) g[r++] = pt.values.dynamics[free_[c]];
@@ -594,12 +582,12 @@ void GaitOcp::constraints(std::span<const double> x, std::span<double> g) {
         g[r++] = x[i_va(i, k)] * scale_of(i_va(i, k)) + x[i_ac(i, k, j)] / m.muscles[i].activation.activation;
       for (int d = 0; d < nd_; ++d) g[r++] = pt.distance[d];
     }
-    int r = k * rows_per_interval_ + 3 * rows_per_point_;  // continuity (scaled)
-    for (int i = 0; i < nm_; ++i) g[r++] = x[i_a(i, k + 1)] - x[i_ac(i, k, 3)];
-    for (int i = 0; i < nm_; ++i) g[r++] = x[i_f(i, k + 1)] - x[i_fc(i, k, 3)];
-    for (int c = 0; c < nq_; ++c) g[r++] = x[i_q(c, k + 1)] - x[i_qc(c, k, 3)];
-    for (int c = 0; c < nq_; ++c) g[r++] = x[i_qd(c, k + 1)] - x[i_qdc(c, k, 3)];
-    for (int a = 0; a < na_; ++a) g[r++] = x[i_aa(a, k + 1)] - x[i_aac(a, k, 3)];
+    int r = k * rows_per_interval_ + kCollocationDegree * rows_per_point_;  // continuity (scaled)
+    for (int i = 0; i < nm_; ++i) g[r++] = x[i_a(i, k + 1)] - x[i_ac(i, k, kCollocationDegree)];
+    for (int i = 0; i < nm_; ++i) g[r++] = x[i_f(i, k + 1)] - x[i_fc(i, k, kCollocationDegree)];
+    for (int c = 0; c < nq_; ++c) g[r++] = x[i_q(c, k + 1)] - x[i_qc(c, k, kCollocationDegree)];
+    for (int c = 0; c < nq_; ++c) g[r++] = x[i_qd(c, k + 1)] - x[i_qdc(c, k, kCollocationDegree)];
+    for (int a = 0; a < na_; ++a) g[r++] = x[i_aa(a, k + 1)] - x[i_aac(a, k, kCollocationDegree)];
   }
   // Symmetry (scaled): q rows, then qdot rows, muscles, actuators.
   int r = off_sym_;
@@ -635,98 +623,123 @@ void GaitOcp::constraints(std::span<const double> x, std::span<double> g) {
 // structure).
 template <typename Emit>
 void GaitOcp::walk_jacobian(Emit& emit, std::span<const double> x) const {
-  const Model& m = model_;
-  const Eigen::MatrixXd& C = radau_.C;
-  const bool values = !x.empty();
-  const double tf = values ? x[i_tf()] : 1.0, h = tf / N_;
-  auto X = [&](int v) { return values ? x[v] : 0.0; };
   for (int k = 0; k < N_; ++k) {
-    for (int j = 1; j <= 3; ++j) {
-      const PointCache::Point* pt = values ? &cache_->points[3 * k + j - 1] : nullptr;
-      int r = k * rows_per_interval_ + (j - 1) * rows_per_point_;
-      for (int i = 0; i < nm_; ++i, ++r) {
-        const double sv = scale_of(i_va(i, k));
-        emit(r, i_tf(), X(i_va(i, k)) * sv / N_);
-        emit(r, i_va(i, k), h * sv);
-        for (int p = 0; p <= 3; ++p) emit(r, i_a_at(i, k, p), -C(p, j));
-      }
-      for (int i = 0; i < nm_; ++i, ++r) {
-        const double sd = scale_of(i_df(i, k, j)), sf = settings_.tendon_force_scale;
-        emit(r, i_tf(), X(i_df(i, k, j)) * sd / N_ / sf);
-        emit(r, i_df(i, k, j), h * sd / sf);
-        for (int p = 0; p <= 3; ++p) emit(r, i_f_at(i, k, p), -C(p, j) * scale_of(i_f(i, k)) / sf);
-      }
-      for (int c = 0; c < nq_; ++c, ++r) {
-        const double sq = scale_of(i_q(c, k)), sv = scale_of(i_qdc(c, k, j));
-        emit(r, i_tf(), X(i_qdc(c, k, j)) * sv / N_ / sq);
-        emit(r, i_qdc(c, k, j), h * sv / sq);
-        for (int p = 0; p <= 3; ++p) emit(r, i_q_at(c, k, p), -C(p, j));
-      }
-      for (int c = 0; c < nq_; ++c, ++r) {
-        const double sv = scale_of(i_qd(c, k)), sa = scale_of(i_qdd(c, k, j));
-        emit(r, i_tf(), X(i_qdd(c, k, j)) * sa / N_ / sv);
-        emit(r, i_qdd(c, k, j), h * sa / sv);
-        for (int p = 0; p <= 3; ++p) emit(r, i_qd_at(c, k, p), -C(p, j));
-      }
-      for (int a = 0; a < na_; ++a, ++r) {
-        const double tau = m.actuators[actuators_[a]].activation_time;
-        emit(r, i_tf(), (X(i_ea(a, k)) - X(i_aac(a, k, j))) / tau / N_);
-        emit(r, i_ea(a, k), h / tau);
-        for (int p = 0; p <= 3; ++p) emit(r, i_aa_at(a, k, p), -C(p, j) - (p == j ? h / tau : 0.0));
-      }
-      // Generalized-force balance of each free coordinate.
-      for (int c = 0; c < nq_; ++c, ++r) {
-        const int mc = free_[c];
-        for (int b : related_[c]) {
-          const int mb = free_[b];
-          emit(r, i_qc(b, k, j), values ? pt->jacobian.dyn_q(mc, mb) * scale_of(i_qc(b, k, j)) : 0.0);
-          emit(r, i_qdc(b, k, j), values ? pt->jacobian.dyn_qdot(mc, mb) * scale_of(i_qdc(b, k, j)) : 0.0);
-          emit(r, i_qdd(b, k, j), values ? pt->jacobian.dyn_qddot(mc, mb) * scale_of(i_qdd(b, k, j)) : 0.0);
-        }
-        for (int i : dyn_muscles_[c])
-          emit(r, i_fc(i, k, j), values ? pt->jacobian.dyn_fT(mc, i) * scale_of(i_fc(i, k, j)) : 0.0);
-        for (int a = 0; a < na_; ++a)
-          if (m.actuators[actuators_[a]].coordinate == mc)
-            emit(r, i_aac(a, k, j), values ? pt->jacobian.dyn_act(mc, actuators_[a]) : 0.0);
-      }
-      // Hill residuals.
-      for (int i = 0; i < nm_; ++i, ++r) {
-        const GaitPointJacobian::MuscleRow* row = values ? &pt->jacobian.hill[i] : nullptr;
-        const std::vector<int>& span = point_model_.muscle_span[i];
-        for (std::size_t s = 0; s < span.size(); ++s) {
-          const int c = free_slot_[span[s]];
-          if (c < 0) continue;
-          emit(r, i_qc(c, k, j), values ? row->d_q[s] * scale_of(i_qc(c, k, j)) : 0.0);
-          emit(r, i_qdc(c, k, j), values ? row->d_qdot[s] * scale_of(i_qdc(c, k, j)) : 0.0);
-        }
-        emit(r, i_fc(i, k, j), values ? row->d_fT * scale_of(i_fc(i, k, j)) : 0.0);
-        emit(r, i_df(i, k, j), values ? row->d_dfT * scale_of(i_df(i, k, j)) : 0.0);
-        emit(r, i_ac(i, k, j), values ? row->d_a : 0.0);
-      }
-      for (int pass = 0; pass < 2; ++pass)
-        for (int i = 0; i < nm_; ++i, ++r) {
-          const ActivationTimes& t = m.muscles[i].activation;
-          emit(r, i_va(i, k), scale_of(i_va(i, k)));
-          emit(r, i_ac(i, k, j), 1.0 / (pass == 0 ? t.deactivation : t.activation));
-        }
-      for (int d = 0; d < nd_; ++d, ++r)
-        for (std::size_t f = 0; f < distance_coords_[d].size(); ++f) {
-          const int c = distance_coords_[d][f];
-          emit(r, i_qc(c, k, j), values ? pt->distance_dq[d][f] * scale_of(i_qc(c, k, j)) : 0.0);
-        }
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      walk_collocation_rows(emit, x, k, j);
+      walk_point_rows(emit, x, k, j);
     }
-    int r = k * rows_per_interval_ + 3 * rows_per_point_;
+    int r = k * rows_per_interval_ + kCollocationDegree * rows_per_point_;
     auto continuity = [&](int next, int end) {
       emit(r, next, 1.0);
       emit(r, end, -1.0);
       ++r;
     };
-    for (int i = 0; i < nm_; ++i) continuity(i_a(i, k + 1), i_ac(i, k, 3));
-    for (int i = 0; i < nm_; ++i) continuity(i_f(i, k + 1), i_fc(i, k, 3));
-    for (int c = 0; c < nq_; ++c) continuity(i_q(c, k + 1), i_qc(c, k, 3));
-    for (int c = 0; c < nq_; ++c) continuity(i_qd(c, k + 1), i_qdc(c, k, 3));
-    for (int a = 0; a < na_; ++a) continuity(i_aa(a, k + 1), i_aac(a, k, 3));
+    for (int i = 0; i < nm_; ++i) continuity(i_a(i, k + 1), i_ac(i, k, kCollocationDegree));
+    for (int i = 0; i < nm_; ++i) continuity(i_f(i, k + 1), i_fc(i, k, kCollocationDegree));
+    for (int c = 0; c < nq_; ++c) continuity(i_q(c, k + 1), i_qc(c, k, kCollocationDegree));
+    for (int c = 0; c < nq_; ++c) continuity(i_qd(c, k + 1), i_qdc(c, k, kCollocationDegree));
+    for (int a = 0; a < na_; ++a) continuity(i_aa(a, k + 1), i_aac(a, k, kCollocationDegree));
   }
+  walk_cycle_rows(emit, x);
+}
+
+// The five collocations of point (k, j): rows from its first.
+template <typename Emit>
+void GaitOcp::walk_collocation_rows(Emit& emit, std::span<const double> x, int k, int j) const {
+  const Eigen::MatrixXd& C = radau_.C;
+  const bool values = !x.empty();
+  const double tf = values ? x[i_tf()] : 1.0, h = tf / N_;
+  auto X = [&](int v) { return values ? x[v] : 0.0; };
+  int r = k * rows_per_interval_ + (j - 1) * rows_per_point_;
+  for (int i = 0; i < nm_; ++i, ++r) {
+    const double sv = scale_of(i_va(i, k));
+    emit(r, i_tf(), X(i_va(i, k)) * sv / N_);
+    emit(r, i_va(i, k), h * sv);
+    for (int p = 0; p <= kCollocationDegree; ++p) emit(r, i_a_at(i, k, p), -C(p, j));
+  }
+  for (int i = 0; i < nm_; ++i, ++r) {
+    const double sd = scale_of(i_df(i, k, j)), sf = settings_.tendon_force_scale;
+    emit(r, i_tf(), X(i_df(i, k, j)) * sd / N_ / sf);
+    emit(r, i_df(i, k, j), h * sd / sf);
+    for (int p = 0; p <= kCollocationDegree; ++p) emit(r, i_f_at(i, k, p), -C(p, j) * scale_of(i_f(i, k)) / sf);
+  }
+  for (int c = 0; c < nq_; ++c, ++r) {
+    const double sq = scale_of(i_q(c, k)), sv = scale_of(i_qdc(c, k, j));
+    emit(r, i_tf(), X(i_qdc(c, k, j)) * sv / N_ / sq);
+    emit(r, i_qdc(c, k, j), h * sv / sq);
+    for (int p = 0; p <= kCollocationDegree; ++p) emit(r, i_q_at(c, k, p), -C(p, j));
+  }
+  for (int c = 0; c < nq_; ++c, ++r) {
+    const double sv = scale_of(i_qd(c, k)), sa = scale_of(i_qdd(c, k, j));
+    emit(r, i_tf(), X(i_qdd(c, k, j)) * sa / N_ / sv);
+    emit(r, i_qdd(c, k, j), h * sa / sv);
+    for (int p = 0; p <= kCollocationDegree; ++p) emit(r, i_qd_at(c, k, p), -C(p, j));
+  }
+  for (int a = 0; a < na_; ++a, ++r) {
+    const double tau = model_.actuators[actuators_[a]].activation_time;
+    emit(r, i_tf(), (X(i_ea(a, k)) - X(i_aac(a, k, j))) / tau / N_);
+    emit(r, i_ea(a, k), h / tau);
+    for (int p = 0; p <= kCollocationDegree; ++p) emit(r, i_aa_at(a, k, p), -C(p, j) - (p == j ? h / tau : 0.0));
+  }
+}
+
+// The rows the point evaluation gives (dynamics, Hill), the activation-rate inequalities and the
+// distances of point (k, j): rows after its collocations.
+template <typename Emit>
+void GaitOcp::walk_point_rows(Emit& emit, std::span<const double> x, int k, int j) const {
+  const Model& m = model_;
+  const bool values = !x.empty();
+  const PointCache::Point* pt = values ? &cache_->points[point(k, j)] : nullptr;
+  int r = k * rows_per_interval_ + (j - 1) * rows_per_point_ + 2 * nm_ + 2 * nq_ + na_;
+  // Generalized-force balance of each free coordinate.
+  for (int c = 0; c < nq_; ++c, ++r) {
+    const int mc = free_[c];
+    for (int b : related_[c]) {
+      const int mb = free_[b];
+      emit(r, i_qc(b, k, j), values ? pt->jacobian.dyn_q(mc, mb) * scale_of(i_qc(b, k, j)) : 0.0);
+      emit(r, i_qdc(b, k, j), values ? pt->jacobian.dyn_qdot(mc, mb) * scale_of(i_qdc(b, k, j)) : 0.0);
+      emit(r, i_qdd(b, k, j), values ? pt->jacobian.dyn_qddot(mc, mb) * scale_of(i_qdd(b, k, j)) : 0.0);
+    }
+    for (int i : dyn_muscles_[c])
+      emit(r, i_fc(i, k, j), values ? pt->jacobian.dyn_fT(mc, i) * scale_of(i_fc(i, k, j)) : 0.0);
+    for (int a = 0; a < na_; ++a)
+      if (m.actuators[actuators_[a]].coordinate == mc)
+        emit(r, i_aac(a, k, j), values ? pt->jacobian.dyn_act(mc, actuators_[a]) : 0.0);
+  }
+  // Hill residuals.
+  for (int i = 0; i < nm_; ++i, ++r) {
+    const GaitPointJacobian::MuscleRow* row = values ? &pt->jacobian.hill[i] : nullptr;
+    const std::vector<int>& span = point_model_.muscle_span[i];
+    for (std::size_t s = 0; s < span.size(); ++s) {
+      const int c = free_slot_[span[s]];
+      if (c < 0) continue;
+      emit(r, i_qc(c, k, j), values ? row->d_q[s] * scale_of(i_qc(c, k, j)) : 0.0);
+      emit(r, i_qdc(c, k, j), values ? row->d_qdot[s] * scale_of(i_qdc(c, k, j)) : 0.0);
+    }
+    emit(r, i_fc(i, k, j), values ? row->d_fT * scale_of(i_fc(i, k, j)) : 0.0);
+    emit(r, i_df(i, k, j), values ? row->d_dfT * scale_of(i_df(i, k, j)) : 0.0);
+    emit(r, i_ac(i, k, j), values ? row->d_a : 0.0);
+  }
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < nm_; ++i, ++r) {
+      const ActivationTimes& t = m.muscles[i].activation;
+      emit(r, i_va(i, k), scale_of(i_va(i, k)));
+      emit(r, i_ac(i, k, j), 1.0 / (pass == 0 ? t.deactivation : t.activation));
+    }
+  for (int d = 0; d < nd_; ++d, ++r)
+    for (std::size_t f = 0; f < distance_coords_[d].size(); ++f) {
+      const int c = distance_coords_[d][f];
+      emit(r, i_qc(c, k, j), values ? pt->distance_dq[d][f] * scale_of(i_qc(c, k, j)) : 0.0);
+    }
+}
+
+// The symmetry and average-speed rows.
+template <typename Emit>
+void GaitOcp::walk_cycle_rows(Emit& emit, std::span<const double> x) const {
+  const Model& m = model_;
+  const bool values = !x.empty();
+  const double tf = values ? x[i_tf()] : 1.0;
+  auto X = [&](int v) { return values ? x[v] : 0.0; };
   int r = off_sym_;
   for (int pass = 0; pass < 2; ++pass)
     for (int c = 0; c < nq_; ++c) {
@@ -795,27 +808,33 @@ void GaitOcp::jacobian_values(std::span<const double> x, std::span<double> value
 //   t_f, pelvis_tx at mesh 0 and at mesh N, one each: read every row (they pair with anything).
 ocp::HessianRecovery GaitOcp::hessian_recovery() const {
   ocp::HessianRecoveryBuilder b(n_vars_);
+  std::vector<int> direction_of(static_cast<std::size_t>(n_vars_), -1);  // per variable
+  auto add_direction = [&](std::vector<int> variables) {
+    const int d = b.add_direction(variables);
+    for (int v : variables) direction_of[static_cast<std::size_t>(v)] = d;
+    return d;
+  };
   const int tx = free_slot_[model_.coordinate_index(settings_.bounds.forward_coordinate)];
   auto per_point = [&](auto index) {
     std::vector<int> v;
     for (int k = 0; k < N_; ++k)
-      for (int j = 1; j <= 3; ++j) index(v, k, j);
+      for (int j = 1; j <= kCollocationDegree; ++j) index(v, k, j);
     return v;
   };
   std::vector<int> dq(nq_), dqd(nq_);
   for (int c = 0; c < nq_; ++c) {
-    dq[c] = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qc(c, k, j)); }));
-    dqd[c] = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qdc(c, k, j)); }));
+    dq[c] = add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qc(c, k, j)); }));
+    dqd[c] = add_direction(per_point([&](std::vector<int>& v, int k, int j) { v.push_back(i_qdc(c, k, j)); }));
   }
   auto all_muscles = [&](auto index) {
     return per_point([&](std::vector<int>& v, int k, int j) {
       for (int i = 0; i < nm_; ++i) v.push_back(index(i, k, j));
     });
   };
-  const int da = b.add_direction(all_muscles([&](int i, int k, int j) { return i_ac(i, k, j); }));
-  const int df = b.add_direction(all_muscles([&](int i, int k, int j) { return i_fc(i, k, j); }));
-  const int ddf = b.add_direction(all_muscles([&](int i, int k, int j) { return i_df(i, k, j); }));
-  const int dqdd = b.add_direction(per_point([&](std::vector<int>& v, int k, int j) {
+  const int da = add_direction(all_muscles([&](int i, int k, int j) { return i_ac(i, k, j); }));
+  const int df = add_direction(all_muscles([&](int i, int k, int j) { return i_fc(i, k, j); }));
+  const int ddf = add_direction(all_muscles([&](int i, int k, int j) { return i_df(i, k, j); }));
+  const int dqdd = add_direction(per_point([&](std::vector<int>& v, int k, int j) {
     for (int c = 0; c < nq_; ++c) v.push_back(i_qdd(c, k, j));
   }));
   std::vector<int> va, ea;
@@ -823,14 +842,14 @@ ocp::HessianRecovery GaitOcp::hessian_recovery() const {
     for (int i = 0; i < nm_; ++i) va.push_back(i_va(i, k));
     for (int a = 0; a < na_; ++a) ea.push_back(i_ea(a, k));
   }
-  const int dva = b.add_direction(va);
-  const int dea = na_ ? b.add_direction(ea) : -1;
+  const int dva = add_direction(va);
+  const int dea = na_ ? add_direction(ea) : -1;
   const std::vector<int> globals{i_tf(), i_q(tx, 0), i_q(tx, N_)};
   std::vector<int> dglobal;
-  for (int g : globals) dglobal.push_back(b.add_direction({g}));
+  for (int g : globals) dglobal.push_back(add_direction({g}));
 
   for (int k = 0; k < N_; ++k)
-    for (int j = 1; j <= 3; ++j) {
+    for (int j = 1; j <= kCollocationDegree; ++j) {
       for (int c = 0; c < nq_; ++c) {
         for (int c2 = 0; c2 < nq_; ++c2) {
           b.add(i_qc(c2, k, j), i_qc(c, k, j), dq[c]);
@@ -859,28 +878,36 @@ ocp::HessianRecovery GaitOcp::hessian_recovery() const {
   for (int v : ea) b.add(v, v, dea);
   for (std::size_t g = 0; g < globals.size(); ++g)
     for (int v = 0; v < n_vars_; ++v) b.add(v, globals[g], dglobal[g]);
+  // The objective terms' pairs (predict/gait_objective.hpp), each read in the direction of its
+  // column: today all among the pairs above, so they add nothing; a term coupling two variables
+  // of one direction would need a direction of its own.
+  for (const auto& term : terms_)
+    for (int k = 0; k < N_; ++k)
+      for (int j = 1; j <= kCollocationDegree; ++j)
+        term->hessian_pairs(objective_layout_, k, j,
+                            [&](int u, int v) { b.add(u, v, direction_of[static_cast<std::size_t>(v)]); });
   return b.finish();
 }
 
 // The variables after t_f, block by block in their order: a block holds per_mesh_point values at
-// each of the N + 1 mesh points and per_interval values in each of the N intervals (3 collocation
-// points, or one value for the interval). The constructor lays the vector out from this list, and
+// each of the N + 1 mesh points and per_interval values in each of the N intervals (its
+// kCollocationDegree collocation points, or one value for the interval). The constructor lays the vector out from this list, and
 // mesh_with_variables inverts it.
 std::array<GaitOcp::VariableBlock, 14> GaitOcp::variable_layout() const {
   return {{{&GaitOcp::off_a_, nm_, 0},
-           {&GaitOcp::off_ac_, 0, 3 * nm_},
+           {&GaitOcp::off_ac_, 0, kCollocationDegree * nm_},
            {&GaitOcp::off_f_, nm_, 0},
-           {&GaitOcp::off_fc_, 0, 3 * nm_},
+           {&GaitOcp::off_fc_, 0, kCollocationDegree * nm_},
            {&GaitOcp::off_q_, nq_, 0},
-           {&GaitOcp::off_qc_, 0, 3 * nq_},
+           {&GaitOcp::off_qc_, 0, kCollocationDegree * nq_},
            {&GaitOcp::off_qd_, nq_, 0},
-           {&GaitOcp::off_qdc_, 0, 3 * nq_},
+           {&GaitOcp::off_qdc_, 0, kCollocationDegree * nq_},
            {&GaitOcp::off_aa_, na_, 0},
-           {&GaitOcp::off_aac_, 0, 3 * na_},
+           {&GaitOcp::off_aac_, 0, kCollocationDegree * na_},
            {&GaitOcp::off_va_, 0, nm_},
            {&GaitOcp::off_ea_, 0, na_},
-           {&GaitOcp::off_df_, 0, 3 * nm_},
-           {&GaitOcp::off_qdd_, 0, 3 * nq_}}};
+           {&GaitOcp::off_df_, 0, kCollocationDegree * nm_},
+           {&GaitOcp::off_qdd_, 0, kCollocationDegree * nq_}}};
 }
 
 int GaitOcp::mesh_with_variables(int n) const {
@@ -972,11 +999,11 @@ std::string GaitOcp::variable_name(int i) const {
       {off_df_, nm_, Rows::kPoints, "dfT", muscle},      {off_qdd_, nq_, Rows::kPoints, "qddot", coordinate}};
   if (i == i_tf()) return "final time";
   for (const Layout& b : layout) {
-    const int rows = b.rows == Rows::kMesh ? N_ + 1 : b.rows == Rows::kPoints ? 3 * N_ : N_;
+    const int rows = b.rows == Rows::kMesh ? N_ + 1 : b.rows == Rows::kPoints ? kCollocationDegree * N_ : N_;
     if (b.width == 0 || i < b.offset || i >= b.offset + rows * b.width) continue;
     const int row = (i - b.offset) / b.width, e = (i - b.offset) % b.width;
     const std::string where = b.rows == Rows::kMesh      ? at_mesh(row)
-                              : b.rows == Rows::kPoints ? at_point(row / 3, row % 3 + 1)
+                              : b.rows == Rows::kPoints ? at_point(row / kCollocationDegree, row % kCollocationDegree + 1)
                                                         : at_interval(row);
     return std::string(b.label) + "[" + b.entry(e) + "]" + where;
   }
@@ -1009,7 +1036,7 @@ std::string GaitOcp::constraint_name(int row) const {
   if (row >= 0 && row < off_sym_) {
     const int k = row / rows_per_interval_, r = row % rows_per_interval_;
     std::string name;
-    if (r < 3 * rows_per_point_) {
+    if (r < kCollocationDegree * rows_per_point_) {
       const std::vector<Part> point = {{nm_, "activation collocation", muscle},
                                        {nm_, "tendon force collocation", muscle},
                                        {nq_, "position collocation", coordinate},
@@ -1027,7 +1054,7 @@ std::string GaitOcp::constraint_name(int row) const {
                                             {nq_, "continuity of q", coordinate},
                                             {nq_, "continuity of qdot", coordinate},
                                             {na_, "continuity of a_act", actuator}};
-      if (find(continuity, r - 3 * rows_per_point_, name)) return name + at_mesh(k + 1);
+      if (find(continuity, r - kCollocationDegree * rows_per_point_, name)) return name + at_mesh(k + 1);
     }
   }
   if (row == row_speed_) return "average speed";
@@ -1055,13 +1082,13 @@ GaitTrajectories GaitOcp::trajectories(std::span<const double> x) const {
   t.a_act_mesh = Eigen::MatrixXd::Zero(N_ + 1, nma);
   t.vA.resize(N_, nm_);
   t.e_act = Eigen::MatrixXd::Zero(N_, nma);
-  t.q_col = coords(3 * N_);
-  t.qdot_col = Eigen::MatrixXd::Zero(3 * N_, n);
-  t.qddot_col = Eigen::MatrixXd::Zero(3 * N_, n);
-  t.a_col.resize(3 * N_, nm_);
-  t.fT_col.resize(3 * N_, nm_);
-  t.dfT_col.resize(3 * N_, nm_);
-  t.a_act_col = Eigen::MatrixXd::Zero(3 * N_, nma);
+  t.q_col = coords(kCollocationDegree * N_);
+  t.qdot_col = Eigen::MatrixXd::Zero(kCollocationDegree * N_, n);
+  t.qddot_col = Eigen::MatrixXd::Zero(kCollocationDegree * N_, n);
+  t.a_col.resize(kCollocationDegree * N_, nm_);
+  t.fT_col.resize(kCollocationDegree * N_, nm_);
+  t.dfT_col.resize(kCollocationDegree * N_, nm_);
+  t.a_act_col = Eigen::MatrixXd::Zero(kCollocationDegree * N_, nma);
   auto val = [&](int v) { return x[v] * scale_of(v); };
   for (int k = 0; k <= N_; ++k) {
     for (int c = 0; c < nq_; ++c) {
@@ -1076,8 +1103,8 @@ GaitTrajectories GaitOcp::trajectories(std::span<const double> x) const {
     if (k == N_) continue;
     for (int i = 0; i < nm_; ++i) t.vA(k, i) = val(i_va(i, k));
     for (int a = 0; a < na_; ++a) t.e_act(k, actuators_[a]) = val(i_ea(a, k));
-    for (int j = 1; j <= 3; ++j) {
-      const int row = 3 * k + j - 1;
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const int row = point(k, j);
       for (int c = 0; c < nq_; ++c) {
         t.q_col(row, free_[c]) = val(i_qc(c, k, j));
         t.qdot_col(row, free_[c]) = val(i_qdc(c, k, j));
@@ -1113,8 +1140,8 @@ std::vector<double> GaitOcp::scaled_from(const GaitTrajectories& t) const {
     if (k == N_) continue;
     for (int i = 0; i < nm_; ++i) set(i_va(i, k), t.vA(k, i));
     for (int a = 0; a < na_; ++a) set(i_ea(a, k), t.e_act(k, actuators_[a]));
-    for (int j = 1; j <= 3; ++j) {
-      const int row = 3 * k + j - 1;
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const int row = point(k, j);
       for (int c = 0; c < nq_; ++c) {
         set(i_qc(c, k, j), t.q_col(row, free_[c]));
         set(i_qdc(c, k, j), t.qdot_col(row, free_[c]));
@@ -1170,7 +1197,7 @@ std::vector<double> GaitOcp::guess_from_trajectory(const CoordinateTrajectory& t
       x[i_q(c, k)] = q(k, mc) / scale_of(i_q(c, k));
       x[i_qd(c, k)] = qd(k, mc) / scale_of(i_qd(c, k));
       if (k < N_)
-        for (int j = 1; j <= 3; ++j) {
+        for (int j = 1; j <= kCollocationDegree; ++j) {
           x[i_qc(c, k, j)] = q(k, mc) / scale_of(i_qc(c, k, j));
           x[i_qdc(c, k, j)] = qd(k, mc) / scale_of(i_qdc(c, k, j));
         }

@@ -1,10 +1,10 @@
 // The predictive gait simulation as an NLP (Falisse et al. 2019; D'Hondt et al. 2024, PredSim's
 // formulation): half a gait cycle with left-right symmetry, free final time, imposed average speed,
-// third-order Radau direct collocation of activation, contraction and skeletal dynamics with their
+// Radau IIA direct collocation (kCollocationDegree points per interval) of activation, contraction and skeletal dynamics with their
 // slack controls,
 // arm actuators, anti-collision distances, and the objective of D'Hondt et al. 2024, objective
 // (metabolic rate, activations, joint accelerations, limit torques, arm excitations and slack
-// terms, per metre walked).
+// terms, per metre walked; one type per term, predict/gait_objective.hpp).
 //
 // Variables (scaled: value / scale), in PredSim's order of blocks (Falisse et al. 2019): t_f; a and
 // fT at the mesh and collocation points; q and qdot of the free (unlocked) coordinates at mesh and
@@ -32,14 +32,15 @@
 #include "ocp/nlp.hpp"
 #include "ocp/radau.hpp"
 #include "predict/gait_bounds.hpp"
+#include "predict/gait_objective.hpp"
 #include "predict/symmetry.hpp"
 
 namespace footbench {
 
-struct GaitWeights {
-  double metabolic = 500, activation = 2000, joint_acceleration = 50000, limit_torque = 1000,
-         slack = 0.001, arm_excitation = 1e6;  // D'Hondt et al. 2024, objective, PS getDefaultSettings.m
-};
+// The collocation of the gait problem: Radau IIA (ocp/radau.hpp) and its degree, the collocation
+// points per interval. Every per-point layout, loop and index of predict/ takes these two.
+inline constexpr int kCollocationDegree = ocp::kRadau3Degree;
+inline const ocp::CollocationScheme& gait_collocation() { return ocp::radau3(); }
 
 struct DistanceConstraint {
   std::string body1, body2;  // body origins, distance in the ground x-z plane
@@ -68,16 +69,6 @@ struct GaitOcpSettings {
   std::string label = "gait study";  // names the settings' source in messages (study/case)
 };
 
-// The value of each objective term (already divided by the distance) and their sum.
-struct ObjectiveTerms {
-  double metabolic = 0, activation = 0, joint_acceleration = 0, limit_torque = 0,
-         activation_rate = 0, tendon_rate = 0, arm_excitation = 0, arm_acceleration = 0;
-  double total() const {
-    return metabolic + activation + joint_acceleration + limit_torque + activation_rate +
-           tendon_rate + arm_excitation + arm_acceleration;
-  }
-};
-
 // The unscaled trajectories of a solution (half cycle).
 struct GaitTrajectories {
   double final_time = 0;  // t_f [s] of the half cycle
@@ -85,9 +76,10 @@ struct GaitTrajectories {
   // Per mesh point k = 0..N (rows), model-sized columns: q, qdot (locked at their defaults).
   Eigen::MatrixXd q_mesh, qdot_mesh;
   Eigen::MatrixXd a_mesh, fT_mesh, a_act_mesh;  // (N+1) x muscles / actuators
-  // Per interval k = 0..N-1: v_A, e_act; per collocation point (3N rows): qddot (model-sized), dfT.
+  // Per interval k = 0..N-1: v_A, e_act; per collocation point (kCollocationDegree N rows, row
+  // kCollocationDegree k + j - 1 for point j of interval k): qddot (model-sized), dfT.
   Eigen::MatrixXd vA, e_act, qddot_col, dfT_col;
-  // Collocation-point values (3N rows): q, qdot (model-sized), a, fT, a_act.
+  // Collocation-point values (kCollocationDegree N rows): q, qdot (model-sized), a, fT, a_act.
   Eigen::MatrixXd q_col, qdot_col, a_col, fT_col, a_act_col;
 };
 
@@ -139,6 +131,12 @@ class GaitOcp : public ocp::Nlp {
   // Decoding.
   GaitTrajectories trajectories(std::span<const double> x) const;
   ObjectiveTerms objective_terms(std::span<const double> x);
+  // The objective's terms, in its order (predict/gait_objective.hpp).
+  const ObjectiveTermList& objective_term_list() const { return terms_; }
+  const ObjectiveLayout& objective_layout() const { return objective_layout_; }
+  // The gradient of term `term` of the list through the points' variables alone (t_f and the
+  // distance walked held: their part is the objective's), for tests of a term's Hessian pairs.
+  void term_gradient(std::span<const double> x, int term, std::span<double> gradient);
   std::vector<double> scaled_from(const GaitTrajectories& t) const;  // inverse of trajectories()
 
   const Model& model() const { return model_; }
@@ -155,10 +153,25 @@ class GaitOcp : public ocp::Nlp {
 
  private:
   struct PointCache;
+  // Construction, in this order.
+  void select_coordinates();     // free coordinates, actuators, arm coordinates, limit torques
+  void derive_structure();       // shared chains, the muscles' spans, nerve block, distances
+  void lay_out_variables();      // offsets and scales
+  void lay_out_constraints();    // rows per point and interval, symmetry, speed
   void evaluate_points(std::span<const double> x, bool jacobian);
   GaitPointInput point_input(std::span<const double> x, int k, int j, std::vector<double>& store) const;
+  double distance_walked(std::span<const double> x) const;  // d [m], the objective's divisor
+  // What the objective's terms see at point (k, j), with h = t_f / N and the distance d.
+  ObjectivePoint objective_point(std::span<const double> x, int k, int j, double h, double d,
+                                 bool jacobian) const;
   template <typename Emit>
   void walk_jacobian(Emit& emit, std::span<const double> x) const;
+  template <typename Emit>
+  void walk_collocation_rows(Emit& emit, std::span<const double> x, int k, int j) const;
+  template <typename Emit>
+  void walk_point_rows(Emit& emit, std::span<const double> x, int k, int j) const;
+  template <typename Emit>
+  void walk_cycle_rows(Emit& emit, std::span<const double> x) const;
   double scale_of(int var) const { return scale_[static_cast<std::size_t>(var)]; }
 
   const Model& model_;
@@ -197,25 +210,30 @@ class GaitOcp : public ocp::Nlp {
   std::vector<double> x_cached_;
   bool values_ok_ = false, jacobian_ok_ = false;
   std::unique_ptr<ocp::DifferencedHessian> hessian_;  // if settings_.differenced_hessian
+  ObjectiveLayout objective_layout_;  // refers to the members above
+  ObjectiveTermList terms_;
 
  public:
-  // Variable indices (scaled vector). k: mesh 0..N / interval 0..N-1; j: collocation 1..3.
+  // Collocation point j of interval k in the points' order (0 .. kCollocationDegree N - 1).
+  static int point(int k, int j) { return kCollocationDegree * k + j - 1; }
+  // Variable indices (scaled vector). k: mesh 0..N / interval 0..N-1; j: collocation point
+  // 1..kCollocationDegree.
   int i_tf() const { return 0; }
   int i_a(int m, int k) const { return off_a_ + k * nm_ + m; }
-  int i_ac(int m, int k, int j) const { return off_ac_ + (3 * k + j - 1) * nm_ + m; }
+  int i_ac(int m, int k, int j) const { return off_ac_ + point(k, j) * nm_ + m; }
   int i_f(int m, int k) const { return off_f_ + k * nm_ + m; }
-  int i_fc(int m, int k, int j) const { return off_fc_ + (3 * k + j - 1) * nm_ + m; }
+  int i_fc(int m, int k, int j) const { return off_fc_ + point(k, j) * nm_ + m; }
   int i_q(int c, int k) const { return off_q_ + k * nq_ + c; }
-  int i_qc(int c, int k, int j) const { return off_qc_ + (3 * k + j - 1) * nq_ + c; }
+  int i_qc(int c, int k, int j) const { return off_qc_ + point(k, j) * nq_ + c; }
   int i_qd(int c, int k) const { return off_qd_ + k * nq_ + c; }
-  int i_qdc(int c, int k, int j) const { return off_qdc_ + (3 * k + j - 1) * nq_ + c; }
+  int i_qdc(int c, int k, int j) const { return off_qdc_ + point(k, j) * nq_ + c; }
   int i_aa(int i, int k) const { return off_aa_ + k * na_ + i; }
-  int i_aac(int i, int k, int j) const { return off_aac_ + (3 * k + j - 1) * na_ + i; }
+  int i_aac(int i, int k, int j) const { return off_aac_ + point(k, j) * na_ + i; }
   int i_va(int m, int k) const { return off_va_ + k * nm_ + m; }
   int i_ea(int i, int k) const { return off_ea_ + k * na_ + i; }
-  int i_df(int m, int k, int j) const { return off_df_ + (3 * k + j - 1) * nm_ + m; }
-  int i_qdd(int c, int k, int j) const { return off_qdd_ + (3 * k + j - 1) * nq_ + c; }
-  // The value at collocation index i = 0..3 of interval k (i = 0: the mesh point).
+  int i_df(int m, int k, int j) const { return off_df_ + point(k, j) * nm_ + m; }
+  int i_qdd(int c, int k, int j) const { return off_qdd_ + point(k, j) * nq_ + c; }
+  // The value at collocation index i = 0..kCollocationDegree of interval k (i = 0: the mesh point).
   int i_a_at(int m, int k, int i) const { return i == 0 ? i_a(m, k) : i_ac(m, k, i); }
   int i_f_at(int m, int k, int i) const { return i == 0 ? i_f(m, k) : i_fc(m, k, i); }
   int i_q_at(int c, int k, int i) const { return i == 0 ? i_q(c, k) : i_qc(c, k, i); }

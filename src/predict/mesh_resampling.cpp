@@ -27,26 +27,26 @@ MeshPlace place(double s, int n) {
 class Resampler {
  public:
   Resampler(const GaitTrajectories& from, int N) : from_(from), N_(N) {
-    const std::vector<double>& tau = ocp::radau3().tau;
+    const std::vector<double>& tau = gait_collocation().tau;
     collocation_tau_.assign(tau.begin() + 1, tau.end());
   }
 
   // A state at normalised time s: the old interval's polynomial through its mesh point (row k of
-  // `mesh`) and its collocation points (rows 3k .. 3k+2 of `col`).
+  // `mesh`) and its collocation points (rows GaitOcp::point(k, 1 .. kCollocationDegree) of `col`).
   Eigen::RowVectorXd state(const Eigen::MatrixXd& mesh, const Eigen::MatrixXd& col, double s) const {
     if (s >= 1.0) return mesh.row(from_.N);
     const MeshPlace p = place(s, from_.N);
-    const std::vector<double> w = ocp::lagrange_weights(ocp::radau3().tau, p.tau);
+    const std::vector<double> w = ocp::lagrange_weights(gait_collocation().tau, p.tau);
     Eigen::RowVectorXd v = w[0] * mesh.row(p.interval);
-    for (int j = 1; j <= 3; ++j) v += w[static_cast<std::size_t>(j)] * col.row(3 * p.interval + j - 1);
+    for (int j = 1; j <= kCollocationDegree; ++j) v += w[static_cast<std::size_t>(j)] * col.row(GaitOcp::point(p.interval, j));
     return v;
   }
-  // A control at the collocation points, at normalised time s (the old interval's three).
+  // A control at the collocation points, at normalised time s (the old interval's ones).
   Eigen::RowVectorXd collocated(const Eigen::MatrixXd& col, double s) const {
     const MeshPlace p = place(s, from_.N);
     const std::vector<double> w = ocp::lagrange_weights(collocation_tau_, p.tau);
     Eigen::RowVectorXd v = Eigen::RowVectorXd::Zero(col.cols());
-    for (int j = 1; j <= 3; ++j) v += w[static_cast<std::size_t>(j - 1)] * col.row(3 * p.interval + j - 1);
+    for (int j = 1; j <= kCollocationDegree; ++j) v += w[static_cast<std::size_t>(j - 1)] * col.row(GaitOcp::point(p.interval, j));
     return v;
   }
   // A control per interval, for the new interval k (its midpoint's old interval).
@@ -57,7 +57,7 @@ class Resampler {
  private:
   const GaitTrajectories& from_;
   int N_;
-  std::vector<double> collocation_tau_;  // tau_1 .. tau_3
+  std::vector<double> collocation_tau_;  // tau_1 .. tau_kCollocationDegree
 };
 
 }  // namespace
@@ -77,14 +77,14 @@ GaitTrajectories resample_mesh(const GaitTrajectories& from, int N) {
   t.a_act_mesh = sized(from.a_act_mesh, N + 1);
   t.vA = sized(from.vA, N);
   t.e_act = sized(from.e_act, N);
-  t.q_col = sized(from.q_col, 3 * N);
-  t.qdot_col = sized(from.qdot_col, 3 * N);
-  t.qddot_col = sized(from.qddot_col, 3 * N);
-  t.a_col = sized(from.a_col, 3 * N);
-  t.fT_col = sized(from.fT_col, 3 * N);
-  t.dfT_col = sized(from.dfT_col, 3 * N);
-  t.a_act_col = sized(from.a_act_col, 3 * N);
-  const std::vector<double>& tau = ocp::radau3().tau;
+  t.q_col = sized(from.q_col, kCollocationDegree * N);
+  t.qdot_col = sized(from.qdot_col, kCollocationDegree * N);
+  t.qddot_col = sized(from.qddot_col, kCollocationDegree * N);
+  t.a_col = sized(from.a_col, kCollocationDegree * N);
+  t.fT_col = sized(from.fT_col, kCollocationDegree * N);
+  t.dfT_col = sized(from.dfT_col, kCollocationDegree * N);
+  t.a_act_col = sized(from.a_act_col, kCollocationDegree * N);
+  const std::vector<double>& tau = gait_collocation().tau;
   for (int k = 0; k <= N; ++k) {
     const double s = static_cast<double>(k) / N;
     t.q_mesh.row(k) = r.state(from.q_mesh, from.q_col, s);
@@ -95,8 +95,8 @@ GaitTrajectories resample_mesh(const GaitTrajectories& from, int N) {
     if (k == N) break;
     t.vA.row(k) = r.per_interval(from.vA, k);
     t.e_act.row(k) = r.per_interval(from.e_act, k);
-    for (int j = 1; j <= 3; ++j) {
-      const int row = 3 * k + j - 1;
+    for (int j = 1; j <= kCollocationDegree; ++j) {
+      const int row = GaitOcp::point(k, j);
       const double sc = (k + tau[static_cast<std::size_t>(j)]) / N;
       t.q_col.row(row) = r.state(from.q_mesh, from.q_col, sc);
       t.qdot_col.row(row) = r.state(from.qdot_mesh, from.qdot_col, sc);

@@ -149,14 +149,8 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
   const double d = c.stride_length_m / 2, tf = c.stride_time_s / 2;
   const ObjectiveTerms& t = p.terms;
   const double J = t.total();
-  json terms = {{"metabolic", t.metabolic},
-                {"activation", t.activation},
-                {"joint_acceleration", t.joint_acceleration},
-                {"limit_torque", t.limit_torque},
-                {"activation_rate", t.activation_rate},
-                {"tendon_force_rate", t.tendon_rate},
-                {"arm_excitation", t.arm_excitation},
-                {"arm_acceleration", t.arm_acceleration}};
+  json terms = json::object();
+  for (const ObjectiveTerms::Term& term : t.terms) terms[term.name] = term.value;
   json shares = json::object();
   for (auto& [k, v] : terms.items()) shares[k] = J != 0 ? 100.0 * v.get<double>() / J : 0.0;
   json j = {

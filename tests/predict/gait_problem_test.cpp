@@ -402,12 +402,114 @@ TEST(GaitOcpObjective, QuasiRandomGuessMatchesPredSimsIterationZero) {
   x = bound_pushed(*p.ocp, x);
   p.ocp->new_point(x);
   const ObjectiveTerms t = p.ocp->objective_terms(x);
-  std::cout << "objective " << t.total() << ": metabolic " << t.metabolic << ", activation "
-            << t.activation << ", qddot " << t.joint_acceleration << ", limit " << t.limit_torque
-            << ", arm excitation " << t.arm_excitation << "\n";
-  EXPECT_NEAR(t.arm_excitation, 7443.6, 0.5);
-  EXPECT_NEAR(t.activation, 14.9, 0.1);
+  std::cout << "objective " << t.total() << ": metabolic " << t.at("metabolic") << ", activation "
+            << t.at("activation") << ", qddot " << t.at("joint_acceleration") << ", limit "
+            << t.at("limit_torque") << ", arm excitation " << t.at("arm_excitation") << "\n";
+  EXPECT_NEAR(t.at("arm_excitation"), 7443.6, 0.5);
+  EXPECT_NEAR(t.at("activation"), 14.9, 0.1);
   EXPECT_NEAR(t.total(), 7503.0403, 7503.0403 * 3e-3);
+}
+
+// The objective's terms (predict/gait_objective.hpp) are the report's keys, in the objective's
+// order; their values sum to the objective and their gradients to the objective's gradient but
+// for t_f and the distance walked (the objective's own entries), to the bit: each entry is summed
+// in the list's order either way.
+TEST(GaitOcpObjective, TermsAreTheReportsKeysAndSumToTheObjective) {
+  Problem p = make_problem("gait1018", 2);
+  GaitOcp& ocp = *p.ocp;
+  const std::vector<double> x = random_point(ocp, 3);
+  ocp.new_point(x);
+  const ObjectiveTerms t = ocp.objective_terms(x);
+  std::vector<std::string> names;
+  for (const ObjectiveTerms::Term& term : t.terms) names.push_back(term.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"metabolic", "activation", "joint_acceleration", "limit_torque",
+                                             "activation_rate", "tendon_force_rate", "arm_excitation",
+                                             "arm_acceleration"}));
+  EXPECT_EQ(t.total(), ocp.objective(x));
+  EXPECT_GT(t.at("metabolic"), 0.0);
+  EXPECT_THROW(t.at("metabolic_rate"), std::out_of_range);
+  const int n = ocp.num_variables();
+  std::vector<double> g(static_cast<std::size_t>(n)), sum(static_cast<std::size_t>(n), 0.0), gt(g);
+  ocp.objective_gradient(x, g);
+  for (int term = 0; term < static_cast<int>(ocp.objective_term_list().size()); ++term) {
+    ocp.term_gradient(x, term, gt);
+    for (int v = 0; v < n; ++v) sum[static_cast<std::size_t>(v)] += gt[static_cast<std::size_t>(v)];
+  }
+  const Model& m = *p.model;
+  const int tx = static_cast<int>(std::find(ocp.free_coordinates().begin(), ocp.free_coordinates().end(),
+                                            m.coordinate_index(ocp.settings().bounds.forward_coordinate)) -
+                                  ocp.free_coordinates().begin());
+  const std::set<int> globals{ocp.i_tf(), ocp.i_q(tx, 0), ocp.i_q(tx, ocp.mesh_intervals())};
+  int differ = 0;
+  for (int v = 0; v < n; ++v)
+    if (!globals.count(v) && g[static_cast<std::size_t>(v)] != sum[static_cast<std::size_t>(v)] && differ++ < 5)
+      ADD_FAILURE() << ocp.variable_name(v) << ": objective gradient " << g[static_cast<std::size_t>(v)]
+                    << ", sum of the terms' " << sum[static_cast<std::size_t>(v)];
+  EXPECT_EQ(differ, 0);
+}
+
+// Each term's Hessian pairs (ObjectiveTerm::hessian_pairs, the sparsity it adds to the Hessian of
+// the Lagrangian) against central differences of its own gradient (GaitOcp::term_gradient) along
+// every variable but t_f and the distance walked (the objective's, paired with everything): a
+// second derivative above rounding off the declared pairs fails. h = 1e-6 max(1, |x|): rounding
+// ~1e-16 |g| / h = 1e-10 of the term's largest gradient entry; flagged above 1e-7 of it (1000x).
+// The control: every term with a gradient has entries above that (its own squares).
+TEST(GaitOcpObjective, EachTermsHessianPairsHoldItsSecondDerivatives) {
+  Problem p = make_problem("gait1018", 2);
+  GaitOcp& ocp = *p.ocp;
+  const Model& m = *p.model;
+  const int n = ocp.num_variables();
+  const ObjectiveTermList& terms = ocp.objective_term_list();
+  const std::size_t nt = terms.size();
+  const std::vector<double> x = random_point(ocp, 7);
+  std::vector<std::set<std::pair<int, int>>> pairs(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < ocp.mesh_intervals(); ++k)
+      for (int j = 1; j <= kCollocationDegree; ++j)
+        terms[t]->hessian_pairs(ocp.objective_layout(), k, j,
+                                [&](int u, int v) { pairs[t].insert({std::min(u, v), std::max(u, v)}); });
+  const auto gradients = [&](const std::vector<double>& at) {
+    std::vector<std::vector<double>> g(nt, std::vector<double>(static_cast<std::size_t>(n)));
+    ocp.new_point(at);
+    for (std::size_t t = 0; t < nt; ++t) ocp.term_gradient(at, static_cast<int>(t), g[t]);
+    return g;
+  };
+  const std::vector<std::vector<double>> g0 = gradients(x);
+  std::vector<double> largest(nt, 0.0);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (double v : g0[t]) largest[t] = std::max(largest[t], std::abs(v));
+  const int tx = static_cast<int>(std::find(ocp.free_coordinates().begin(), ocp.free_coordinates().end(),
+                                            m.coordinate_index(ocp.settings().bounds.forward_coordinate)) -
+                                  ocp.free_coordinates().begin());
+  const std::set<int> globals{ocp.i_tf(), ocp.i_q(tx, 0), ocp.i_q(tx, ocp.mesh_intervals())};
+  std::vector<int> above(nt, 0), outside(nt, 0);
+  for (int v = 0; v < n; ++v) {
+    if (globals.count(v)) continue;
+    const double h = 1e-6 * std::max(1.0, std::abs(x[static_cast<std::size_t>(v)]));
+    std::vector<double> up = x, down = x;
+    up[static_cast<std::size_t>(v)] += h;
+    down[static_cast<std::size_t>(v)] -= h;
+    const std::vector<std::vector<double>> gu = gradients(up), gd = gradients(down);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int u = 0; u < n; ++u) {
+        const double fd = (gu[t][static_cast<std::size_t>(u)] - gd[t][static_cast<std::size_t>(u)]) / (2 * h);
+        if (!(std::abs(fd) > 1e-7 * largest[t])) continue;
+        ++above[t];
+        if (pairs[t].count({std::min(u, v), std::max(u, v)})) continue;
+        if (outside[t]++ < 3)
+          ADD_FAILURE() << terms[t]->name() << ": d2/d(" << ocp.variable_name(u) << ") d(" << ocp.variable_name(v)
+                        << ") = " << fd << " is not among its Hessian pairs";
+      }
+  }
+  ocp.new_point(x);
+  for (std::size_t t = 0; t < nt; ++t) {
+    std::cout << terms[t]->name() << ": " << pairs[t].size() << " pairs, " << above[t]
+              << " differenced second derivatives above 1e-7 of the largest gradient entry " << largest[t] << "\n";
+    EXPECT_EQ(outside[t], 0) << terms[t]->name();
+    if (largest[t] > 0) {
+      EXPECT_GT(above[t], 0) << terms[t]->name() << ": the control";
+    }
+  }
 }
 
 // The 3D cases' floor on IPOPT's barrier parameter (`mu_min` in experiments/gait2024.toml) must
