@@ -1,6 +1,6 @@
 // Test fixtures of the plot tests: a small but realistic results folder in the documented format
 // (docs/results-format.md) and checks of PNG / SVG / PDF files without extra libraries (the PNG
-// is inflated with zlib through Boost iostreams, which footbench_core already links).
+// is inflated with zlib through Boost iostreams, which the tests link).
 #pragma once
 
 #include <gtest/gtest.h>
