@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "gait/gait_metrics.hpp"
+#include "report/mesh_comparison.hpp"
 #include "util/git_revision.hpp"
 
 namespace footbench {
@@ -162,11 +163,9 @@ Check unchanged(const Cases& cs, const std::string& a, const std::string& b, con
 
 Check not_public(const std::string& text) { return {text, std::nullopt, "the data it needs are not public"}; }
 
-}  // namespace
-
-std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>& records) {
-  const Cases cs(records);
-  std::vector<StudyClaim> out;
+// The nominal 4- and 3-segment models: ankle power, GRF shape, MTP pattern, the 3-segment
+// model against the 4-segment one.
+void nominal_claims(const Cases& cs, std::vector<StudyClaim>& out) {
   const std::string n4 = "nominal_4seg", n3 = "nominal_3seg";
   out.push_back(combine("4seg_ankle_power", "nominal 4-segment: peak ankle power at push-off about 2 W/kg",
                         "≈ 2 W/kg (measured ≈ 2.3)", "± 0.5 W/kg",
@@ -218,6 +217,11 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
     out.push_back(combine("3seg_ankle_power_accuracy", "3-segment: stance ankle power less accurate against measurement",
                           "RMSE 14.27 vs 8.53, NCC 0.74 vs 0.83", "direction (footbench's RMSE in W/kg)", k));
   }
+}
+
+// Compliant contact and the heel pad.
+void contact_claims(const Cases& cs, std::vector<StudyClaim>& out) {
+  const std::string n4 = "nominal_4seg", n3 = "nominal_3seg";
   out.push_back(combine("compliant_contact_4seg",
                         "compliant contact (1 MPa), 4-segment: more stance knee extension, smaller stance knee "
                         "extension moment",
@@ -244,6 +248,11 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
                         "± 2 mm", {near(cs, n4, "peak_heel_compression_mm", 7.7, 2.0)}));
   out.push_back(combine("heel_pad_dissipation", "the heel sphere dissipates 41 % of the energy it absorbs", "0.41",
                         "± 0.10", {near(cs, n4, "heel_energy_dissipated_fraction", 0.41, 0.10, 3)}));
+}
+
+// A stiff Achilles tendon, the Gefen fascia and the fascia cross-section.
+void tendon_and_fascia_claims(const Cases& cs, std::vector<StudyClaim>& out) {
+  const std::string n4 = "nominal_4seg", n3 = "nominal_3seg";
   for (const auto& [cond, base] : std::vector<std::pair<std::string, std::string>>{
            {"stiff_achilles_4seg", n4}, {"stiff_achilles_3seg", n3}})
     out.push_back(combine(cond, "stiff Achilles tendon (" + base + "): less mid-stance ankle dorsiflexion, less tendon "
@@ -291,6 +300,11 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
                           "power rise",
                           "monotone", "strictly monotone over the four areas", k));
   }
+}
+
+// Without the intrinsic muscle, with its strength changed, and a softer arch.
+void intrinsic_muscle_claims(const Cases& cs, std::vector<StudyClaim>& out) {
+  const std::string n4 = "nominal_4seg";
   out.push_back(combine("no_intrinsic",
                         "no intrinsic muscle: more stance knee flexion, earlier ankle dorsiflexion, midtarsal and MTP "
                         "nearly unchanged, lower push-off ankle moment and triceps surae activation",
@@ -322,6 +336,11 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
                           "Achilles tendon energy, lower push-off power",
                           "−18 %; lower", "± 10 percentage points; direction", k));
   }
+}
+
+// Insoles in walking and running, and the nerve block of the intrinsic muscle.
+void insole_and_nerve_block_claims(const Cases& cs, std::vector<StudyClaim>& out) {
+  const std::string n4 = "nominal_4seg";
   out.push_back(combine("insole_walking", "insole (walking): reduced midtarsal motion, cost of transport +0.5 %",
                         "less; +0.5 % (measured: no change)", "direction; ± 1 percentage point",
                         {direction(cs, "insole_walking", n4, "midtarsal_range_stance_deg", -1, 1),
@@ -352,19 +371,34 @@ std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>
                          relative_change(cs, "nerve_block", n4, "mtp_quasi_stiffness_late_stance_Nm_per_rad", -6.0, 4.0),
                          relative_change(cs, "nerve_block", n4, "peak_plantar_fascia_force_N", 18.0, 8.0),
                          near(cs, "nerve_block", "peak_fascia_plus_intrinsic_force_bw", 2.0, 0.5)}));
-  {
-    Check c;
-    std::string t;
-    for (const char* name : {"nominal_4seg", "nominal_3seg"}) {
-      const auto s = cs.report_value(name, "solve_time_s");
-      t += std::string(t.empty() ? "" : ", ") + name + " " + (s ? fixed(*s / 60.0, 1) + " min" : std::string("n/a"));
-    }
-    c.text = t;
-    c.why_not = "another machine, solver build and mesh: times are reported, not compared";
-    out.push_back(combine("simulation_time", "simulation time", "4 h 12 min (4-segment), 3 h 50 min (3-segment), 2-6 h "
-                                                                 "for the alternatives",
-                          "", {c}));
+}
+
+// The simulation time: reported, not compared.
+void simulation_time_claim(const Cases& cs, std::vector<StudyClaim>& out) {
+  Check c;
+  std::string t;
+  for (const char* name : {"nominal_4seg", "nominal_3seg"}) {
+    const auto s = cs.report_value(name, "solve_time_s");
+    t += std::string(t.empty() ? "" : ", ") + name + " " + (s ? fixed(*s / 60.0, 1) + " min" : std::string("n/a"));
   }
+  c.text = t;
+  c.why_not = "another machine, solver build and mesh: times are reported, not compared";
+  out.push_back(combine("simulation_time", "simulation time", "4 h 12 min (4-segment), 3 h 50 min (3-segment), 2-6 h "
+                                                               "for the alternatives",
+                        "", {c}));
+}
+
+}  // namespace
+
+std::vector<StudyClaim> evaluate_paper_claims(const std::vector<StudyCaseRecord>& records) {
+  const Cases cs(records);
+  std::vector<StudyClaim> out;
+  nominal_claims(cs, out);
+  contact_claims(cs, out);
+  tendon_and_fascia_claims(cs, out);
+  intrinsic_muscle_claims(cs, out);
+  insole_and_nerve_block_claims(cs, out);
+  simulation_time_claim(cs, out);
   return out;
 }
 
@@ -421,6 +455,14 @@ std::string gait_study_markdown(const json& r) {
       << (c["message"].get<std::string>().empty() ? "" : " (" + c["message"].get<std::string>() + ")") << " | "
       << (c.contains("iterations") ? std::to_string(c["iterations"].get<int>()) : "n/a") << " | "
       << num(c.value("solve_time_s", json()), 1) << " | " << num(c.value("objective", json()), 4) << " |\n";
+  }
+  if (r.contains("mesh_comparison")) {
+    const json& m = r["mesh_comparison"];
+    if (m.contains("not_compared"))
+      s << "\n## Mesh\n\n" << m["case"].get<std::string>() << " not compared with its solution at another mesh: "
+        << m["not_compared"].get<std::string>() << ".\n";
+    else
+      s << "\n" << mesh_comparison_markdown(m);
   }
   s << "\n## Quantities per case\n\nRight leg, over the cycle from right initial contact; definitions in "
        "docs/gait-study.md. A value of a case that did not converge is in italics.\n\n| quantity |";
