@@ -191,43 +191,27 @@ std::vector<std::string> algorithm_names() {
   return out;
 }
 
-FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_results) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const AlgorithmName& algorithm = find_algorithm(req.options.algorithm);
-  if (req.parameters.empty()) throw InputError("command line", "--param", "", "at least one parameter is needed");
-  if (req.options.max_evals < 1)
-    throw InputError("command line", "--max-evals", std::to_string(req.options.max_evals), "must be >= 1");
-  const std::vector<Target> targets = resolve_targets(req.experiments, req.target_tokens);
-  const TargetSet set(req.settings, req.experiments, targets);
-  const Model& model = set.base_model();
-  check_law_choices(model, req.laws);
-  std::vector<FitParameter> params = req.parameters;
-  for (FitParameter& p : params) check_fit_parameter(model, req.laws, p);
-  check_distinct(params);
+namespace {
 
-  FitResult r;
-  r.algorithm = algorithm.name;
-  Objective objective(set, model, params, law_choice_edits(model, req.laws));
+// The candidate at the start and at both bounds must load: a bad table or parameter is a named
+// error now, not a penalty in every evaluation.
+void check_corners_load(const StudySettings& settings, const Objective& objective,
+                        const std::vector<FitParameter>& params) {
   const std::size_t n = params.size();
-  {
-    // The candidate at the start and at both bounds must load: a bad table or parameter is a
-    // named error now, not a penalty in every evaluation.
-    for (int corner = 0; corner < 3; ++corner) {
-      std::vector<double> p(n);
-      for (std::size_t j = 0; j < n; ++j)
-        p[j] = corner == 0 ? params[j].start : corner == 1 ? params[j].lo : params[j].hi;
-      load_edited_model(req.settings, objective.edits(p));
-    }
+  for (int corner = 0; corner < 3; ++corner) {
+    std::vector<double> p(n);
+    for (std::size_t j = 0; j < n; ++j)
+      p[j] = corner == 0 ? params[j].start : corner == 1 ? params[j].lo : params[j].hi;
+    load_edited_model(settings, objective.edits(p));
   }
+}
 
-  // Start.
-  std::vector<double> start(n), u0(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    start[j] = params[j].start;
-    u0[j] = (params[j].start - params[j].lo) / (params[j].hi - params[j].lo);
-  }
-
-  // Optimise in u.
+// NLopt in the scaled parameters u in [0, 1] from `u0` (physical `start`): the start's evaluation,
+// the optimiser's outcome and its time go into `r`; returns the best point evaluated.
+std::vector<double> optimise(const FitRequest& req, const AlgorithmName& algorithm, Objective& objective,
+                             const std::vector<FitParameter>& params, const std::vector<double>& start,
+                             const std::vector<double>& u0, FitResult& r) {
+  const std::size_t n = params.size();
   NloptData data{&objective, &params, &r, start, HUGE_VAL};
   nlopt::srand(req.options.seed);
   nlopt::opt opt(algorithm.id, static_cast<unsigned>(n));
@@ -265,20 +249,17 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
     r.nlopt_result = std::string("FAILURE: ") + e.what() + " (best point kept)";
   }
   r.optimiser_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_opt).count();
-  const std::vector<double> best = data.best_p;
-  r.best = objective(best);
-  r.fitted_edits = objective.edits(best);
-  // Analysis.
-  int analysis_solves = 0;
-  auto eval = [&](const std::vector<double>& p) {
-    bool solved = false;
-    const Evaluation& ev = objective(p, &solved);
-    analysis_solves += solved;
-    return ev;
-  };
-  r.parameters.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    ParameterReport& pr = r.parameters[j];
+  return data.best_p;
+}
+
+// Each parameter at the optimum, scaled, and whether it sits at a bound (the analysis fills in
+// the rest).
+std::vector<ParameterReport> parameter_reports(const std::vector<FitParameter>& params,
+                                               const std::vector<double>& best,
+                                               const std::vector<double>& u0) {
+  std::vector<ParameterReport> out(params.size());
+  for (std::size_t j = 0; j < params.size(); ++j) {
+    ParameterReport& pr = out[j];
     pr.parameter = params[j];
     pr.fitted = best[j];
     const double width = params[j].hi - params[j].lo;
@@ -288,97 +269,111 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
     pr.curvature_scaled = pr.curvature = pr.relative_change_for_10pct = kNaN;
     pr.relative_change_for_10pct_profile = kNaN;
   }
-  r.reproduce_laws = reproduce_laws(req, r, model);
-  if (req.options.analyse) {
-    const double h = req.options.curvature_step;
-    // Stencil centre: the optimum, moved inside [h, 1 - h] when it sits at a bound.
-    std::vector<double> c(n);
-    for (std::size_t j = 0; j < n; ++j) c[j] = std::clamp(r.parameters[j].scaled_fitted, h, 1 - h);
-    auto at = [&](const std::vector<double>& du) {
-      std::vector<double> uu(n);
-      for (std::size_t j = 0; j < n; ++j) uu[j] = c[j] + du[j];
-      return eval(physical(params, uu.data())).objective;
-    };
-    const double f0 = at(std::vector<double>(n, 0.0));
-    std::vector<double> fp(n), fm(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      std::vector<double> du(n, 0.0);
-      du[j] = h;
-      fp[j] = at(du);
-      du[j] = -h;
-      fm[j] = at(du);
-      ParameterReport& pr = r.parameters[j];
-      const double width = params[j].hi - params[j].lo;
-      pr.curvature_scaled = (fp[j] - 2 * f0 + fm[j]) / (h * h);
-      pr.curvature = pr.curvature_scaled / (width * width);
-      if (r.best.objective > 0 && pr.curvature > 0 && pr.fitted != 0)
-        pr.relative_change_for_10pct =
-            std::sqrt(0.2 * r.best.objective / pr.curvature) / std::abs(pr.fitted);
-    }
-    if (n >= 2 && n <= 4) {
-      r.hessian_scaled.assign(n, std::vector<double>(n, 0.0));
-      for (std::size_t i = 0; i < n; ++i) {
-        r.hessian_scaled[i][i] = r.parameters[i].curvature_scaled;
-        for (std::size_t j = 0; j < i; ++j) {
-          auto corner = [&](double si, double sj) {
-            std::vector<double> du(n, 0.0);
-            du[i] = si * h, du[j] = sj * h;
-            return at(du);
-          };
-          const double hij =
-              (corner(1, 1) - corner(1, -1) - corner(-1, 1) + corner(-1, -1)) / (4 * h * h);
-          r.hessian_scaled[i][j] = r.hessian_scaled[j][i] = hij;
-        }
-      }
-    }
-    // One-parameter profiles about the optimum (may leave [lo, hi], never the law's range).
-    for (std::size_t j = 0; j < n; ++j) {
-      ParameterReport& pr = r.parameters[j];
-      for (double d : req.options.profile) {
-        ProfilePoint pp;
-        pp.relative_change = d;
-        pp.value = best[j] * (1 + d);
-        const FitParameter& fp_j = params[j];
-        const bool ok = pp.value <= fp_j.law_max && pp.value >= fp_j.law_min;
-        if (!ok) {
-          pp.objective = kNaN;
-        } else {
-          std::vector<double> p = best;
-          p[j] = pp.value;
-          const Evaluation& ev = eval(p);
-          pp.objective = ev.objective;
-          pp.penalised = ev.penalised;
-        }
-        pr.profile.push_back(pp);
-      }
-      // Least squares of J - J* = b d + c d^2 over the usable profile points.
-      double s2 = 0, s3 = 0, s4 = 0, t1 = 0, t2 = 0;
-      int used = 0;
-      for (const ProfilePoint& pp : pr.profile) {
-        if (!std::isfinite(pp.objective) || pp.penalised) continue;
-        const double d = pp.relative_change, y = pp.objective - r.best.objective;
-        s2 += d * d, s3 += d * d * d, s4 += d * d * d * d, t1 += d * y, t2 += d * d * y;
-        ++used;
-      }
-      const double det = s2 * s4 - s3 * s3;
-      if (used >= 2 && det > 0) {
-        const double c2 = (s2 * t2 - s3 * t1) / det;
-        if (c2 > 0 && r.best.objective > 0)
-          pr.relative_change_for_10pct_profile = std::sqrt(0.1 * r.best.objective / c2);
+  return out;
+}
+
+// The analysis' evaluations of the objective, counted when they had to be solved.
+struct AnalysisObjective {
+  Objective& objective;
+  int solves = 0;
+  Evaluation operator()(const std::vector<double>& p) {
+    bool solved = false;
+    const Evaluation& ev = objective(p, &solved);
+    solves += solved;
+    return ev;
+  }
+};
+
+// Curvature of J in each scaled parameter by central differences of step h, and for 2..4
+// parameters the scaled Hessian.
+void curvature_analysis(double h, const std::vector<FitParameter>& params, AnalysisObjective& eval,
+                        FitResult& r) {
+  const std::size_t n = params.size();
+  // Stencil centre: the optimum, moved inside [h, 1 - h] when it sits at a bound.
+  std::vector<double> c(n);
+  for (std::size_t j = 0; j < n; ++j) c[j] = std::clamp(r.parameters[j].scaled_fitted, h, 1 - h);
+  auto at = [&](const std::vector<double>& du) {
+    std::vector<double> uu(n);
+    for (std::size_t j = 0; j < n; ++j) uu[j] = c[j] + du[j];
+    return eval(physical(params, uu.data())).objective;
+  };
+  const double f0 = at(std::vector<double>(n, 0.0));
+  std::vector<double> fp(n), fm(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    std::vector<double> du(n, 0.0);
+    du[j] = h;
+    fp[j] = at(du);
+    du[j] = -h;
+    fm[j] = at(du);
+    ParameterReport& pr = r.parameters[j];
+    const double width = params[j].hi - params[j].lo;
+    pr.curvature_scaled = (fp[j] - 2 * f0 + fm[j]) / (h * h);
+    pr.curvature = pr.curvature_scaled / (width * width);
+    if (r.best.objective > 0 && pr.curvature > 0 && pr.fitted != 0)
+      pr.relative_change_for_10pct =
+          std::sqrt(0.2 * r.best.objective / pr.curvature) / std::abs(pr.fitted);
+  }
+  if (n >= 2 && n <= 4) {
+    r.hessian_scaled.assign(n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i < n; ++i) {
+      r.hessian_scaled[i][i] = r.parameters[i].curvature_scaled;
+      for (std::size_t j = 0; j < i; ++j) {
+        auto corner = [&](double si, double sj) {
+          std::vector<double> du(n, 0.0);
+          du[i] = si * h, du[j] = sj * h;
+          return at(du);
+        };
+        const double hij =
+            (corner(1, 1) - corner(1, -1) - corner(-1, 1) + corner(-1, -1)) / (4 * h * h);
+        r.hessian_scaled[i][j] = r.hessian_scaled[j][i] = hij;
       }
     }
   }
-  // The fitted model's results (one more run: CSVs and the check that the fit repeats).
-  if (best_results) {
-    set.evaluate(r.fitted_edits, best_results);
-    ++analysis_solves;
+}
+
+// One-parameter profile about the optimum (may leave [lo, hi], never the law's range), and the
+// relative change that raises J by 10 % from the fit J - J* = b d + c d^2 to it.
+void profile_parameter(const std::vector<double>& profile, const std::vector<FitParameter>& params,
+                       const std::vector<double>& best, std::size_t j, AnalysisObjective& eval,
+                       FitResult& r) {
+  ParameterReport& pr = r.parameters[j];
+  for (double d : profile) {
+    ProfilePoint pp;
+    pp.relative_change = d;
+    pp.value = best[j] * (1 + d);
+    const FitParameter& fp_j = params[j];
+    const bool ok = pp.value <= fp_j.law_max && pp.value >= fp_j.law_min;
+    if (!ok) {
+      pp.objective = kNaN;
+    } else {
+      std::vector<double> p = best;
+      p[j] = pp.value;
+      const Evaluation& ev = eval(p);
+      pp.objective = ev.objective;
+      pp.penalised = ev.penalised;
+    }
+    pr.profile.push_back(pp);
   }
-  r.analysis_evaluations = analysis_solves;
-  r.penalised_evaluations = objective.penalised;
-  r.sweeps = objective.sweeps;
-  r.load_points = objective.load_points;
-  r.substeps = objective.substeps;
-  r.failed_points = objective.failed_points;
+  // Least squares of J - J* = b d + c d^2 over the usable profile points.
+  double s2 = 0, s3 = 0, s4 = 0, t1 = 0, t2 = 0;
+  int used = 0;
+  for (const ProfilePoint& pp : pr.profile) {
+    if (!std::isfinite(pp.objective) || pp.penalised) continue;
+    const double d = pp.relative_change, y = pp.objective - r.best.objective;
+    s2 += d * d, s3 += d * d * d, s4 += d * d * d * d, t1 += d * y, t2 += d * d * y;
+    ++used;
+  }
+  const double det = s2 * s4 - s3 * s3;
+  if (used >= 2 && det > 0) {
+    const double c2 = (s2 * t2 - s3 * t1) / det;
+    if (c2 > 0 && r.best.objective > 0)
+      pr.relative_change_for_10pct_profile = std::sqrt(0.1 * r.best.objective / c2);
+  }
+}
+
+// What the fit could not deliver: targets not compared at the optimum, the fitted model's failed
+// points, an optimiser failure.
+void add_fit_shortfalls(const std::vector<ExperimentResult>* best_results, FitResult& r) {
   for (const TargetEvaluation& te : r.best.targets)
     if (!te.compared) r.shortfalls.push_back({"fit target " + te.target + " at the fitted parameters", te.error});
   if (best_results)
@@ -390,6 +385,60 @@ FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_res
                                         number_text(p.load) + " N",
                                     p.status});
   if (r.nlopt_result.starts_with("FAILURE")) r.shortfalls.push_back({"optimiser", r.nlopt_result});
+}
+
+}  // namespace
+
+FitResult run_fit(const FitRequest& req, std::vector<ExperimentResult>* best_results) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const AlgorithmName& algorithm = find_algorithm(req.options.algorithm);
+  if (req.parameters.empty()) throw InputError("command line", "--param", "", "at least one parameter is needed");
+  if (req.options.max_evals < 1)
+    throw InputError("command line", "--max-evals", std::to_string(req.options.max_evals), "must be >= 1");
+  const std::vector<Target> targets = resolve_targets(req.experiments, req.target_tokens);
+  const TargetSet set(req.settings, req.experiments, targets);
+  const Model& model = set.base_model();
+  check_law_choices(model, req.laws);
+  std::vector<FitParameter> params = req.parameters;
+  for (FitParameter& p : params) check_fit_parameter(model, req.laws, p);
+  check_distinct(params);
+
+  FitResult r;
+  r.algorithm = algorithm.name;
+  Objective objective(set, model, params, law_choice_edits(model, req.laws));
+  const std::size_t n = params.size();
+  check_corners_load(req.settings, objective, params);
+
+  // Start.
+  std::vector<double> start(n), u0(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    start[j] = params[j].start;
+    u0[j] = (params[j].start - params[j].lo) / (params[j].hi - params[j].lo);
+  }
+  const std::vector<double> best = optimise(req, algorithm, objective, params, start, u0, r);
+  r.best = objective(best);
+  r.fitted_edits = objective.edits(best);
+
+  // Analysis.
+  AnalysisObjective eval{objective};
+  r.parameters = parameter_reports(params, best, u0);
+  r.reproduce_laws = reproduce_laws(req, r, model);
+  if (req.options.analyse) {
+    curvature_analysis(req.options.curvature_step, params, eval, r);
+    for (std::size_t j = 0; j < n; ++j) profile_parameter(req.options.profile, params, best, j, eval, r);
+  }
+  // The fitted model's results (one more run: CSVs and the check that the fit repeats).
+  if (best_results) {
+    set.evaluate(r.fitted_edits, best_results);
+    ++eval.solves;
+  }
+  r.analysis_evaluations = eval.solves;
+  r.penalised_evaluations = objective.penalised;
+  r.sweeps = objective.sweeps;
+  r.load_points = objective.load_points;
+  r.substeps = objective.substeps;
+  r.failed_points = objective.failed_points;
+  add_fit_shortfalls(best_results, r);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
