@@ -305,27 +305,26 @@ Eigen::VectorXd sample_weights(const CoordinateTrajectory& t) {
   return w / w.sum();
 }
 
-void differentiate(CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options) {
-  const Eigen::Index n = t.time.size(), nc = t.q.cols();
-  const double dt = (t.time[n - 1] - t.time[0]) / static_cast<double>(n - 1);
-  const Sampling sampling = sampling_of(t.time);
+namespace {
+
+// Periodic as asked, or (auto) when every coordinate but the horizontal pelvis translations
+// closes the cycle.
+bool trajectory_is_periodic(const CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options,
+                            bool duplicate_end, const Sampling& sampling) {
   bool periodic = options.periodic == Periodicity::kYes;
-  const bool duplicate_end = ends_on_the_first_sample(t.q, model, options.forward_coordinate, sampling);
   if (options.periodic == Periodicity::kAuto) {
     periodic = true;
-    for (Eigen::Index c = 0; c < nc; ++c)
+    for (Eigen::Index c = 0; c < t.q.cols(); ++c)
       if (model.coordinates[c].name != options.forward_coordinate &&
           model.coordinates[c].name != options.lateral_coordinate && !closes(t.q.col(c), duplicate_end, sampling))
         periodic = false;
   }
-  t.periodic = periodic;
-  t.qdot.resize(n, nc);
-  t.qddot.resize(n, nc);
-  t.sample_rate_hz = 1.0 / dt;
-  t.evenly_sampled = true;
-  for (Eigen::Index i = 0; i + 1 < n; ++i)
-    if (std::abs(t.time[i + 1] - t.time[i] - dt) > 0.01 * dt) t.evenly_sampled = false;
-  // A prediction's cycle at its collocation points (uneven steps) is smooth: not filtered.
+  return periodic;
+}
+
+// Whether the fixed-cutoff filter applies (a prediction's cycle at its collocation points, uneven
+// steps, is smooth: not filtered); if it does, the samples and the cutoff are checked.
+bool fixed_filter_applies(const CoordinateTrajectory& t, const TrajectoryOptions& options) {
   const bool fixed_filter = !options.filter_auto && options.filter_cutoff_hz > 0 &&
                             !(t.from_prediction && !t.evenly_sampled);
   if (fixed_filter) {
@@ -339,27 +338,131 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
                        "0.45 times the sampling rate of " + t.file + " (" +
                            number(0.45 * t.sample_rate_hz) + " Hz)");
   }
+  return fixed_filter;
+}
+
+// Low-pass of the columns of x at their cutoffs (t.filter_cutoff_hz; with --filter auto chosen
+// here by Winter's residual analysis), with the filter `lowpass` (periodic or not).
+template <typename Lowpass>
+void filter_columns(CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options,
+                    const Eigen::VectorXd& knots, Eigen::MatrixXd& x, Lowpass lowpass) {
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    if (model.coordinates[static_cast<std::size_t>(c)].locked) {
+      t.filter_cutoff_hz[static_cast<std::size_t>(c)] = 0;
+      continue;
+    }
+    auto one = [&](const Eigen::VectorXd& v, double fc) -> Eigen::VectorXd {
+      return lowpass(knots, Eigen::MatrixXd(v), fc).col(0);
+    };
+    if (options.filter_auto) {
+      if (!t.evenly_sampled || t.from_prediction) continue;
+      const auto ra = signal::residual_analysis(x.col(c), t.sample_rate_hz, one);
+      t.filter_cutoff_hz[static_cast<std::size_t>(c)] = ra.cutoff_hz.value_or(0.0);
+    }
+    const double fc = t.filter_cutoff_hz[static_cast<std::size_t>(c)];
+    if (fc > 0) x.col(c) = one(x.col(c), fc);
+  }
+}
+
+// Periodic: m samples of one cycle (the last one dropped when it repeats the first), filtered
+// and splined with periodic ends after each coordinate's closure mismatch is taken out as a
+// linear ramp (its rate added back to the speed).
+void spline_one_cycle(CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options,
+                      bool duplicate_end, const Sampling& sampling, double dt, std::ostringstream& method) {
+  const Eigen::Index n = t.time.size(), nc = t.q.cols();
+  const Eigen::Index m = duplicate_end ? n - 1 : n;
+  t.cycle_samples = m;
+  t.period_s = sampling.even ? dt * static_cast<double>(m)
+                             : t.time[n - 1] - t.time[0] + (duplicate_end ? 0.0 : sampling.closing_step);
+  // Knots: the m samples and the cycle's end at t_0 + T with the first value (after the ramp
+  // is taken out).
+  Eigen::VectorXd knots(m + 1);
+  knots.head(m) = t.time.head(m);
+  knots[m] = t.time[0] + t.period_s;
+  Eigen::MatrixXd periodic_part(m + 1, nc);
+  Eigen::VectorXd ramp_rate(nc);
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const Eigen::VectorXd x = t.q.col(c).head(m);
+    ramp_rate[c] = seam_ramp_rate(x, t.period_s, sampling);
+    for (Eigen::Index i = 0; i < m; ++i) periodic_part(i, c) = x[i] - ramp_rate[c] * (t.time[i] - t.time[0]);
+    periodic_part(m, c) = periodic_part(0, c);
+  }
+  filter_columns(t, model, options, knots, periodic_part,
+                 [](const Eigen::VectorXd& k, const Eigen::MatrixXd& v, double fc) {
+                   return signal::lowpass_zero_phase_periodic(k, v, fc);
+                 });
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const signal::CubicSpline s(knots, periodic_part.col(c), signal::SplineEnds::kPeriodic);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto v = s.evaluate(t.time[i]);
+      t.q(i, c) = v.value + ramp_rate[c] * (t.time[i] - t.time[0]);
+      t.qdot(i, c) = v.first_derivative + ramp_rate[c];
+      t.qddot(i, c) = v.second_derivative;
+    }
+  }
+  method << "a periodic cubic spline over one cycle of " << t.period_s
+         << " s (each coordinate's closure mismatch taken out as a linear ramp and its rate "
+            "added back to the speed)";
+}
+
+// Not periodic: every sample, filtered and splined with not-a-knot ends.
+void spline_open_trajectory(CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options,
+                            std::ostringstream& method) {
+  const Eigen::Index n = t.time.size(), nc = t.q.cols();
+  Eigen::MatrixXd x = t.q;
+  filter_columns(t, model, options, t.time, x, [](const Eigen::VectorXd& k, const Eigen::MatrixXd& v, double fc) {
+    return signal::lowpass_zero_phase(k, v, fc);
+  });
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const signal::CubicSpline s(t.time, x.col(c), signal::SplineEnds::kNotAKnot);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto v = s.evaluate(t.time[i]);
+      t.q(i, c) = v.value;
+      t.qdot(i, c) = v.first_derivative;
+      t.qddot(i, c) = v.second_derivative;
+    }
+  }
+  method << "a cubic spline with not-a-knot ends (not periodic: the trajectory does not close "
+            "one cycle)";
+}
+
+// The residual analysis' outcome, for the method text: how many coordinates were low-passed and
+// the range of their cutoffs.
+std::string filtered_columns_text(const CoordinateTrajectory& t, Eigen::Index nc) {
+  int filtered = 0;
+  double lo = HUGE_VAL, hi = 0;
+  for (double fc : t.filter_cutoff_hz)
+    if (fc > 0) {
+      ++filtered;
+      lo = std::min(lo, fc);
+      hi = std::max(hi, fc);
+    }
+  std::ostringstream f;
+  if (filtered == 0) f << "no coordinate has noise to remove: none filtered";
+  else
+    f << filtered << " of " << nc << " coordinates low-passed (2nd-order Butterworth forward and "
+      << "backward) at " << lo << " to " << hi << " Hz, the others not filtered";
+  return f.str();
+}
+
+}  // namespace
+
+void differentiate(CoordinateTrajectory& t, const Model& model, const TrajectoryOptions& options) {
+  const Eigen::Index n = t.time.size(), nc = t.q.cols();
+  const double dt = (t.time[n - 1] - t.time[0]) / static_cast<double>(n - 1);
+  const Sampling sampling = sampling_of(t.time);
+  const bool duplicate_end = ends_on_the_first_sample(t.q, model, options.forward_coordinate, sampling);
+  const bool periodic = trajectory_is_periodic(t, model, options, duplicate_end, sampling);
+  t.periodic = periodic;
+  t.qdot.resize(n, nc);
+  t.qddot.resize(n, nc);
+  t.sample_rate_hz = 1.0 / dt;
+  t.evenly_sampled = true;
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+    if (std::abs(t.time[i + 1] - t.time[i] - dt) > 0.01 * dt) t.evenly_sampled = false;
+  const bool fixed_filter = fixed_filter_applies(t, options);
   // The cutoff of each coordinate (0: not filtered).
   t.filter_cutoff_hz.assign(static_cast<std::size_t>(nc), fixed_filter ? options.filter_cutoff_hz : 0.0);
-  // Low-pass of the columns of x at their cutoffs, with the filter `lowpass` (periodic or not).
-  auto filter_columns = [&](const Eigen::VectorXd& knots, Eigen::MatrixXd& x, auto lowpass) {
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      if (model.coordinates[static_cast<std::size_t>(c)].locked) {
-        t.filter_cutoff_hz[static_cast<std::size_t>(c)] = 0;
-        continue;
-      }
-      auto one = [&](const Eigen::VectorXd& v, double fc) -> Eigen::VectorXd {
-        return lowpass(knots, Eigen::MatrixXd(v), fc).col(0);
-      };
-      if (options.filter_auto) {
-        if (!t.evenly_sampled || t.from_prediction) continue;
-        const auto ra = signal::residual_analysis(x.col(c), t.sample_rate_hz, one);
-        t.filter_cutoff_hz[static_cast<std::size_t>(c)] = ra.cutoff_hz.value_or(0.0);
-      }
-      const double fc = t.filter_cutoff_hz[static_cast<std::size_t>(c)];
-      if (fc > 0) x.col(c) = one(x.col(c), fc);
-    }
-  };
   std::ostringstream method;
   if (options.filter_auto) {
     method << "cutoffs chosen per coordinate by Winter's residual analysis ("
@@ -371,57 +474,10 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
     method << "2nd-order Butterworth low-pass at " << options.filter_cutoff_hz
            << " Hz forward and backward, then ";
   }
-  if (periodic) {
-    // m samples of one cycle (the last one dropped when it repeats the first), period m dt.
-    const Eigen::Index m = duplicate_end ? n - 1 : n;
-    t.cycle_samples = m;
-    t.period_s = sampling.even ? dt * static_cast<double>(m)
-                               : t.time[n - 1] - t.time[0] + (duplicate_end ? 0.0 : sampling.closing_step);
-    // Knots: the m samples and the cycle's end at t_0 + T with the first value (after the ramp
-    // is taken out).
-    Eigen::VectorXd knots(m + 1);
-    knots.head(m) = t.time.head(m);
-    knots[m] = t.time[0] + t.period_s;
-    Eigen::MatrixXd periodic_part(m + 1, nc);
-    Eigen::VectorXd ramp_rate(nc);
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      const Eigen::VectorXd x = t.q.col(c).head(m);
-      ramp_rate[c] = seam_ramp_rate(x, t.period_s, sampling);
-      for (Eigen::Index i = 0; i < m; ++i) periodic_part(i, c) = x[i] - ramp_rate[c] * (t.time[i] - t.time[0]);
-      periodic_part(m, c) = periodic_part(0, c);
-    }
-    filter_columns(knots, periodic_part, [](const Eigen::VectorXd& k, const Eigen::MatrixXd& v, double fc) {
-      return signal::lowpass_zero_phase_periodic(k, v, fc);
-    });
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      const signal::CubicSpline s(knots, periodic_part.col(c), signal::SplineEnds::kPeriodic);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const auto v = s.evaluate(t.time[i]);
-        t.q(i, c) = v.value + ramp_rate[c] * (t.time[i] - t.time[0]);
-        t.qdot(i, c) = v.first_derivative + ramp_rate[c];
-        t.qddot(i, c) = v.second_derivative;
-      }
-    }
-    method << "a periodic cubic spline over one cycle of " << t.period_s
-           << " s (each coordinate's closure mismatch taken out as a linear ramp and its rate "
-              "added back to the speed)";
-  } else {
-    Eigen::MatrixXd x = t.q;
-    filter_columns(t.time, x, [](const Eigen::VectorXd& k, const Eigen::MatrixXd& v, double fc) {
-      return signal::lowpass_zero_phase(k, v, fc);
-    });
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      const signal::CubicSpline s(t.time, x.col(c), signal::SplineEnds::kNotAKnot);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const auto v = s.evaluate(t.time[i]);
-        t.q(i, c) = v.value;
-        t.qdot(i, c) = v.first_derivative;
-        t.qddot(i, c) = v.second_derivative;
-      }
-    }
-    method << "a cubic spline with not-a-knot ends (not periodic: the trajectory does not close "
-              "one cycle)";
-  }
+  if (periodic)
+    spline_one_cycle(t, model, options, duplicate_end, sampling, dt, method);
+  else
+    spline_open_trajectory(t, model, options, method);
   // A locked coordinate does not move.
   for (Eigen::Index c = 0; c < nc; ++c)
     if (model.coordinates[c].locked) {
@@ -430,22 +486,7 @@ void differentiate(CoordinateTrajectory& t, const Model& model, const Trajectory
       t.qddot.col(c).setZero();
     }
   std::string text = method.str();
-  if (const auto at = text.find("@FILTERED@"); at != std::string::npos) {
-    int filtered = 0;
-    double lo = HUGE_VAL, hi = 0;
-    for (double fc : t.filter_cutoff_hz)
-      if (fc > 0) {
-        ++filtered;
-        lo = std::min(lo, fc);
-        hi = std::max(hi, fc);
-      }
-    std::ostringstream f;
-    if (filtered == 0) f << "no coordinate has noise to remove: none filtered";
-    else
-      f << filtered << " of " << nc << " coordinates low-passed (2nd-order Butterworth forward and "
-        << "backward) at " << lo << " to " << hi << " Hz, the others not filtered";
-    text.replace(at, 10, f.str());
-  }
+  if (const auto at = text.find("@FILTERED@"); at != std::string::npos) text.replace(at, 10, filtered_columns_text(t, nc));
   t.method = text;
 }
 
