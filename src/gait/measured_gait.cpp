@@ -199,38 +199,56 @@ std::vector<double> resample_cycle(std::span<const double> t, std::span<const do
   return out;
 }
 
-json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, double mass, double period) {
-  json out = {{"measured", meas.dir.string()},
-              {"toe_off_percent", meas.percent.empty() ? 0.0 : meas.percent[static_cast<std::size_t>(meas.toe_off_sample)]},
-              {"stance", "measured samples 0 to " + std::to_string(meas.toe_off_sample - 1) +
-                             " (right toe-off: the first sample with vertical GRF under 1 % BW)"},
-              {"ncc", "normalised cross-correlation at zero lag (Pearson's r)"},
-              {"notes",
-               json::array({"the simulated curve is interpolated at the measured samples' percent of its own cycle "
-                            "(both from right initial contact)",
-                            "measured ankle: a foot without a midtarsal joint (gait2392-type model)",
-                            "measured moments and powers over the predicted model's body mass (the same subject)",
-                            "GRF in % BW; the measured cycle mean is 45.9 % BW (its normalising weight is not the "
-                            "model's)",
-                            "EMG mean scaled so that its peak equals the simulated activation's peak"})}};
-  json rows = json::array(), missing = json::array();
-  const StorageTable mot = read_storage(case_dir / "gait.mot");
-  std::vector<bool> stance(meas.percent.size()), swing(meas.percent.size());
-  for (std::size_t i = 0; i < meas.percent.size(); ++i) {
-    stance[i] = static_cast<int>(i) < meas.toe_off_sample;
-    swing[i] = !stance[i];
+namespace {
+
+// What a comparison with the measured walking says about itself.
+json comparison_header(const MeasuredGait& meas) {
+  return {{"measured", meas.dir.string()},
+          {"toe_off_percent", meas.percent.empty() ? 0.0 : meas.percent[static_cast<std::size_t>(meas.toe_off_sample)]},
+          {"stance", "measured samples 0 to " + std::to_string(meas.toe_off_sample - 1) +
+                         " (right toe-off: the first sample with vertical GRF under 1 % BW)"},
+          {"ncc", "normalised cross-correlation at zero lag (Pearson's r)"},
+          {"notes",
+           json::array({"the simulated curve is interpolated at the measured samples' percent of its own cycle "
+                        "(both from right initial contact)",
+                        "measured ankle: a foot without a midtarsal joint (gait2392-type model)",
+                        "measured moments and powers over the predicted model's body mass (the same subject)",
+                        "GRF in % BW; the measured cycle mean is 45.9 % BW (its normalising weight is not the "
+                        "model's)",
+                        "EMG mean scaled so that its peak equals the simulated activation's peak"})}};
+}
+
+const MeasuredSeries* find_series(const std::map<std::string, MeasuredSeries>& s, const std::string& k) {
+  const auto it = s.find(k);
+  return it == s.end() ? nullptr : &it->second;
+}
+
+// The rows of a comparison: per quantity the agreement in stance and in swing, and what could not
+// be compared.
+class Comparison {
+ public:
+  Comparison(const MeasuredGait& meas, double period) : meas_(meas), period_(period) {
+    stance_.resize(meas.percent.size());
+    swing_.resize(meas.percent.size());
+    for (std::size_t i = 0; i < meas.percent.size(); ++i) {
+      stance_[i] = static_cast<int>(i) < meas.toe_off_sample;
+      swing_[i] = !stance_[i];
+    }
   }
-  const auto add = [&](const std::string& quantity, const std::string& unit, const StorageTable& table,
-                       const std::string& column, double scale, const MeasuredSeries* m, const std::string& mcol,
-                       double mscale, bool scale_to_peak) {
+
+  // `column` of `table` times `scale` against the measured mean `m` times `mscale` (scaled to
+  // the simulated peak when `scale_to_peak`), at the measured samples.
+  void add(const std::string& quantity, const std::string& unit, const StorageTable& table,
+           const std::string& column, double scale, const MeasuredSeries* m, const std::string& mcol,
+           double mscale, bool scale_to_peak) {
     if (!m || !table.find_column(column)) {
-      missing.push_back(quantity + " (" + column + " / " + mcol + ")");
+      not_compared.push_back(quantity + " (" + column + " / " + mcol + ")");
       return;
     }
     const Eigen::VectorXd t = table.time(), y = table.column(column) * scale;
     std::vector<double> sim = resample_cycle(std::span<const double>(t.data(), static_cast<std::size_t>(t.size())),
                                              std::span<const double>(y.data(), static_cast<std::size_t>(y.size())),
-                                             period, meas.percent);
+                                             period_, meas_.percent);
     std::vector<double> mv(m->mean.size());
     for (std::size_t i = 0; i < mv.size(); ++i) mv[i] = m->mean[i] * mscale;
     if (scale_to_peak) {
@@ -240,7 +258,7 @@ json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, d
       const double sp = sim.empty() ? 0.0 : *std::max_element(sim.begin(), sim.end());
       for (double& v : mv) v = mp > 0 ? v * sp / mp : 0.0;
     }
-    std::vector<bool> st = stance, sw = swing;
+    std::vector<bool> st = stance_, sw = swing_;
     for (std::size_t i = 0; i < mv.size(); ++i)
       if (!m->present[i]) st[i] = sw[i] = false;
     rows.push_back({{"quantity", quantity},
@@ -249,60 +267,72 @@ json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, d
                     {"measured", mcol},
                     {"stance", agreement_json(agreement(sim, mv, st))},
                     {"swing", agreement_json(agreement(sim, mv, sw))}});
-  };
-  const auto find = [](const std::map<std::string, MeasuredSeries>& s, const std::string& k) -> const MeasuredSeries* {
-    const auto it = s.find(k);
-    return it == s.end() ? nullptr : &it->second;
-  };
+  }
+
+  json rows = json::array(), not_compared = json::array();
+
+ private:
+  const MeasuredGait& meas_;
+  double period_;
+  std::vector<bool> stance_, swing_;
+};
+
+void compare_activations(Comparison& c, const fs::path& act_file, const MeasuredGait& meas) {
+  const StorageTable act = read_storage(act_file);
+  const std::vector<std::pair<std::string, std::string>> emg{{"soleus_r", "soleus"},
+                                                             {"med_gas_r", "gastrocnemius_medialis"},
+                                                             {"gastroc_r", "gastrocnemius_medialis"},
+                                                             {"lat_gas_r", "gastrocnemius_lateralis"},
+                                                             {"tib_ant_r", "tibialis_anterior"},
+                                                             {"per_long_r", "peroneus_longus"}};
+  for (const auto& [muscle, e] : emg) {
+    if (!act.find_column(muscle + "/activation")) continue;  // gait1018 has gastroc_r, not med_gas_r
+    c.add(muscle + " activation", "1", act, muscle + "/activation", 1.0, find_series(meas.emg, e),
+          e + "_mean_1 (scaled)", 1.0, true);
+  }
+}
+
+}  // namespace
+
+json compare_with_measured(const fs::path& case_dir, const MeasuredGait& meas, double mass, double period) {
+  json out = comparison_header(meas);
+  Comparison c(meas, period);
+  const StorageTable mot = read_storage(case_dir / "gait.mot");
   for (const char* joint : {"hip_flexion", "knee_angle", "ankle_angle", "subtalar_angle"})
-    add(std::string(joint) + " angle", "deg", mot, std::string(joint) + "_r", 1.0, find(meas.angles_deg, joint),
-        std::string(joint) + "_mean_deg", 1.0, false);
+    c.add(std::string(joint) + " angle", "deg", mot, std::string(joint) + "_r", 1.0,
+          find_series(meas.angles_deg, joint), std::string(joint) + "_mean_deg", 1.0, false);
   const fs::path id_file = case_dir / "id.sto", pw_file = case_dir / "powers.sto", grf_file = case_dir / "grf.mot",
                  act_file = case_dir / "activations.sto";
   if (fs::exists(id_file)) {
     const StorageTable id = read_storage(id_file);
     for (const char* joint : {"knee_angle", "ankle_angle"})
-      add(std::string(joint) + " moment", "N m/kg", id, std::string(joint) + "_r_moment", 1.0 / mass,
-          find(meas.moments_Nm, joint), std::string(joint) + "_mean_Nm", 1.0 / mass, false);
+      c.add(std::string(joint) + " moment", "N m/kg", id, std::string(joint) + "_r_moment", 1.0 / mass,
+            find_series(meas.moments_Nm, joint), std::string(joint) + "_mean_Nm", 1.0 / mass, false);
   } else {
-    missing.push_back("moments (no id.sto)");
+    c.not_compared.push_back("moments (no id.sto)");
   }
   if (fs::exists(pw_file)) {
     const StorageTable pw = read_storage(pw_file);
-    add("ankle power", "W/kg", pw, "ankle_angle_r_power_W", 1.0 / mass, find(meas.powers_W, "ankle_angle"),
-        "ankle_angle_mean_W", 1.0 / mass, false);
+    c.add("ankle power", "W/kg", pw, "ankle_angle_r_power_W", 1.0 / mass, find_series(meas.powers_W, "ankle_angle"),
+          "ankle_angle_mean_W", 1.0 / mass, false);
   } else {
-    missing.push_back("ankle power (no powers.sto)");
+    c.not_compared.push_back("ankle power (no powers.sto)");
   }
   if (fs::exists(grf_file)) {
     const StorageTable grf = read_storage(grf_file);
     const double bw = mass * 9.80665;
-    add("vertical GRF", "% BW", grf, "ground_force_r_vy", 100.0 / bw, find(meas.grf_percent_bw, "vertical"),
-        "vertical_mean_percent_bw", 1.0, false);
-    add("fore-aft GRF", "% BW", grf, "ground_force_r_vx", 100.0 / bw, find(meas.grf_percent_bw, "fore_aft"),
-        "fore_aft_mean_percent_bw", 1.0, false);
+    c.add("vertical GRF", "% BW", grf, "ground_force_r_vy", 100.0 / bw, find_series(meas.grf_percent_bw, "vertical"),
+          "vertical_mean_percent_bw", 1.0, false);
+    c.add("fore-aft GRF", "% BW", grf, "ground_force_r_vx", 100.0 / bw, find_series(meas.grf_percent_bw, "fore_aft"),
+          "fore_aft_mean_percent_bw", 1.0, false);
   } else {
-    missing.push_back("GRF (no grf.mot)");
+    c.not_compared.push_back("GRF (no grf.mot)");
   }
-  if (fs::exists(act_file)) {
-    const StorageTable act = read_storage(act_file);
-    const std::vector<std::pair<std::string, std::string>> emg{{"soleus_r", "soleus"},
-                                                               {"med_gas_r", "gastrocnemius_medialis"},
-                                                               {"gastroc_r", "gastrocnemius_medialis"},
-                                                               {"lat_gas_r", "gastrocnemius_lateralis"},
-                                                               {"tib_ant_r", "tibialis_anterior"},
-                                                               {"per_long_r", "peroneus_longus"}};
-    for (const auto& [muscle, e] : emg) {
-      if (!act.find_column(muscle + "/activation")) continue;  // gait1018 has gastroc_r, not med_gas_r
-      add(muscle + " activation", "1", act, muscle + "/activation", 1.0, find(meas.emg, e), e + "_mean_1 (scaled)",
-          1.0, true);
-    }
-  } else {
-    missing.push_back("activations (no activations.sto)");
-  }
-  missing.push_back("midtarsal and MTP angles (the measured model has no midtarsal joint and no MTP column)");
-  out["comparisons"] = rows;
-  out["not_compared"] = missing;
+  if (fs::exists(act_file)) compare_activations(c, act_file, meas);
+  else c.not_compared.push_back("activations (no activations.sto)");
+  c.not_compared.push_back("midtarsal and MTP angles (the measured model has no midtarsal joint and no MTP column)");
+  out["comparisons"] = c.rows;
+  out["not_compared"] = c.not_compared;
   return out;
 }
 
