@@ -102,180 +102,197 @@ void print_submission(const sweep::SlurmSubmission& s, bool dry_run, std::size_t
                  << s.script.parent_path().string() << "\n";
 }
 
+// sweep plan STUDY --out DIR: the study expanded into tasks.
+void add_sweep_plan(CLI::App& verb) {
+  struct Options {
+    std::string study, out;
+    bool force = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand("plan", "expand a study file into tasks (DIR/plan.csv, DIR/tasks/<id>/)");
+  cmd->add_option("study", opt->study, "study file (.toml, docs/sweep.md)")->required();
+  cmd->add_option("--out", opt->out, "sweep folder to create")->required();
+  cmd->add_flag("--force", opt->force, "replace an existing sweep folder as a whole");
+  cmd->callback([opt] {
+    check_out_folder(opt->out);
+    const sweep::Study study = sweep::load_study(opt->study);
+    const sweep::Plan plan = sweep::make_plan(study);
+    sweep::write_plan(plan, study.text, opt->out, opt->force);
+    std::cout << "planned " << counted(plan.tasks.size(), "task") << " (" << sweep::to_string(plan.method) << ", "
+              << counted(plan.parameters.size(), "parameter") << ", task: " << plan.task.command << ") in " << opt->out
+              << "/: plan.csv, plan.json, tasks/\n"
+              << "next: footbench sweep run " << opt->out << "   or   footbench sweep slurm " << opt->out << "\n";
+  });
+}
+
+// sweep run DIR: the tasks not complete, on this machine.
+void add_sweep_run(CLI::App& verb) {
+  struct Options {
+    std::string dir;
+    int workers = 0, threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand("run", "run the tasks that are not complete on this machine");
+  cmd->add_option("dir", opt->dir, "sweep folder")->required();
+  cmd->add_option("--workers", opt->workers, "tasks at once (default: all cores)");
+  cmd->add_option("--threads", opt->threads, "cases in parallel inside a task (default: the study's, 1)");
+  cmd->callback([opt] {
+    check_sweep_dir(opt->dir);
+    check_positive(opt->workers, "--workers");
+    check_positive(opt->threads, "--threads");
+    const auto s = sweep::run_tasks(opt->dir, {}, sweep::current_executable(),
+                                    opt->workers > 0 ? opt->workers : default_workers(), opt->threads, std::cout);
+    report_local_run(opt->dir, s);
+  });
+}
+
+// sweep task DIR --index I: one task (what each SLURM array task runs).
+void add_sweep_task(CLI::App& verb) {
+  struct Options {
+    std::string dir;
+    long long index = -1;
+    int threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand("task", "run one task (what each SLURM array task runs)");
+  cmd->add_option("dir", opt->dir, "sweep folder")->required();
+  cmd->add_option("--index", opt->index, "task index (0-based; the SLURM array index)")->required();
+  cmd->add_option("--threads", opt->threads, "cases in parallel inside the task (default: the study's)");
+  cmd->callback([opt] {
+    check_sweep_dir(opt->dir);
+    check_positive(opt->threads, "--threads");
+    const std::size_t n = sweep::read_plan(opt->dir).tasks.size();
+    if (opt->index < 0 || static_cast<std::size_t>(opt->index) >= n)
+      throw InputError("command line", "--index", std::to_string(opt->index),
+                       "must be a task index from 0 to " + std::to_string(n - 1));
+    const std::size_t i = static_cast<std::size_t>(opt->index);
+    std::optional<sweep::TaskAttempt> a = sweep::TaskAttempt::start(opt->dir, i, sweep::current_executable(), opt->threads);
+    const sweep::TaskStatus s = a ? a->wait() : sweep::read_task_status(opt->dir, i);
+    std::cout << "task " << sweep::task_id(i) << " " << sweep::to_string(s.state) << (a ? "" : " (complete before: skipped)");
+    if (!s.reason.empty()) std::cout << ": " << s.reason;
+    std::cout << "\n";
+    if (s.state != sweep::TaskState::kDone)
+      sweep_outcome_slot()->add("task " + sweep::task_id(i), std::string(sweep::to_string(s.state)) +
+                                                                 (s.reason.empty() ? "" : ": " + s.reason));
+  });
+}
+
+// sweep slurm DIR: every task as one SLURM job array.
+void add_sweep_slurm(CLI::App& verb) {
+  struct Options {
+    std::string dir;
+    SlurmFlags slurm;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand("slurm", "write DIR/sweep.sbatch (a job array over the tasks) and submit it");
+  cmd->add_option("dir", opt->dir, "sweep folder")->required();
+  opt->slurm.add(cmd);
+  cmd->callback([opt] {
+    check_sweep_dir(opt->dir);
+    const std::size_t n = sweep::read_plan(opt->dir).tasks.size();
+    std::vector<std::size_t> all(n);
+    for (std::size_t i = 0; i < n; ++i) all[i] = i;
+    const auto s = sweep::submit_array(opt->dir, all, sweep::current_executable(), opt->slurm.o, "sweep.sbatch");
+    print_submission(s, opt->slurm.o.dry_run, n);
+  });
+}
+
+// sweep collect DIR: every task gathered into the tables and the figure.
+void add_sweep_collect(CLI::App& verb) {
+  struct Options {
+    std::string dir;
+    bool no_figure = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand("collect", "gather every task into DIR/sweep.csv, DIR/sweep.md and the figure");
+  cmd->add_option("dir", opt->dir, "sweep folder")->required();
+  cmd->add_flag("--no-figure", opt->no_figure, "skip DIR/sweep.png");
+  cmd->callback([opt] {
+    check_sweep_dir(opt->dir);
+    const sweep::Collected c = sweep::collect(opt->dir, !opt->no_figure);
+    std::cout << counted(c.plan.tasks.size(), "task") << ": done " << c.done << ", incomplete " << c.incomplete << ", failed "
+              << c.failed << ", missing " << c.missing << "; " << counted(c.result_names.size(), "result") << " per task\nwrote";
+    for (const std::string& f : c.files) std::cout << " " << f;
+    std::cout << "\n";
+    if (!c.all_done()) {
+      std::cout << "rerun the tasks not done: footbench sweep resume " << opt->dir << "\n";
+      add_problems(c);
+    }
+  });
+}
+
+// sweep resume DIR: the missing and failed tasks again, locally or on SLURM.
+void add_sweep_resume(CLI::App& verb) {
+  struct Options {
+    std::string dir;
+    bool local = false, slurm_mode = false;
+    int workers = 0, threads = 0;
+    SlurmFlags slurm;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = verb.add_subcommand(
+      "resume", "rerun only the missing and failed tasks: locally, or as a new SLURM array if the sweep was submitted");
+  cmd->add_option("dir", opt->dir, "sweep folder")->required();
+  auto* local = cmd->add_flag("--local", opt->local, "run them on this machine");
+  auto* slurm = cmd->add_flag("--slurm", opt->slurm_mode, "submit them as a SLURM array");
+  local->excludes(slurm);
+  cmd->add_option("--workers", opt->workers, "local: tasks at once (default: all cores)");
+  cmd->add_option("--threads", opt->threads, "local: cases in parallel inside a task");
+  opt->slurm.add(cmd);
+  cmd->callback([opt, cmd] {
+    check_sweep_dir(opt->dir);
+    check_positive(opt->workers, "--workers");
+    check_positive(opt->threads, "--threads");
+    const sweep::SlurmRecord record = sweep::read_slurm_record(opt->dir);
+    const bool use_slurm = opt->slurm_mode || (!opt->local && record.submissions > 0);
+    if (use_slurm) {
+      const std::vector<std::string> active = sweep::active_jobs(record.job_ids);
+      if (!active.empty())
+        throw InputError("command line", "sweep resume", opt->dir,
+                         "job " + active.front() + " still has tasks queued or running (squeue): wait for it, or scancel it, then resume");
+    }
+    const std::vector<std::size_t> todo = unfinished_tasks(opt->dir);
+    if (todo.empty()) {
+      std::cout << "every task is complete: nothing to resume\n";
+      const sweep::Collected c = sweep::gather(opt->dir);
+      if (!c.all_done()) add_problems(c);
+      return;
+    }
+    std::cout << "resuming " << counted(todo.size(), "task") << ": " << sweep::array_spec(todo) << "\n";
+    if (!use_slurm) {
+      const auto s = sweep::run_tasks(opt->dir, todo, sweep::current_executable(),
+                                      opt->workers > 0 ? opt->workers : default_workers(), opt->threads, std::cout);
+      report_local_run(opt->dir, s);
+      return;
+    }
+    // The earlier submission's options, unless given now; a hold belonged to that submission.
+    sweep::SlurmOptions o = record.last_options;
+    std::erase_if(o.sbatch_args, [](const std::string& a) { return a == "--hold" || a == "-H"; });
+    const sweep::SlurmOptions& given = opt->slurm.o;
+    o.dry_run = given.dry_run;
+    if (cmd->count("--partition")) o.partition = given.partition;
+    if (cmd->count("--time")) o.time = given.time;
+    if (cmd->count("--cpus-per-task")) o.cpus_per_task = given.cpus_per_task;
+    if (cmd->count("--max-running")) o.max_running = given.max_running;
+    if (cmd->count("--sbatch-arg")) o.sbatch_args = given.sbatch_args;
+    const auto s = sweep::submit_array(opt->dir, todo, sweep::current_executable(), o,
+                                       "resume-" + std::to_string(record.submissions) + ".sbatch");
+    print_submission(s, o.dry_run, todo.size());
+  });
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app, VerbOutcome& outcome) {
   sweep_outcome_slot() = &outcome;
   CLI::App* sweep = app.add_subcommand("sweep", "studies of many tasks: plan, run locally or on SLURM, collect");
   sweep->require_subcommand(1);
-
-  {
-    struct Options {
-      std::string study, out;
-      bool force = false;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand("plan", "expand a study file into tasks (DIR/plan.csv, DIR/tasks/<id>/)");
-    cmd->add_option("study", opt->study, "study file (.toml, docs/sweep.md)")->required();
-    cmd->add_option("--out", opt->out, "sweep folder to create")->required();
-    cmd->add_flag("--force", opt->force, "replace an existing sweep folder as a whole");
-    cmd->callback([opt] {
-      check_out_folder(opt->out);
-      const sweep::Study study = sweep::load_study(opt->study);
-      const sweep::Plan plan = sweep::make_plan(study);
-      sweep::write_plan(plan, study.text, opt->out, opt->force);
-      std::cout << "planned " << counted(plan.tasks.size(), "task") << " (" << sweep::to_string(plan.method) << ", "
-                << counted(plan.parameters.size(), "parameter") << ", task: " << plan.task.command << ") in " << opt->out
-                << "/: plan.csv, plan.json, tasks/\n"
-                << "next: footbench sweep run " << opt->out << "   or   footbench sweep slurm " << opt->out << "\n";
-    });
-  }
-  {
-    struct Options {
-      std::string dir;
-      int workers = 0, threads = 0;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand("run", "run the tasks that are not complete on this machine");
-    cmd->add_option("dir", opt->dir, "sweep folder")->required();
-    cmd->add_option("--workers", opt->workers, "tasks at once (default: all cores)");
-    cmd->add_option("--threads", opt->threads, "cases in parallel inside a task (default: the study's, 1)");
-    cmd->callback([opt] {
-      check_sweep_dir(opt->dir);
-      check_positive(opt->workers, "--workers");
-      check_positive(opt->threads, "--threads");
-      const auto s = sweep::run_tasks(opt->dir, {}, sweep::current_executable(),
-                                      opt->workers > 0 ? opt->workers : default_workers(), opt->threads, std::cout);
-      report_local_run(opt->dir, s);
-    });
-  }
-  {
-    struct Options {
-      std::string dir;
-      long long index = -1;
-      int threads = 0;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand("task", "run one task (what each SLURM array task runs)");
-    cmd->add_option("dir", opt->dir, "sweep folder")->required();
-    cmd->add_option("--index", opt->index, "task index (0-based; the SLURM array index)")->required();
-    cmd->add_option("--threads", opt->threads, "cases in parallel inside the task (default: the study's)");
-    cmd->callback([opt] {
-      check_sweep_dir(opt->dir);
-      check_positive(opt->threads, "--threads");
-      const std::size_t n = sweep::read_plan(opt->dir).tasks.size();
-      if (opt->index < 0 || static_cast<std::size_t>(opt->index) >= n)
-        throw InputError("command line", "--index", std::to_string(opt->index),
-                         "must be a task index from 0 to " + std::to_string(n - 1));
-      const std::size_t i = static_cast<std::size_t>(opt->index);
-      std::optional<sweep::TaskAttempt> a = sweep::TaskAttempt::start(opt->dir, i, sweep::current_executable(), opt->threads);
-      const sweep::TaskStatus s = a ? a->wait() : sweep::read_task_status(opt->dir, i);
-      std::cout << "task " << sweep::task_id(i) << " " << sweep::to_string(s.state) << (a ? "" : " (complete before: skipped)");
-      if (!s.reason.empty()) std::cout << ": " << s.reason;
-      std::cout << "\n";
-      if (s.state != sweep::TaskState::kDone)
-        sweep_outcome_slot()->add("task " + sweep::task_id(i), std::string(sweep::to_string(s.state)) +
-                                                                   (s.reason.empty() ? "" : ": " + s.reason));
-    });
-  }
-  {
-    struct Options {
-      std::string dir;
-      SlurmFlags slurm;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand("slurm", "write DIR/sweep.sbatch (a job array over the tasks) and submit it");
-    cmd->add_option("dir", opt->dir, "sweep folder")->required();
-    opt->slurm.add(cmd);
-    cmd->callback([opt] {
-      check_sweep_dir(opt->dir);
-      const std::size_t n = sweep::read_plan(opt->dir).tasks.size();
-      std::vector<std::size_t> all(n);
-      for (std::size_t i = 0; i < n; ++i) all[i] = i;
-      const auto s = sweep::submit_array(opt->dir, all, sweep::current_executable(), opt->slurm.o, "sweep.sbatch");
-      print_submission(s, opt->slurm.o.dry_run, n);
-    });
-  }
-  {
-    struct Options {
-      std::string dir;
-      bool no_figure = false;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand("collect", "gather every task into DIR/sweep.csv, DIR/sweep.md and the figure");
-    cmd->add_option("dir", opt->dir, "sweep folder")->required();
-    cmd->add_flag("--no-figure", opt->no_figure, "skip DIR/sweep.png");
-    cmd->callback([opt] {
-      check_sweep_dir(opt->dir);
-      const sweep::Collected c = sweep::collect(opt->dir, !opt->no_figure);
-      std::cout << counted(c.plan.tasks.size(), "task") << ": done " << c.done << ", incomplete " << c.incomplete << ", failed "
-                << c.failed << ", missing " << c.missing << "; " << counted(c.result_names.size(), "result") << " per task\nwrote";
-      for (const std::string& f : c.files) std::cout << " " << f;
-      std::cout << "\n";
-      if (!c.all_done()) {
-        std::cout << "rerun the tasks not done: footbench sweep resume " << opt->dir << "\n";
-        add_problems(c);
-      }
-    });
-  }
-  {
-    struct Options {
-      std::string dir;
-      bool local = false, slurm_mode = false;
-      int workers = 0, threads = 0;
-      SlurmFlags slurm;
-    };
-    auto opt = std::make_shared<Options>();
-    CLI::App* cmd = sweep->add_subcommand(
-        "resume", "rerun only the missing and failed tasks: locally, or as a new SLURM array if the sweep was submitted");
-    cmd->add_option("dir", opt->dir, "sweep folder")->required();
-    auto* local = cmd->add_flag("--local", opt->local, "run them on this machine");
-    auto* slurm = cmd->add_flag("--slurm", opt->slurm_mode, "submit them as a SLURM array");
-    local->excludes(slurm);
-    cmd->add_option("--workers", opt->workers, "local: tasks at once (default: all cores)");
-    cmd->add_option("--threads", opt->threads, "local: cases in parallel inside a task");
-    opt->slurm.add(cmd);
-    cmd->callback([opt, cmd] {
-      check_sweep_dir(opt->dir);
-      check_positive(opt->workers, "--workers");
-      check_positive(opt->threads, "--threads");
-      const sweep::SlurmRecord record = sweep::read_slurm_record(opt->dir);
-      const bool use_slurm = opt->slurm_mode || (!opt->local && record.submissions > 0);
-      if (use_slurm) {
-        const std::vector<std::string> active = sweep::active_jobs(record.job_ids);
-        if (!active.empty())
-          throw InputError("command line", "sweep resume", opt->dir,
-                           "job " + active.front() + " still has tasks queued or running (squeue): wait for it, or scancel it, then resume");
-      }
-      const std::vector<std::size_t> todo = unfinished_tasks(opt->dir);
-      if (todo.empty()) {
-        std::cout << "every task is complete: nothing to resume\n";
-        const sweep::Collected c = sweep::gather(opt->dir);
-        if (!c.all_done()) add_problems(c);
-        return;
-      }
-      std::cout << "resuming " << counted(todo.size(), "task") << ": " << sweep::array_spec(todo) << "\n";
-      if (!use_slurm) {
-        const auto s = sweep::run_tasks(opt->dir, todo, sweep::current_executable(),
-                                        opt->workers > 0 ? opt->workers : default_workers(), opt->threads, std::cout);
-        report_local_run(opt->dir, s);
-        return;
-      }
-      // The earlier submission's options, unless given now; a hold belonged to that submission.
-      sweep::SlurmOptions o = record.last_options;
-      std::erase_if(o.sbatch_args, [](const std::string& a) { return a == "--hold" || a == "-H"; });
-      const sweep::SlurmOptions& given = opt->slurm.o;
-      o.dry_run = given.dry_run;
-      if (cmd->count("--partition")) o.partition = given.partition;
-      if (cmd->count("--time")) o.time = given.time;
-      if (cmd->count("--cpus-per-task")) o.cpus_per_task = given.cpus_per_task;
-      if (cmd->count("--max-running")) o.max_running = given.max_running;
-      if (cmd->count("--sbatch-arg")) o.sbatch_args = given.sbatch_args;
-      const auto s = sweep::submit_array(opt->dir, todo, sweep::current_executable(), o,
-                                         "resume-" + std::to_string(record.submissions) + ".sbatch");
-      print_submission(s, o.dry_run, todo.size());
-    });
-  }
+  add_sweep_plan(*sweep);
+  add_sweep_run(*sweep);
+  add_sweep_task(*sweep);
+  add_sweep_slurm(*sweep);
+  add_sweep_collect(*sweep);
+  add_sweep_resume(*sweep);
 }
 
 }  // namespace footbench::cli
