@@ -246,8 +246,11 @@ AnimationFrame animation_frame(const AnimatedGait& g, double percent) {
   return f;
 }
 
-void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path& out,
-                          const AnimationOptions& o, const std::string& command_line) {
+namespace {
+
+// The cycle percents of the frames drawn (one, --at, for a still); every option checked.
+std::vector<double> frame_percents(const std::vector<AnimatedGait>& gaits, const fs::path& out,
+                                   const AnimationOptions& o) {
   const std::string ext = out.extension().string();
   if (ext != ".gif" && ext != ".mp4" && ext != ".png")
     throw InputError("", "--out", out.string(), "must end in .gif, .mp4 or .png (one frame, at --at)");
@@ -263,13 +266,22 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
   if (gaits.empty()) throw std::invalid_argument("write_gait_animation: no gait");
   if (ext == ".mp4" && !on_path("ffmpeg"))
     throw InputError("", "--out", out.string(), "an .mp4 needs ffmpeg (Debian package ffmpeg), which is not installed: write a .gif");
+  return percent;
+}
+
+// The axes' ranges (m): forward x, up y, and the frontal view's centre and half width in z.
+struct SceneRange {
+  double x_lo, x_hi, y_lo, y_hi, z_mid, z_half;
+};
+
+// Every frame of every gait, and the axes that hold the body over the whole cycle (sampled at 40
+// points and at the frames drawn); a GRF arrow taller than the body is clipped.
+std::vector<std::vector<AnimationFrame>> all_frames(const std::vector<AnimatedGait>& gaits,
+                                                    const std::vector<double>& percent, SceneRange& range) {
   const std::size_t G = gaits.size();
-  // Every frame first (for the axis ranges).
   std::vector<std::vector<AnimationFrame>> frames(G);
   double x_lo = HUGE_VAL, x_hi = -HUGE_VAL, y_hi = -HUGE_VAL, z_lo = HUGE_VAL, z_hi = -HUGE_VAL;
   double floor = 0;
-  // The axes hold the body over the whole cycle (sampled at 40 points and at the frames drawn);
-  // a GRF arrow taller than the body is clipped.
   const auto extend = [&](const AnimationFrame& f) {
     for (const auto& s : f.segments)
       for (const Vec3& p : {s.from, s.to}) {
@@ -279,50 +291,101 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
   };
   for (std::size_t g = 0; g < G; ++g) {
     floor = std::min(floor, gaits[g].model->floor.height);
-    for (int i = 0; i < n_frames; ++i) {
-      frames[g].push_back(animation_frame(gaits[g], percent[static_cast<std::size_t>(i)]));
+    for (double pc : percent) {
+      frames[g].push_back(animation_frame(gaits[g], pc));
       extend(frames[g].back());
     }
     for (int i = 0; i < 40; ++i) extend(animation_frame(gaits[g], 100.0 * i / 40));
   }
-  const double z_mid = 0.5 * (z_lo + z_hi), z_half = std::max(0.45, 0.5 * (z_hi - z_lo) + 0.15);
-  x_lo -= 0.2, x_hi += 0.2, y_hi += 0.1;
-  const double y_lo = floor - 0.05;
+  range.z_mid = 0.5 * (z_lo + z_hi);
+  range.z_half = std::max(0.45, 0.5 * (z_hi - z_lo) + 0.15);
+  range.x_lo = x_lo - 0.2;
+  range.x_hi = x_hi + 0.2;
+  range.y_hi = y_hi + 0.1;
+  range.y_lo = floor - 0.05;
+  return frames;
+}
 
-  StagedFiles staged({out}, {});
-  const fs::path work = fs::absolute(staged.dir());
-  const fs::path data = work / "frames.dat", script = work / "animation.gp", log = work / "gnuplot.log";
-  {
-    std::ofstream d(data);
-    d << std::setprecision(6);
-    bool first = true;
-    const auto block = [&] {
-      if (!first) d << "\n\n";
-      first = false;
-    };
-    for (int i = 0; i < n_frames; ++i)
-      for (std::size_t g = 0; g < G; ++g) {
-        const AnimationFrame& f = frames[g][static_cast<std::size_t>(i)];
-        block();  // segments: x y z colour, pairs separated by a blank line; a far one never empty
-        for (const auto& s : f.segments)
-          d << s.from.x() << ' ' << s.from.y() << ' ' << s.from.z() << ' ' << colour_of(s.side) << '\n'
-            << s.to.x() << ' ' << s.to.y() << ' ' << s.to.z() << ' ' << colour_of(s.side) << "\n\n";
-        d << "-1e3 -1e3 -1e3 0\n-1e3 -1e3 -1e3 0\n";
-        block();  // spheres: x y z r colour loaded(0/1)
-        for (const auto& s : f.spheres)
-          d << s.centre.x() << ' ' << s.centre.y() << ' ' << s.centre.z() << ' ' << s.radius << ' '
-            << colour_of(s.side) << ' ' << (s.vertical_force_N > 0.005 * gaits[g].body_weight_N ? 1 : 0) << '\n';
-        d << "-1e3 -1e3 -1e3 0.01 0 1\n-1e3 -1e3 -1e3 0.01 0 0\n";
-        block();  // GRF: x y z dx dy dz colour
-        for (const auto& a : f.grf)
-          d << a.from.x() << ' ' << a.from.y() << ' ' << a.from.z() << ' ' << a.vector.x() << ' ' << a.vector.y()
-            << ' ' << a.vector.z() << ' ' << colour_of(a.side) << '\n';
-        d << "-1e3 -1e3 -1e3 0 0.01 0 0\n";
-      }
-    if (!d) throw std::runtime_error("cannot write " + data.string());
-  }
+// gnuplot data: per frame and gait three blocks (segments, spheres, GRF arrows), each ending in
+// a point far outside the axes so that no block is empty.
+void write_frame_data(const fs::path& data, const std::vector<std::vector<AnimationFrame>>& frames,
+                      const std::vector<AnimatedGait>& gaits) {
+  std::ofstream d(data);
+  d << std::setprecision(6);
+  bool first = true;
+  const auto block = [&] {
+    if (!first) d << "\n\n";
+    first = false;
+  };
+  const std::size_t n_frames = frames.front().size();
+  for (std::size_t i = 0; i < n_frames; ++i)
+    for (std::size_t g = 0; g < gaits.size(); ++g) {
+      const AnimationFrame& f = frames[g][i];
+      block();  // segments: x y z colour, pairs separated by a blank line; a far one never empty
+      for (const auto& s : f.segments)
+        d << s.from.x() << ' ' << s.from.y() << ' ' << s.from.z() << ' ' << colour_of(s.side) << '\n'
+          << s.to.x() << ' ' << s.to.y() << ' ' << s.to.z() << ' ' << colour_of(s.side) << "\n\n";
+      d << "-1e3 -1e3 -1e3 0\n-1e3 -1e3 -1e3 0\n";
+      block();  // spheres: x y z r colour loaded(0/1)
+      for (const auto& s : f.spheres)
+        d << s.centre.x() << ' ' << s.centre.y() << ' ' << s.centre.z() << ' ' << s.radius << ' '
+          << colour_of(s.side) << ' ' << (s.vertical_force_N > 0.005 * gaits[g].body_weight_N ? 1 : 0) << '\n';
+      d << "-1e3 -1e3 -1e3 0.01 0 1\n-1e3 -1e3 -1e3 0.01 0 0\n";
+      block();  // GRF: x y z dx dy dz colour
+      for (const auto& a : f.grf)
+        d << a.from.x() << ' ' << a.from.y() << ' ' << a.from.z() << ' ' << a.vector.x() << ' ' << a.vector.y()
+          << ' ' << a.vector.z() << ' ' << colour_of(a.side) << '\n';
+      d << "-1e3 -1e3 -1e3 0 0.01 0 0\n";
+    }
+  if (!d) throw std::runtime_error("cannot write " + data.string());
+}
+
+std::string fixed_digits(double v, int digits) {
+  std::ostringstream t;
+  t << std::fixed << std::setprecision(digits) << v;
+  return t.str();
+}
+
+// One view of one gait in one frame: the floor, the segments, the spheres (filled when loaded)
+// and the GRF arrows, from data block `idx` on.
+void view_script(std::ostringstream& s, const AnimatedGait& gait, const AnimationFrame& f, std::size_t idx,
+                 bool sagittal, double x0, double y0, double w, double row_h, const SceneRange& r,
+                 const fs::path& data) {
+  s << "set origin " << gp_number(x0) << "," << gp_number(y0) << "; set size " << gp_number(w) << ","
+    << gp_number(row_h * 0.95) << "\nset size ratio -1\n";
+  if (sagittal)
+    s << "set xrange [" << gp_number(r.x_lo) << ":" << gp_number(r.x_hi) << "]\n"
+      << "set title " << gp_quote(gait.label + ", sagittal: t = " + fixed_digits(f.time_s, 3) + " s, " +
+                                  fixed_digits(f.percent, 0) + " % of the cycle") << " font ',9'\n"
+      << "set xlabel 'forward (m)' font ',8' offset 0,0.5\nset xtics 0.5\n";
+  else
+    s << "set xrange [" << gp_number(r.z_mid + r.z_half) << ":" << gp_number(r.z_mid - r.z_half) << "]\n"
+      << "set title 'frontal, seen from the front' font ',9'\n"
+      << "set xlabel 'right (m)' font ',8' offset 0,0.5\nset xtics 0.25\n";
+  s << "set yrange [" << gp_number(r.y_lo) << ":" << gp_number(r.y_hi) << "]\n"
+    << "set ylabel 'up (m)' font ',8' offset 1.5,0\nset ytics 0.5\n";
+  const std::string h = sagittal ? "1" : "3", dh = sagittal ? "4" : "6";
+  const std::string file = gp_quote(data.string());
+  s << "plot " << gp_number(gait.model->floor.height) << " with lines lc rgb '#808080' lw 1.5, \\\n"
+    << "  " << file << " index " << idx << " using " << h << ":2:4 with lines lc rgb variable lw 2.5, \\\n"
+    << "  " << file << " index " << idx + 1 << " using ($6 > 0 ? $" << h
+    << " : 1/0):2:4:5 with circles lc rgb variable fs transparent solid 0.6 noborder, \\\n"
+    << "  " << file << " index " << idx + 1 << " using " << h << ":2:4:5 with circles lc rgb variable fs empty, \\\n"
+    << "  " << file << " index " << idx + 2 << " using " << h << ":2:" << dh
+    << ":5:7 with vectors lc rgb variable lw 2 head filled size screen 0.012,20\n";
+}
+
+// The gnuplot script: one multiplot per frame (gnuplot's gif terminal makes each a frame of the
+// animation; an .mp4 is made of numbered PNGs), a row per gait, the sagittal and frontal views.
+std::string animation_script(const std::vector<AnimatedGait>& gaits,
+                             const std::vector<std::vector<AnimationFrame>>& frames, const SceneRange& r,
+                             const fs::path& out, const fs::path& work, const fs::path& data,
+                             const AnimationOptions& o, const std::string& command_line) {
+  const std::string ext = out.extension().string();
+  const bool still = ext == ".png", gif = ext == ".gif";
+  const std::size_t G = gaits.size();
+  const int n_frames = static_cast<int>(frames.front().size());
   const int W = o.width_px, H = o.height_px * static_cast<int>(G);
-  const bool gif = ext == ".gif";
   std::ostringstream s;
   s << "# " << command_line << "\n"
     << "set encoding utf8\n";
@@ -334,13 +397,7 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
     s << "set terminal pngcairo size " << W << "," << H << " font 'Helvetica,9' noenhanced\n";
   s << "set border lw 0.8\nset tics out nomirror scale 0.6 font ',8'\nunset key\n";
   const double row_h = 1.0 / static_cast<double>(G);
-  const double sag_w = (x_hi - x_lo) / ((x_hi - x_lo) + 2 * z_half);
-  const auto fixed = [](double v, int digits) {
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(digits) << v;
-    return t.str();
-  };
-  // One multiplot per frame (gnuplot's gif terminal makes each a frame of the animation).
+  const double sag_w = (r.x_hi - r.x_lo) / ((r.x_hi - r.x_lo) + 2 * r.z_half);
   for (int i = 0; i < n_frames; ++i) {
     if (still) s << "set output " << gp_quote((work / out.filename()).string()) << "\n";
     else if (!gif) s << "set output " << gp_quote((work / ("frame_" + std::to_string(100000 + i).substr(1) + ".png")).string()) << "\n";
@@ -351,41 +408,23 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
       const double y0 = 1.0 - row_h * static_cast<double>(g + 1);
       for (bool sagittal : {true, false}) {
         const double x0 = sagittal ? 0.0 : sag_w, w = sagittal ? sag_w : 1.0 - sag_w;
-        s << "set origin " << gp_number(x0) << "," << gp_number(y0) << "; set size " << gp_number(w) << ","
-          << gp_number(row_h * 0.95) << "\nset size ratio -1\n";
-        if (sagittal)
-          s << "set xrange [" << gp_number(x_lo) << ":" << gp_number(x_hi) << "]\n"
-            << "set title " << gp_quote(gaits[g].label + ", sagittal: t = " + fixed(f.time_s, 3) + " s, " +
-                                        fixed(f.percent, 0) + " % of the cycle") << " font ',9'\n"
-            << "set xlabel 'forward (m)' font ',8' offset 0,0.5\nset xtics 0.5\n";
-        else
-          s << "set xrange [" << gp_number(z_mid + z_half) << ":" << gp_number(z_mid - z_half) << "]\n"
-            << "set title 'frontal, seen from the front' font ',9'\n"
-            << "set xlabel 'right (m)' font ',8' offset 0,0.5\nset xtics 0.25\n";
-        s << "set yrange [" << gp_number(y_lo) << ":" << gp_number(y_hi) << "]\n"
-          << "set ylabel 'up (m)' font ',8' offset 1.5,0\nset ytics 0.5\n";
-        const std::string h = sagittal ? "1" : "3", dh = sagittal ? "4" : "6";
-        const std::string file = gp_quote(data.string());
-        s << "plot " << gp_number(gaits[g].model->floor.height) << " with lines lc rgb '#808080' lw 1.5, \\\n"
-          << "  " << file << " index " << idx << " using " << h << ":2:4 with lines lc rgb variable lw 2.5, \\\n"
-          << "  " << file << " index " << idx + 1 << " using ($6 > 0 ? $" << h
-          << " : 1/0):2:4:5 with circles lc rgb variable fs transparent solid 0.6 noborder, \\\n"
-          << "  " << file << " index " << idx + 1 << " using " << h << ":2:4:5 with circles lc rgb variable fs empty, \\\n"
-          << "  " << file << " index " << idx + 2 << " using " << h << ":2:" << dh
-          << ":5:7 with vectors lc rgb variable lw 2 head filled size screen 0.012,20\n";
+        view_script(s, gaits[g], f, idx, sagittal, x0, y0, w, row_h, r, data);
       }
     }
     s << "unset multiplot\n";
   }
   s << "set output\n";
-  {
-    std::ofstream f(script);
-    f << s.str();
-    if (!f) throw std::runtime_error("cannot write " + script.string());
-  }
+  return s.str();
+}
+
+// gnuplot on the script (its gif terminal's frame count is the only message allowed), then for
+// an .mp4 ffmpeg on the frames.
+void render_animation(const fs::path& script, const fs::path& log, const fs::path& work, const fs::path& out,
+                      const AnimationOptions& o) {
+  const std::string ext = out.extension().string();
+  const bool still = ext == ".png", gif = ext == ".gif";
   const int status = run_program({"gnuplot", script.string()}, log, "gnuplot-nox");
   std::string messages = read_text(log);
-  // gnuplot's gif terminal reports the frame count; anything else is a problem.
   std::istringstream lines(messages);
   std::string line, other;
   while (std::getline(lines, line))
@@ -401,6 +440,27 @@ void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path
                                log, "ffmpeg");
     if (st != 0) throw std::runtime_error("ffmpeg failed (exit " + std::to_string(st) + "): " + read_text(log));
   }
+}
+
+}  // namespace
+
+void write_gait_animation(const std::vector<AnimatedGait>& gaits, const fs::path& out,
+                          const AnimationOptions& o, const std::string& command_line) {
+  const std::vector<double> percent = frame_percents(gaits, out, o);
+  // Every frame first (for the axis ranges).
+  SceneRange range{};
+  const std::vector<std::vector<AnimationFrame>> frames = all_frames(gaits, percent, range);
+
+  StagedFiles staged({out}, {});
+  const fs::path work = fs::absolute(staged.dir());
+  const fs::path data = work / "frames.dat", script = work / "animation.gp", log = work / "gnuplot.log";
+  write_frame_data(data, frames, gaits);
+  {
+    std::ofstream f(script);
+    f << animation_script(gaits, frames, range, out, work, data, o, command_line);
+    if (!f) throw std::runtime_error("cannot write " + script.string());
+  }
+  render_animation(script, log, work, out, o);
   if (!fs::exists(work / out.filename()) || fs::file_size(work / out.filename()) == 0)
     throw std::runtime_error("no " + out.string() + " was written");
   staged.commit();
