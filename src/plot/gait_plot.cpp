@@ -43,18 +43,20 @@ bool constant(const CyclePanel& p) {
   return any;
 }
 
-}  // namespace
+// Curves that start at 0 % and end before 100 % closed with their first value at 100 % (the
+// cycle's end is its start).
+void close_cycles(CycleFigure& fig) {
+  for (CyclePanel& p : fig.panels)
+    for (CycleCurve& c : p.curves)
+      if (!c.percent.empty() && c.percent.front() <= 1e-9 && c.percent.back() < 100 - 1e-9 && c.y.size() == c.percent.size()) {
+        c.percent.push_back(100.0);
+        c.y.push_back(c.y.front());
+      }
+}
 
-void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const std::string& command) {
-  CycleFigure fig = fig_in;
-  if (fig.periodic)  // curves reach 100 %: the cycle's end is its start
-    for (CyclePanel& p : fig.panels)
-      for (CycleCurve& c : p.curves)
-        if (!c.percent.empty() && c.percent.front() <= 1e-9 && c.percent.back() < 100 - 1e-9 && c.y.size() == c.percent.size()) {
-          c.percent.push_back(100.0);
-          c.y.push_back(c.y.front());
-        }
-  // Key entries shared by panels go to the figure's key; a panel's own beside it.
+// Key entries shared by panels (or all of a one-panel figure's) go to the figure's key; a
+// panel's own beside it.
+std::vector<KeyEntry> shared_key_entries(const CycleFigure& fig) {
   std::vector<KeyEntry> entries;
   std::vector<int> panels_with;
   for (const CyclePanel& p : fig.panels) {
@@ -72,19 +74,116 @@ void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const 
   std::vector<KeyEntry> shared;
   for (std::size_t k = 0; k < entries.size(); ++k)
     if (panels_with[k] >= 2 || fig.panels.size() == 1) shared.push_back(entries[k]);
-  const auto is_shared = [&](const CycleCurve& c) {
-    return std::find(shared.begin(), shared.end(), KeyEntry{c.label, colour_of(c), c.dash}) != shared.end();
-  };
-  const int cols = std::max(1, fig.columns);
-  const int rows = static_cast<int>((fig.panels.size() + cols - 1) / cols);
+  return shared;
+}
+
+bool is_shared(const std::vector<KeyEntry>& shared, const CycleCurve& c) {
+  return std::find(shared.begin(), shared.end(), KeyEntry{c.label, colour_of(c), c.dash}) != shared.end();
+}
+
+// Where the panels go: a grid of `cols` columns under the title and above the caption, each cell
+// narrowed on the right for a panel's own key.
+struct PanelGrid {
+  int cols = 1, rows = 1;
+  double top0 = 1, cell_h = 1, cell_w = 1, own_w = 0;
+};
+
+// One panel: its margins in the grid, a y axis that holds its curves, the stance shading, its
+// own key if it has one, and the curves.
+void draw_panel(Script& s, const CycleFigure& fig, std::size_t p, const PanelGrid& g,
+                const std::vector<KeyEntry>& shared) {
+  const CyclePanel& panel = fig.panels[p];
+  const int cols = g.cols, rows = g.rows;
+  bool own = false;
+  for (const CycleCurve& cc : panel.curves) own = own || (!cc.percent.empty() && !is_shared(shared, cc));
+  const int r = static_cast<int>(p) / cols, c = static_cast<int>(p) % cols;
+  const double x0 = c * g.cell_w, y1 = g.top0 - r * g.cell_h;
+  const double right = x0 + g.cell_w - 0.02 - (own ? g.own_w : 0.0);
+  s << "# panel " + std::to_string(p + 1) + ": " + panel.title;
+  s << "set lmargin at screen " + gp_number(x0 + 0.11 * g.cell_w + 0.02) + "; set rmargin at screen " +
+           gp_number(right) + "; set tmargin at screen " + gp_number(y1 - 0.06 * g.cell_h) +
+           "; set bmargin at screen " + gp_number(y1 - g.cell_h + 0.20 * g.cell_h);
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const CycleCurve& cc : panel.curves)
+    for (double v : cc.y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!(hi >= lo)) lo = 0, hi = 1;
+  if (hi - lo < 1e-9 * (1 + std::abs(hi))) lo -= 1, hi += 1;
+  const AxisRange yr = nice_axis(lo, hi);
+  s << "set xrange [0:100]; set xtics 20; set yrange [" + gp_number(yr.lo) + ":" + gp_number(yr.hi) +
+           "]; set ytics " + gp_number(yr.step);
+  s << "set xlabel " + gp_quote(r == rows - 1 || p + cols >= fig.panels.size() ? "gait cycle (%)" : "") +
+           " offset 0,0.5 font ',7'";
+  s << "set ylabel " + gp_quote(panel.y_label) + " offset 1.2,0 font ',7'";
+  s << "set title " + gp_quote(panel.title) + " offset 0,-0.6 font ',8'";
+  if (own)
+    s << "set key at screen " + gp_number(x0 + g.cell_w - 0.01) + "," + gp_number(y1 - 0.06 * g.cell_h) +
+             " right top vertical samplen 1.5 spacing 0.9 font ',6'";
+  else
+    s << "unset key";
+  const char* note = panel.held_fixed ? "held fixed" : constant(panel) ? "constant over the cycle" : nullptr;
+  if (note) s << "set label 90 " + gp_quote(note) + " at graph 0.5, graph 0.85 center font ',7' front";
+  s << "unset object";
+  int obj = 1;
+  for (const auto& [a, b] : fig.stance)
+    s << "set object " + std::to_string(obj++) + " rect from " + gp_number(a) + ", graph 0 to " +
+             gp_number(b) + ", graph 1 fc rgb '#e8e8e8' fs solid noborder behind";
+  if (yr.lo < 0 && yr.hi > 0)
+    s << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 0.5 lc rgb '#a0a0a0' back";
+  else
+    s << "unset arrow 1";
+  std::string cmd = "plot ";
+  int drawn = 0;
+  for (const CycleCurve& cc : panel.curves) {
+    if (cc.percent.empty()) continue;
+    cmd += std::string(drawn++ ? ", " : "") + "'-' using 1:2 with lines lw 1.3 dt " + std::to_string(cc.dash) +
+           " lc rgb " + gp_quote(colour_of(cc)) +
+           (is_shared(shared, cc) ? std::string(" notitle") : " title " + gp_quote(cc.label));
+  }
+  if (drawn == 0) cmd += "NaN notitle";
+  s << cmd;
+  for (const CycleCurve& cc : panel.curves)
+    if (!cc.percent.empty()) s.send(cc.percent, cc.y);
+  if (note) s << "unset label 90";
+  if (p == 0) s << "unset label";  // title and caption are drawn once, with the first panel
+}
+
+// The figure's key: one row under the title, right-aligned.
+void draw_figure_key(Script& s, const CycleFigure& fig, const std::vector<KeyEntry>& shared, const FigureSize& size) {
+  s << "# the figure's key";
+  s << "unset object; unset arrow 1; unset title; unset xlabel; unset ylabel; unset border; unset tics";
+  s << "set lmargin at screen 0.35; set rmargin at screen 0.98; set tmargin at screen " +
+           gp_number(1.0 - 0.04 / size.height_in) + "; set bmargin at screen " + gp_number(1.0 - 0.32 / size.height_in);
+  s << "set xrange [0:1]; set yrange [0:1]";
+  s << "set key at screen 0.98," + gp_number(1.0 - 0.07 / size.height_in) +
+           " right top horizontal samplen 1.5 spacing 0.9 width 1 font ',7'";
+  std::string cmd = "plot ";
+  int drawn = 0;
+  for (const KeyEntry& e : shared)
+    cmd += std::string(drawn++ ? ", " : "") + "NaN with lines lw 1.3 dt " + std::to_string(e.dash) + " lc rgb " +
+           gp_quote(e.colour) + " title " + gp_quote(e.label);
+  if (!fig.stance.empty())
+    cmd += std::string(drawn++ ? ", " : "") + "NaN with boxes fs solid fc rgb '#e8e8e8' title " + gp_quote(fig.stance_label);
+  s << cmd;
+}
+
+}  // namespace
+
+void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const std::string& command) {
+  CycleFigure fig = fig_in;
+  if (fig.periodic) close_cycles(fig);
+  const std::vector<KeyEntry> shared = shared_key_entries(fig);
+  PanelGrid grid;
+  grid.cols = std::max(1, fig.columns);
+  grid.rows = static_cast<int>((fig.panels.size() + grid.cols - 1) / grid.cols);
   // A margin for a panel's own key: its longest label at 6 pt (about 3.4 pt a character) and the
   // sample.
   std::size_t own_chars = 0;
   for (const CyclePanel& p : fig.panels)
     for (const CycleCurve& c : p.curves)
-      if (!is_shared(c)) own_chars = std::max(own_chars, c.label.size());
+      if (!is_shared(shared, c)) own_chars = std::max(own_chars, c.label.size());
   const double own_in = own_chars > 0 ? (3.4 * static_cast<double>(own_chars) + 26.0) / 72.0 : 0.0;
-  const FigureSize size{3.3 * cols + (own_in > 0 ? 0.5 * own_in * cols : 0.0), 2.0 * rows + 1.05};
+  const FigureSize size{3.3 * grid.cols + (own_in > 0 ? 0.5 * own_in * grid.cols : 0.0), 2.0 * grid.rows + 1.05};
   {
     Script s(out, size, command);
     std::vector<std::string> lines;
@@ -92,87 +191,18 @@ void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const 
       for (const auto& l : wrap_text(c, caption_width(size))) lines.push_back(l);
     const double line_h = 0.13 / size.height_in;
     const double bottom0 = 0.02 + line_h * static_cast<double>(lines.size()) + 0.25 / size.height_in;
-    const double top0 = 1.0 - 0.50 / size.height_in;
+    grid.top0 = 1.0 - 0.50 / size.height_in;
     s << "set multiplot";
     s << "set label 1 " + gp_quote(fig.title) + " at screen 0.02," + gp_number(1.0 - 0.18 / size.height_in) +
              " left font ',10'";
     for (std::size_t i = 0; i < lines.size(); ++i)
       s << "set label " + std::to_string(2 + i) + " " + gp_quote(lines[i]) + " at screen 0.02," +
                gp_number(0.02 + line_h * static_cast<double>(lines.size() - 1 - i)) + " left font ',7'";
-    const double cell_h = (top0 - bottom0) / rows, cell_w = 1.0 / cols;
-    const double own_w = own_in / size.width_in;
-    for (std::size_t p = 0; p < fig.panels.size(); ++p) {
-      const CyclePanel& panel = fig.panels[p];
-      bool own = false;
-      for (const CycleCurve& cc : panel.curves) own = own || (!cc.percent.empty() && !is_shared(cc));
-      const int r = static_cast<int>(p) / cols, c = static_cast<int>(p) % cols;
-      const double x0 = c * cell_w, y1 = top0 - r * cell_h;
-      const double right = x0 + cell_w - 0.02 - (own ? own_w : 0.0);
-      s << "# panel " + std::to_string(p + 1) + ": " + panel.title;
-      s << "set lmargin at screen " + gp_number(x0 + 0.11 * cell_w + 0.02) + "; set rmargin at screen " +
-               gp_number(right) + "; set tmargin at screen " + gp_number(y1 - 0.06 * cell_h) +
-               "; set bmargin at screen " + gp_number(y1 - cell_h + 0.20 * cell_h);
-      double lo = HUGE_VAL, hi = -HUGE_VAL;
-      for (const CycleCurve& cc : panel.curves)
-        for (double v : cc.y)
-          if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-      if (!(hi >= lo)) lo = 0, hi = 1;
-      if (hi - lo < 1e-9 * (1 + std::abs(hi))) lo -= 1, hi += 1;
-      const AxisRange yr = nice_axis(lo, hi);
-      s << "set xrange [0:100]; set xtics 20; set yrange [" + gp_number(yr.lo) + ":" + gp_number(yr.hi) +
-               "]; set ytics " + gp_number(yr.step);
-      s << "set xlabel " + gp_quote(r == rows - 1 || p + cols >= fig.panels.size() ? "gait cycle (%)" : "") +
-               " offset 0,0.5 font ',7'";
-      s << "set ylabel " + gp_quote(panel.y_label) + " offset 1.2,0 font ',7'";
-      s << "set title " + gp_quote(panel.title) + " offset 0,-0.6 font ',8'";
-      if (own)
-        s << "set key at screen " + gp_number(x0 + cell_w - 0.01) + "," + gp_number(y1 - 0.06 * cell_h) +
-                 " right top vertical samplen 1.5 spacing 0.9 font ',6'";
-      else
-        s << "unset key";
-      const char* note = panel.held_fixed ? "held fixed" : constant(panel) ? "constant over the cycle" : nullptr;
-      if (note) s << "set label 90 " + gp_quote(note) + " at graph 0.5, graph 0.85 center font ',7' front";
-      s << "unset object";
-      int obj = 1;
-      for (const auto& [a, b] : fig.stance)
-        s << "set object " + std::to_string(obj++) + " rect from " + gp_number(a) + ", graph 0 to " +
-                 gp_number(b) + ", graph 1 fc rgb '#e8e8e8' fs solid noborder behind";
-      if (yr.lo < 0 && yr.hi > 0)
-        s << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 0.5 lc rgb '#a0a0a0' back";
-      else
-        s << "unset arrow 1";
-      std::string cmd = "plot ";
-      int drawn = 0;
-      for (const CycleCurve& cc : panel.curves) {
-        if (cc.percent.empty()) continue;
-        cmd += std::string(drawn++ ? ", " : "") + "'-' using 1:2 with lines lw 1.3 dt " + std::to_string(cc.dash) +
-               " lc rgb " + gp_quote(colour_of(cc)) + (is_shared(cc) ? std::string(" notitle") : " title " + gp_quote(cc.label));
-      }
-      if (drawn == 0) cmd += "NaN notitle";
-      s << cmd;
-      for (const CycleCurve& cc : panel.curves)
-        if (!cc.percent.empty()) s.send(cc.percent, cc.y);
-      if (note) s << "unset label 90";
-      if (p == 0) s << "unset label";  // title and caption are drawn once, with the first panel
-    }
-    // The figure's key: one row under the title, right-aligned.
-    if (!shared.empty() || !fig.stance.empty()) {
-      s << "# the figure's key";
-      s << "unset object; unset arrow 1; unset title; unset xlabel; unset ylabel; unset border; unset tics";
-      s << "set lmargin at screen 0.35; set rmargin at screen 0.98; set tmargin at screen " +
-               gp_number(1.0 - 0.04 / size.height_in) + "; set bmargin at screen " + gp_number(1.0 - 0.32 / size.height_in);
-      s << "set xrange [0:1]; set yrange [0:1]";
-      s << "set key at screen 0.98," + gp_number(1.0 - 0.07 / size.height_in) +
-               " right top horizontal samplen 1.5 spacing 0.9 width 1 font ',7'";
-      std::string cmd = "plot ";
-      int drawn = 0;
-      for (const KeyEntry& e : shared)
-        cmd += std::string(drawn++ ? ", " : "") + "NaN with lines lw 1.3 dt " + std::to_string(e.dash) + " lc rgb " +
-               gp_quote(e.colour) + " title " + gp_quote(e.label);
-      if (!fig.stance.empty())
-        cmd += std::string(drawn++ ? ", " : "") + "NaN with boxes fs solid fc rgb '#e8e8e8' title " + gp_quote(fig.stance_label);
-      s << cmd;
-    }
+    grid.cell_h = (grid.top0 - bottom0) / grid.rows;
+    grid.cell_w = 1.0 / grid.cols;
+    grid.own_w = own_in / size.width_in;
+    for (std::size_t p = 0; p < fig.panels.size(); ++p) draw_panel(s, fig, p, grid, shared);
+    if (!shared.empty() || !fig.stance.empty()) draw_figure_key(s, fig, shared, size);
     s << "unset multiplot";
     s.finish();
   }
