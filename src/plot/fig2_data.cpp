@@ -84,8 +84,10 @@ ReferenceLookup project_reference_lookup() {
   };
 }
 
-Panel load_panel(const fs::path& results_dir, const std::string& experiment,
-                 const ReferenceLookup& refs) {
+namespace {
+
+// The <case>.csv results files of one experiment under the results folder, sorted.
+std::vector<fs::path> results_files(const fs::path& results_dir, const std::string& experiment) {
   const std::string dir_s = results_dir.string();
   if (!fs::is_directory(results_dir))
     throw InputError(dir_s, "--from", dir_s,
@@ -102,22 +104,24 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
   std::sort(files.begin(), files.end());
   if (files.empty())
     throw InputError(exp_dir.string(), "--from", dir_s, "no <case>.csv results files in it");
+  return files;
+}
 
+// The panel of an experiment, with its letter, title and axis labels (no curves yet).
+Panel panel_heading(const std::string& experiment) {
   Panel p;
   p.experiment = experiment;
-  const bool ker = experiment == "ker1987", yawar = experiment == "yawar2021",
-             welte = experiment == "welte2018";
-  if (ker) {
+  if (experiment == "ker1987") {
     p.letter = "A";
     p.title = "Ker et al. 1987";
     p.x_label = "arch elongation (mm)";
     p.y_label = "force (kN)";
-  } else if (yawar) {
+  } else if (experiment == "yawar2021") {
     p.letter = "B";
     p.title = "Yawar et al. 2021";
     p.x_label = "ankle displacement (mm)";
     p.y_label = "force (BW)";
-  } else if (welte) {
+  } else if (experiment == "welte2018") {
     p.letter = "C";
     p.title = "Welte et al. 2018";
     p.x_label = "normalised arch compression (–)";
@@ -125,78 +129,83 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
   } else {
     throw InputError("", "experiment", experiment, "must be ker1987, yawar2021 or welte2018");
   }
-  const std::string y_column = ker ? "force_kN" : "force_bw";
+  return p;
+}
 
+// The converged points of one results file as a series (Yawar: relative to the reference state
+// when the file has it; Welte: only the loads up to compression_max_load_bw, as the paper).
+SimSeries read_series(const ResultTable& t, const fs::path& f, const std::string& experiment) {
+  const bool ker = experiment == "ker1987", yawar = experiment == "yawar2021",
+             welte = experiment == "welte2018";
+  const std::string y_column = ker ? "force_kN" : "force_bw";
+  const std::string measure = t.meta("measure");
+  // Yawar: the paper plots (F - F at the reference state) / BW when the file has it.
+  const std::string y_col = yawar && t.has_column("force_rel_bw") ? "force_rel_bw" : y_column;
+  const XYPoints pts = converged_points(t, measure, y_col, "measure", "force column");
+  SimSeries s;
+  s.source = experiment + "/" + f.filename().string();
+  const std::string case_name = t.meta_or("case", f.stem().string());
+  s.label = t.meta_or("label", case_name);
+  // Welte: the paper normalises and plots only the loads up to compression_max_load_bw.
+  const double y_max = welte && t.has_meta("compression_max_load_bw")
+                           ? t.meta_number("compression_max_load_bw")
+                           : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pts.x.size(); ++i) {
+    if (pts.y[i] > y_max * (1 + 1e-12)) {
+      ++s.beyond;
+      continue;
+    }
+    s.x.push_back(pts.x[i]);
+    s.y.push_back(pts.y[i]);
+  }
+  s.failed = pts.failed;
+  s.total = pts.total;
+  return s;
+}
+
+// What the files of a panel name besides their points: the reference curves and their
+// conditions, Welte's activations, the conditions' toe angles.
+struct PanelKeys {
   std::vector<std::pair<std::string, std::string>> ref_condition;  // (reference id, condition)
   std::vector<std::pair<double, std::string>> welte_variants;      // (activation, variant)
   std::map<std::string, double> toe_of;                            // condition -> toe angle
-  for (const fs::path& f : files) {
-    const ResultTable t = ResultTable::read(f);
-    if (t.meta("experiment") != experiment)
-      throw InputError(f.string(), "experiment", t.meta("experiment"),
-                       "a file in " + exp_dir.string() + " must be of experiment " + experiment);
-    const std::string measure = t.meta("measure");
-    // Yawar: the paper plots (F - F at the reference state) / BW when the file has it.
-    const std::string y_col = yawar && t.has_column("force_rel_bw") ? "force_rel_bw" : y_column;
-    const XYPoints pts = converged_points(t, measure, y_col, "measure", "force column");
-    SimSeries s;
-    s.source = experiment + "/" + f.filename().string();
-    const std::string case_name = t.meta_or("case", f.stem().string());
-    s.label = t.meta_or("label", case_name);
-    // Welte: the paper normalises and plots only the loads up to compression_max_load_bw.
-    const double y_max = welte && t.has_meta("compression_max_load_bw")
-                             ? t.meta_number("compression_max_load_bw")
-                             : std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < pts.x.size(); ++i) {
-      if (pts.y[i] > y_max * (1 + 1e-12)) {
-        ++s.beyond;
-        continue;
-      }
-      s.x.push_back(pts.x[i]);
-      s.y.push_back(pts.y[i]);
+};
+
+// A series' condition (colour) and variant (marker): Ker by reference curve and structures,
+// Yawar and Welte by toe angle (Welte's variant: the activation).
+void classify_series(Panel& p, SimSeries& s, const ResultTable& t, const fs::path& f, PanelKeys& keys) {
+  const bool ker = p.experiment == "ker1987", welte = p.experiment == "welte2018";
+  const std::string case_name = t.meta_or("case", f.stem().string());
+  const std::string ref = t.meta_or("reference", "none");
+  if (ker) {
+    s.structures = t.structures();
+    s.variant = ker_variant(s.structures);
+    s.condition = ref != "none" ? ref : "case " + case_name;
+    add_condition(p, s.condition, ref != "none" ? "" : s.label);
+  } else {
+    const double toe = t.meta_number("toe_angle_deg");
+    s.condition = "toes " + angle_label(toe, welte);
+    keys.toe_of[s.condition] = toe;
+    add_condition(p, s.condition, s.condition);
+    if (welte) {
+      const double a = t.meta_number("activation");
+      s.variant = "a = " + gp_number(a);  // the caption says what a is
+      keys.welte_variants.emplace_back(a, s.variant);
     }
-    s.failed = pts.failed;
-    s.total = pts.total;
-    const std::string ref = t.meta_or("reference", "none");
-    if (ker) {
-      s.structures = t.structures();
-      s.variant = ker_variant(s.structures);
-      s.condition = ref != "none" ? ref : "case " + case_name;
-      add_condition(p, s.condition, ref != "none" ? "" : s.label);
-    } else {
-      const double toe = t.meta_number("toe_angle_deg");
-      s.condition = "toes " + angle_label(toe, welte);
-      toe_of[s.condition] = toe;
-      add_condition(p, s.condition, s.condition);
-      if (welte) {
-        const double a = t.meta_number("activation");
-        s.variant = "a = " + gp_number(a);  // the caption says what a is
-        welte_variants.emplace_back(a, s.variant);
-      }
-    }
-    if (ker) add_variant(p, s.variant);
-    if (ref != "none") {
-      bool known = false;
-      for (const auto& rc : ref_condition) known = known || rc.first == ref;
-      if (!known) ref_condition.emplace_back(ref, s.condition);
-    }
-    p.sims.push_back(std::move(s));
   }
-  if (yawar) add_variant(p, "");
-  if (welte) {
-    // Baseline activation first (circles), no activation second (triangles).
-    std::sort(welte_variants.begin(), welte_variants.end(),
-              [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& wv : welte_variants) add_variant(p, wv.second);
+  if (ker) add_variant(p, s.variant);
+  if (ref != "none") {
+    bool known = false;
+    for (const auto& rc : keys.ref_condition) known = known || rc.first == ref;
+    if (!known) keys.ref_condition.emplace_back(ref, s.condition);
   }
-  // Ker conditions are ordered as the files; Yawar and Welte by toe angle.
-  if (!ker)
-    std::stable_sort(p.conditions.begin(), p.conditions.end(),
-                     [&](const Condition& a, const Condition& b) {
-                       return toe_of[a.key] < toe_of[b.key];
-                     });
-  for (const auto& [id, condition] : ref_condition) {
-    // A curve that cannot be read is left out and said (the verb exits with status 3).
+}
+
+// The experimental loops the files name, each in its condition's colour; a curve that cannot be
+// read is left out and said (the verb exits with status 3).
+void add_experiment_loops(Panel& p, const PanelKeys& keys, const ReferenceLookup& refs) {
+  const bool ker = p.experiment == "ker1987";
+  for (const auto& [id, condition] : keys.ref_condition) {
     ExperimentLoop loop;
     try {
       loop = refs(id);
@@ -210,6 +219,41 @@ Panel load_panel(const fs::path& results_dir, const std::string& experiment,
         if (c.key == condition && c.label.empty()) c.label = loop.label;
     p.experiments.push_back(std::move(loop));
   }
+}
+
+}  // namespace
+
+Panel load_panel(const fs::path& results_dir, const std::string& experiment,
+                 const ReferenceLookup& refs) {
+  const std::vector<fs::path> files = results_files(results_dir, experiment);
+  Panel p = panel_heading(experiment);
+  const bool ker = experiment == "ker1987", yawar = experiment == "yawar2021",
+             welte = experiment == "welte2018";
+  const fs::path exp_dir = results_dir / experiment;
+  PanelKeys keys;
+  for (const fs::path& f : files) {
+    const ResultTable t = ResultTable::read(f);
+    if (t.meta("experiment") != experiment)
+      throw InputError(f.string(), "experiment", t.meta("experiment"),
+                       "a file in " + exp_dir.string() + " must be of experiment " + experiment);
+    SimSeries s = read_series(t, f, experiment);
+    classify_series(p, s, t, f, keys);
+    p.sims.push_back(std::move(s));
+  }
+  if (yawar) add_variant(p, "");
+  if (welte) {
+    // Baseline activation first (circles), no activation second (triangles).
+    std::sort(keys.welte_variants.begin(), keys.welte_variants.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& wv : keys.welte_variants) add_variant(p, wv.second);
+  }
+  // Ker conditions are ordered as the files; Yawar and Welte by toe angle.
+  if (!ker)
+    std::stable_sort(p.conditions.begin(), p.conditions.end(),
+                     [&](const Condition& a, const Condition& b) {
+                       return keys.toe_of[a.key] < keys.toe_of[b.key];
+                     });
+  add_experiment_loops(p, keys, refs);
   for (auto& c : p.conditions)
     if (c.label.empty()) c.label = c.key;
   return p;
