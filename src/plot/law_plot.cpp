@@ -130,16 +130,11 @@ LawRequest parse_law_request(const std::string& text, const std::vector<std::str
   return r;
 }
 
-CurveFigure law_curves(const std::vector<LawRequest>& laws, const LawPlotOptions& options) {
-  if (laws.empty()) throw InputError("", "law", "", "name at least one law");
-  if (options.samples < 2) throw InputError("", "samples", std::to_string(options.samples), "must be >= 2");
-  const LawKind kind = law_kind(laws.front().name);
-  for (const auto& r : laws)
-    if (law_kind(r.name) != kind)
-      throw InputError("", "law", "\"" + r.name + "\"",
-                       "laws overlaid in one plot must be of one kind (" + laws.front().name +
-                           " is not the same kind as " + r.name + ")");
-  CurveFigure fig;
+namespace {
+
+// The figure's title, axis labels and caption for a kind of law, with the options it needs
+// checked; returns the x range (the kind's default unless --range).
+std::pair<double, double> set_up_axes(LawKind kind, const LawPlotOptions& options, CurveFigure& fig) {
   std::pair<double, double> range;
   switch (kind) {
     case LawKind::kPathForce:
@@ -182,78 +177,101 @@ CurveFigure law_curves(const std::vector<LawRequest>& laws, const LawPlotOptions
       fig.y_label = "normalised tendon force (–)";
       break;
   }
+  return range;
+}
+
+// Hill fibre force-length: total, active a·fL·fV(0) (dashed) and passive (dotted).
+void add_muscle_fiber_curves(const LawRequest& r, Curve c, const std::string& key, CurveFigure& fig) {
+  if (!r.text_parameters.empty())
+    throw InputError("", key, r.text_parameters.begin()->first, "must be a number");
+  const ParamValues p = resolve_parameters(kMuscleParams, r.parameters, r.name, "", key);
+  const std::string label = c.label;
+  Curve active = c, passive = c;
+  active.label = label + ", active";
+  active.dash = 2;
+  passive.label = label + ", passive";
+  passive.dash = 3;
+  c.label = label + ", total";
+  const double fv0 = hill::force_velocity(0.0);
+  for (double l : c.x) {
+    active.y.push_back(p[0] * hill::active_force_length(l) * fv0);
+    passive.y.push_back(hill::passive_force_length(l, p[1], p[2]));
+    c.y.push_back(active.y.back() + passive.y.back());
+  }
+  for (const Curve* k : {&c, &active, &passive}) check_finite(*k, r.name, "");
+  fig.curves.push_back(std::move(c));
+  fig.curves.push_back(std::move(active));
+  fig.curves.push_back(std::move(passive));
+}
+
+// The curve (a muscle: three) of one law request at the samples of `c.x`.
+void add_law_curves(LawKind kind, const LawRequest& r, Curve c, const LawPlotOptions& options, CurveFigure& fig) {
+  const std::string key = "plot law " + r.name;
+  const std::vector<double>& xs = c.x;
+  switch (kind) {
+    case LawKind::kPathForce: {
+      const PathForceLaw law =
+          make_path_force_law(r.name, r.parameters, r.text_parameters, "", key);
+      for (double s : xs) {
+        const double len = options.slack_length * (1.0 + s / 100.0);
+        c.y.push_back(path_force(law, len, options.slack_length, options.area));
+      }
+      check_finite(c, r.name, "%");
+      break;
+    }
+    case LawKind::kContact: {
+      if (!r.text_parameters.empty())
+        throw InputError("", key, r.text_parameters.begin()->first,
+                         "contact laws take numeric parameters only");
+      const ContactLaw law = make_contact_law(r.name, r.parameters, "", key);
+      for (double d : xs) c.y.push_back(contact_normal_force(law, d / 1000.0, 0.0, options.radius));
+      check_finite(c, r.name, "mm");
+      break;
+    }
+    case LawKind::kCoordinateMoment: {
+      const CoordinateMomentLaw law =
+          make_coordinate_moment_law(r.name, r.parameters, r.text_parameters, "", key);
+      for (double q : xs) c.y.push_back(coordinate_moment(law, q * M_PI / 180.0));
+      check_finite(c, r.name, "°");
+      break;
+    }
+    case LawKind::kMuscleFiber:
+      add_muscle_fiber_curves(r, std::move(c), key, fig);
+      return;
+    case LawKind::kTendon: {
+      if (!r.text_parameters.empty())
+        throw InputError("", key, r.text_parameters.begin()->first, "must be a number");
+      const ParamValues p = resolve_parameters(kTendonParams, r.parameters, r.name, "", key);
+      const double shift = hill::tendon_shift(p[0]);
+      for (double s : xs) c.y.push_back(hill::tendon_force_norm(1.0 + s / 100.0, p[0], shift));
+      check_finite(c, r.name, "%");
+      break;
+    }
+  }
+  fig.curves.push_back(std::move(c));
+}
+
+}  // namespace
+
+CurveFigure law_curves(const std::vector<LawRequest>& laws, const LawPlotOptions& options) {
+  if (laws.empty()) throw InputError("", "law", "", "name at least one law");
+  if (options.samples < 2) throw InputError("", "samples", std::to_string(options.samples), "must be >= 2");
+  const LawKind kind = law_kind(laws.front().name);
+  for (const auto& r : laws)
+    if (law_kind(r.name) != kind)
+      throw InputError("", "law", "\"" + r.name + "\"",
+                       "laws overlaid in one plot must be of one kind (" + laws.front().name +
+                           " is not the same kind as " + r.name + ")");
+  CurveFigure fig;
+  const std::pair<double, double> range = set_up_axes(kind, options, fig);
   const std::vector<double> xs = samples(range, options.samples);
   int colour = 0;
   for (const auto& r : laws) {
-    const std::string key = "plot law " + r.name;
-    const std::string label = request_label(r);
     Curve c;
-    c.label = label;
+    c.label = request_label(r);
     c.x = xs;
     c.colour = colour;
-    switch (kind) {
-      case LawKind::kPathForce: {
-        const PathForceLaw law =
-            make_path_force_law(r.name, r.parameters, r.text_parameters, "", key);
-        for (double s : xs) {
-          const double len = options.slack_length * (1.0 + s / 100.0);
-          c.y.push_back(path_force(law, len, options.slack_length, options.area));
-        }
-        check_finite(c, r.name, "%");
-        fig.curves.push_back(std::move(c));
-        break;
-      }
-      case LawKind::kContact: {
-        if (!r.text_parameters.empty())
-          throw InputError("", key, r.text_parameters.begin()->first,
-                           "contact laws take numeric parameters only");
-        const ContactLaw law = make_contact_law(r.name, r.parameters, "", key);
-        for (double d : xs) c.y.push_back(contact_normal_force(law, d / 1000.0, 0.0, options.radius));
-        check_finite(c, r.name, "mm");
-        fig.curves.push_back(std::move(c));
-        break;
-      }
-      case LawKind::kCoordinateMoment: {
-        const CoordinateMomentLaw law =
-            make_coordinate_moment_law(r.name, r.parameters, r.text_parameters, "", key);
-        for (double q : xs) c.y.push_back(coordinate_moment(law, q * M_PI / 180.0));
-        check_finite(c, r.name, "°");
-        fig.curves.push_back(std::move(c));
-        break;
-      }
-      case LawKind::kMuscleFiber: {
-        if (!r.text_parameters.empty())
-          throw InputError("", key, r.text_parameters.begin()->first, "must be a number");
-        const ParamValues p = resolve_parameters(kMuscleParams, r.parameters, r.name, "", key);
-        Curve active = c, passive = c;
-        active.label = label + ", active";
-        active.dash = 2;
-        passive.label = label + ", passive";
-        passive.dash = 3;
-        c.label = label + ", total";
-        const double fv0 = hill::force_velocity(0.0);
-        for (double l : xs) {
-          active.y.push_back(p[0] * hill::active_force_length(l) * fv0);
-          passive.y.push_back(hill::passive_force_length(l, p[1], p[2]));
-          c.y.push_back(active.y.back() + passive.y.back());
-        }
-        for (const Curve* k : {&c, &active, &passive}) check_finite(*k, r.name, "");
-        fig.curves.push_back(std::move(c));
-        fig.curves.push_back(std::move(active));
-        fig.curves.push_back(std::move(passive));
-        break;
-      }
-      case LawKind::kTendon: {
-        if (!r.text_parameters.empty())
-          throw InputError("", key, r.text_parameters.begin()->first, "must be a number");
-        const ParamValues p = resolve_parameters(kTendonParams, r.parameters, r.name, "", key);
-        const double shift = hill::tendon_shift(p[0]);
-        for (double s : xs) c.y.push_back(hill::tendon_force_norm(1.0 + s / 100.0, p[0], shift));
-        check_finite(c, r.name, "%");
-        fig.curves.push_back(std::move(c));
-        break;
-      }
-    }
+    add_law_curves(kind, r, std::move(c), options, fig);
     ++colour;
   }
   return fig;
