@@ -65,14 +65,11 @@ std::span<const T> cspan(const std::vector<T>& v) {
 
 struct GaitPointWorkspace {
   ForceWorkspace<double> forces;
-  BodyMotion<double> motion;
   ForceWorkspace<SJ> forces_j;
-  BodyMotion<SJ> motion_j;
   std::vector<SJ> q_j, qd_j, qdd_j, inertial_j;
-  Kinematics<GJ> kin_g;
-  PathState<GJ> path_g;
-  BlendScratch<GJ> blend_g;
-  std::vector<GJ> q_g;
+  ForceWorkspace<double> forces_act;  // the actuators' pass (and the double kinematics)
+  ForceWorkspace<GJ> forces_g;        // one path group's pass
+  std::vector<GJ> q_g, qd_g, tendon_g;
   std::vector<double> tendon, inertial, zero;
 };
 void GaitPointWorkspaceDeleter::operator()(GaitPointWorkspace* w) const { delete w; }
@@ -84,12 +81,16 @@ GaitPointModel make_gait_point_model(const Model& m, double metabolic_smoothing)
   GaitPointModel gm;
   gm.model = &m;
   gm.metabolic_smoothing = metabolic_smoothing;
-  gm.all = gait_force_selection(m);
-  gm.skeleton = gm.all;
-  for (auto* mask : {&gm.skeleton.ligaments, &gm.skeleton.fasciae, &gm.skeleton.muscles})
-    std::fill(mask->begin(), mask->end(), 0);
-  gm.skeleton.actuators = false;
-  gm.skeleton.measure_inactive_paths = false;
+  gm.all = select_forces(m);
+  ForceChoice choice;
+  choice.measure_inactive_paths = false;
+  choice.kinds = ForceKindSet().without(
+      {ForceKind::kLigament, ForceKind::kPlantarFascia, ForceKind::kMuscle, ForceKind::kActuator});
+  gm.skeleton = select_forces(m, choice);
+  choice.kinds = ForceKindSet::only({ForceKind::kActuator});
+  gm.actuators = select_forces(m, choice);
+  choice.kinds = ForceKindSet::only({ForceKind::kLigament, ForceKind::kPlantarFascia, ForceKind::kMuscle});
+  const ForceSelection paths = select_forces(m, choice);
   const int n = static_cast<int>(m.coordinates.size());
   gm.slot_of.assign(n, -1);
   for (int c = 0; c < n; ++c)
@@ -123,24 +124,35 @@ GaitPointModel make_gait_point_model(const Model& m, double metabolic_smoothing)
     const int r = find(span[0]);
     if (group_of_root[r] < 0) {
       group_of_root[r] = static_cast<int>(gm.groups.size());
-      gm.groups.emplace_back();
+      GaitPointModel::Group& g = gm.groups.emplace_back();
+      g.slot.assign(n, -1);
       for (int c = 0; c < n; ++c)
-        if (!m.coordinates[c].locked && find(c) == r) gm.groups.back().coordinates.push_back(c);
+        if (!m.coordinates[c].locked && find(c) == r) {
+          g.slot[c] = static_cast<int>(g.coordinates.size());
+          g.coordinates.push_back(c);
+        }
+      // The group's path elements (set below) of the gait selection.
+      g.forces = paths;
+      for (auto* mask : {&g.forces.ligaments, &g.forces.fasciae, &g.forces.muscles})
+        std::fill(mask->begin(), mask->end(), 0);
     }
     return group_of_root[r];
   };
   for (std::size_t i = 0; i < m.muscles.size(); ++i) {
     const int g = group_of(gm.muscle_span[i]);
     gm.muscle_group.push_back(g);
-    if (g >= 0) gm.groups[g].muscles.push_back(static_cast<int>(i));
+    if (g >= 0 && paths.muscles[i]) {
+      gm.groups[g].muscles.push_back(static_cast<int>(i));
+      gm.groups[g].forces.muscles[i] = 1;
+    }
   }
   for (std::size_t i = 0; i < m.ligaments.size(); ++i) {
     const int g = group_of(lig_span[i]);
-    if (g >= 0) gm.groups[g].ligaments.push_back(static_cast<int>(i));
+    if (g >= 0) gm.groups[g].forces.ligaments[i] = paths.ligaments[i];
   }
   for (std::size_t i = 0; i < m.plantar_fasciae.size(); ++i) {
     const int g = group_of(fas_span[i]);
-    if (g >= 0) gm.groups[g].fasciae.push_back(static_cast<int>(i));
+    if (g >= 0) gm.groups[g].forces.fasciae[i] = paths.fasciae[i];
   }
   for (const auto& g : gm.groups)
     if (static_cast<int>(g.coordinates.size()) > kGroupJet) {
@@ -189,12 +201,13 @@ void evaluate_gait_point(const GaitPointModel& gm, const GaitPointInput& in, Gai
   const std::size_t n = m.coordinates.size(), nm = m.muscles.size();
   ws.tendon.resize(nm);
   for (std::size_t i = 0; i < nm; ++i) ws.tendon[i] = in.fT[i] * m.muscles[i].hill.max_isometric_force;
+  ws.forces.qddot = in.qddot;
   calc_applied_forces(m, gm.all, in.q, in.qdot, cspan(ws.tendon), in.a_act, ws.forces);
-  calc_body_motion(m, ws.forces.kin, in.qdot, in.qddot, ws.motion);
   ws.inertial.assign(n, 0.0);
-  add_inertial_forces(m, ws.forces.kin, ws.motion, std::span<double>(ws.inertial));
+  add_inertial_forces(m, ws.forces.kin, ws.forces.motion, std::span<double>(ws.inertial));
   out.dynamics.resize(n);
   for (std::size_t j = 0; j < n; ++j) out.dynamics[j] = ws.inertial[j] - ws.forces.Q[j];
+  out.coordinate_moment = ws.forces.coordinate_moments;
   out.hill.resize(nm);
   out.metabolic.resize(nm);
   out.muscle_length.resize(nm);
@@ -236,11 +249,11 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
     ws.qd_j[c] = k >= 0 ? SJ(in.qdot[c], nf + k) : SJ(in.qdot[c]);
     ws.qdd_j[c] = SJ(in.qddot[c]);
   }
+  ws.forces_j.qddot = cspan(ws.qdd_j);
   calc_applied_forces(m, gm.skeleton, cspan(ws.q_j), cspan(ws.qd_j), std::span<const SJ>(),
                       std::span<const SJ>(), ws.forces_j);
-  calc_body_motion(m, ws.forces_j.kin, cspan(ws.qd_j), cspan(ws.qdd_j), ws.motion_j);
   ws.inertial_j.assign(n, SJ(0.0));
-  add_inertial_forces(m, ws.forces_j.kin, ws.motion_j, std::span<SJ>(ws.inertial_j));
+  add_inertial_forces(m, ws.forces_j.kin, ws.forces_j.motion, std::span<SJ>(ws.inertial_j));
   for (int j = 0; j < n; ++j) {
     const SJ d = ws.inertial_j[j] - ws.forces_j.Q[j];
     out.dynamics[j] = d.a;
@@ -249,67 +262,68 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
       J.dyn_qdot(j, gm.free[k]) = d.v[nf + k];
     }
   }
+  const std::size_t ncm = m.coordinate_moments.size();
+  out.coordinate_moment.resize(ncm);
+  J.coordinate_moment_dq.assign(ncm, 0.0);
+  for (std::size_t i = 0; i < ncm; ++i) {
+    const SJ& t = ws.forces_j.coordinate_moments[i];
+    const int k = gm.slot_of[m.coordinate_moments[i].coordinate];
+    out.coordinate_moment[i] = t.a;
+    if (k >= 0) J.coordinate_moment_dq[i] = t.v[k];
+  }
+  // 2. Actuators: subtracted from the balance so far, in double; linear in a_act. The pass's
+  // kinematics give the mass matrix, d dynamics / d qddot.
+  ForceWorkspace<double>& fa = ws.forces_act;
+  fa.keep_linear_gains = true;
+  fa.Q.assign(out.dynamics.begin(), out.dynamics.end());
+  subtract_applied_forces(m, gm.actuators, in.q, in.qdot, std::span<const double>(), in.a_act, fa);
+  std::copy(fa.Q.begin(), fa.Q.end(), out.dynamics.begin());
+  if (gm.actuators.actuators)
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < n; ++j) J.dyn_act(j, i) = 0.0 - fa.dQ_dactivation(j, i);
   {
-    Kinematics<double> kin;
-    calc_kinematics(m, in.q, kin);
-    const Eigen::MatrixXd M = mass_matrix(m, kin);
+    const Eigen::MatrixXd M = mass_matrix(m, fa.kin);
     for (int c : gm.free) J.dyn_qddot.col(c) = M.col(c);
   }
-  // Actuators.
-  for (int i = 0; i < na; ++i) {
-    const CoordinateActuator& a = m.actuators[i];
-    out.dynamics[a.coordinate] -= a.optimal_force * in.a_act[i];
-    J.dyn_act(a.coordinate, i) = -a.optimal_force;
-  }
 
-  // 2. Paths per group: Jets over the group's coordinates.
-  const double w = gm.all.conditional_point_blend_width;
-  const std::vector<int>& no_moment = gm.all.no_muscle_moment_coordinates;
-  auto muscle_moment_on = [&](int c) {
-    return std::find(no_moment.begin(), no_moment.end(), c) == no_moment.end();
-  };
+  // 3. Paths per group: Jets over the group's coordinates, subtracted from the balance so far
+  // (its values and its derivatives by the group's coordinates); the tendon forces F = fT Fmax
+  // enter linearly (dQ/dF), the muscle speeds linearly in qdot (dl/dq).
+  ForceWorkspace<GJ>& fg = ws.forces_g;
+  fg.keep_linear_gains = true;
+  fg.skip_negligible_path_terms = true;
+  ws.qd_g.resize(n);
   ws.q_g.resize(n);
+  ws.tendon_g.resize(nm);
+  for (int c = 0; c < n; ++c) ws.qd_g[c] = GJ(in.qdot[c]);
+  for (int i = 0; i < nm; ++i) ws.tendon_g[i] = GJ(in.fT[i] * m.muscles[i].hill.max_isometric_force);
   for (const GaitPointModel::Group& g : gm.groups) {
     const int ng = static_cast<int>(g.coordinates.size());
-    std::vector<int> slot(n, -1);
-    for (int k = 0; k < ng; ++k) slot[g.coordinates[k]] = k;
-    for (int c = 0; c < n; ++c) ws.q_g[c] = slot[c] >= 0 ? GJ(in.q[c], slot[c]) : GJ(in.q[c]);
-    calc_kinematics(m, cspan(ws.q_g), ws.kin_g);
-    // Ligaments and fasciae: -F(l) (-dl/dq) ... i.e. Q_j = F unit_Q_j, dynamics -= Q.
-    auto passive = [&](const PathForceElement& e) {
-      calc_path_state(m, ws.kin_g, e.path, w, ws.path_g, ws.blend_g);
-      const GJ F = path_force(e.law, ws.path_g.length, e.slack_length, e.area);
-      for (int j = 0; j < n; ++j) {
-        const GJ Qj = F * ws.path_g.unit_Q[j];
-        if (Qj.a == 0.0 && Qj.v.isZero()) continue;
-        out.dynamics[j] -= Qj.a;
-        for (int k = 0; k < ng; ++k) J.dyn_q(j, g.coordinates[k]) -= Qj.v[k];
-      }
-    };
-    for (int i : g.ligaments)
-      if (gm.all.ligaments[i]) passive(m.ligaments[i]);
-    for (int i : g.fasciae)
-      if (gm.all.fasciae[i]) passive(m.plantar_fasciae[i]);
+    for (int c = 0; c < n; ++c) ws.q_g[c] = g.slot[c] >= 0 ? GJ(in.q[c], g.slot[c]) : GJ(in.q[c]);
+    fg.Q.resize(n);
+    for (int j = 0; j < n; ++j) {
+      fg.Q[j] = GJ(out.dynamics[j]);
+      for (int k = 0; k < ng; ++k) fg.Q[j].v[k] = J.dyn_q(j, g.coordinates[k]);
+    }
+    subtract_applied_forces(m, g.forces, cspan(ws.q_g), cspan(ws.qd_g), cspan(ws.tendon_g),
+                            std::span<const GJ>(), fg);
+    for (int j = 0; j < n; ++j) {
+      out.dynamics[j] = fg.Q[j].a;
+      for (int k = 0; k < ng; ++k) J.dyn_q(j, g.coordinates[k]) = fg.Q[j].v[k];
+    }
     for (int i : g.muscles) {
-      const Muscle& mu = m.muscles[i];
-      calc_path_state(m, ws.kin_g, mu.path, w, ws.path_g, ws.blend_g);
-      const GJ& l = ws.path_g.length;
-      GJ v(0.0);
-      for (int j = 0; j < n; ++j) v -= ws.path_g.unit_Q[j] * in.qdot[j];
-      const double fmax = mu.hill.max_isometric_force, F = in.fT[i] * fmax;
-      for (int j = 0; j < n; ++j) {
-        if (!muscle_moment_on(j)) continue;
-        const GJ& u = ws.path_g.unit_Q[j];
-        if (u.a == 0.0 && u.v.isZero()) continue;
-        out.dynamics[j] -= F * u.a;
-        J.dyn_fT(j, i) -= fmax * u.a;
-        for (int k = 0; k < ng; ++k) J.dyn_q(j, g.coordinates[k]) -= F * u.v[k];
-      }
+      const double fmax = m.muscles[i].hill.max_isometric_force;
+      for (int j = 0; j < n; ++j) J.dyn_fT(j, i) = 0.0 - fmax * fg.dQ_dtendon_force(j, i);
+      const GJ& l = fg.muscles[i].length;
+      const GJ& v = fg.muscles[i].speed;
       out.muscle_length[i] = l.a;
-      out.muscle_speed[i] = v.a;
+      // + 0.0: a speed of exactly 0 as +0 (the assembly's -(dl/dq . qdot) gives -0), as this
+      // evaluation has always given it.
+      out.muscle_speed[i] = v.a + 0.0;
       // Hill and metabolic rows by a 5-slot Jet, chained with l(q), v(q, qdot).
       MJ h, e;
-      muscle_rows(gm, i, MJ(in.a[i], 0), MJ(in.fT[i], 1), MJ(in.dfT[i], 2), MJ(l.a, 3), MJ(v.a, 4), h, e);
+      muscle_rows(gm, i, MJ(in.a[i], 0), MJ(in.fT[i], 1), MJ(in.dfT[i], 2), MJ(l.a, 3),
+                  MJ(out.muscle_speed[i], 4), h, e);
       out.hill[i] = h.a;
       out.metabolic[i] = e.a;
       const std::vector<int>& span = gm.muscle_span[i];
@@ -322,9 +336,9 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
         row.d_q.assign(span.size(), 0.0);
         row.d_qdot.assign(span.size(), 0.0);
         for (std::size_t s = 0; s < span.size(); ++s) {
-          const int k = slot[span[s]];
+          const int k = g.slot[span[s]];
           row.d_q[s] = x.v[3] * l.v[k] + x.v[4] * v.v[k];
-          row.d_qdot[s] = x.v[4] * -ws.path_g.unit_Q[span[s]].a;
+          row.d_qdot[s] = x.v[4] * fg.dl_dq(span[s], i);
         }
       }
     }
@@ -332,11 +346,9 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
   // Muscles whose length depends on no free coordinate.
   for (int i = 0; i < nm; ++i) {
     if (gm.muscle_group[i] >= 0) continue;
-    Kinematics<double> kin;
-    calc_kinematics(m, in.q, kin);
     PathState<double> ps;
     BlendScratch<double> bs;
-    calc_path_state(m, kin, m.muscles[i].path, w, ps, bs);
+    calc_path_state(m, fa.kin, m.muscles[i].path, gm.all.conditional_point_blend_width, ps, bs);
     MJ h, e;
     muscle_rows(gm, i, MJ(in.a[i], 0), MJ(in.fT[i], 1), MJ(in.dfT[i], 2), MJ(ps.length), MJ(0.0), h, e);
     out.muscle_length[i] = ps.length;

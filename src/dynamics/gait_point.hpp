@@ -14,16 +14,20 @@
 //   hill_m = Hill residual (laws/muscle_degroote2016_dynamics.hpp) at (a, fT, dfT, l_MT, v_MT);
 //   metabolic_m = Bhargava 2004 rate [W] as PredSim smooths it (excitation = a).
 //
-// The Jacobian is computed with the problem's structure rather than one Jet slot per input:
+// The Jacobian is computed with the problem's structure rather than one Jet slot per input, and
+// from the one assembly of the applied forces (forces/applied_forces.hpp) run on each part's
+// scalars, the parts taken off the balance in turn (skeleton, actuators, each path group):
 //   * the skeleton (kinematics, body motion, inertial forces, gravity, contact, coordinate
-//     moments) by forward-mode Jets over the free coordinates' q and qdot (kSkeletonJet slots);
-//     qddot enters linearly, d dynamics / d qddot = M(q);
+//     moments) by forward-mode Jets over the free coordinates' q and qdot (kSkeletonJet slots):
+//     calc_applied_forces; qddot enters linearly, d dynamics / d qddot = M(q);
+//   * the actuators in double (subtract_applied_forces), linear in a_act (the assembly's gain
+//     dQ/d activation);
 //   * the paths (muscles, ligaments, fasciae) by Jets over the coordinates of their "group": the
 //     coordinates their lengths depend on, partitioned into independent groups (one leg, the
-//     trunk, ...), kGroupJet slots each. A path's length l(q) and its generalized forces of a unit
-//     tension -dl/dq come with their q-derivatives, v_MT = dl/dq . qdot with both its q- and qdot-
-//     derivatives; ligament tensions F(l) and the muscles' fT Fmax (-dl/dq) enter the dynamics
-//     rows with theirs;
+//     trunk, ...), kGroupJet slots each; subtract_applied_forces with the group's elements takes
+//     their generalized forces and their q-derivatives off the balance so far. The tendon forces
+//     F_T = fT Fmax enter linearly (the assembly's gain dQ/dF_T), and v_MT = dl/dq . qdot linearly
+//     in qdot (its gain dl/dq);
 //   * the Hill residual and the metabolic rate by Jets over (a, fT, dfT, l_MT, v_MT), chained
 //     with the path derivatives.
 // Checked against finite differences of the double evaluation in tests/dynamics/.
@@ -48,14 +52,17 @@ inline constexpr int kGroupJet = 8;      // coordinates of one path group (a leg
 // What the point evaluation derives once from the model.
 struct GaitPointModel {
   const Model* model = nullptr;
-  ForceSelection all;       // the gait selection
-  ForceSelection skeleton;  // without paths and actuators
+  ForceSelection all;        // the gait selection
+  ForceSelection skeleton;   // without paths and actuators
+  ForceSelection actuators;  // the actuators alone
   std::vector<int> free;    // unlocked coordinates (Jet slots of the skeleton: q then qdot)
   std::vector<int> slot_of;  // per coordinate: index in `free`, -1 if locked
   // Path groups: coordinates (<= kGroupJet) and the path elements depending on them.
   struct Group {
     std::vector<int> coordinates;
-    std::vector<int> muscles, ligaments, fasciae;
+    std::vector<int> slot;     // per coordinate: its Jet slot in the group, -1 if not in it
+    ForceSelection forces;     // the group's path elements of the gait selection
+    std::vector<int> muscles;  // the group's muscles (those of `forces`)
   };
   std::vector<Group> groups;
   std::vector<int> muscle_group;  // per muscle: its group, -1 if its length depends on nothing
@@ -80,6 +87,9 @@ struct GaitPointValues {
   std::vector<double> hill;       // per muscle [1]
   std::vector<double> metabolic;  // per muscle [W]
   std::vector<double> muscle_length, muscle_speed;  // per muscle [m, m/s]
+  // The assembly's coordinate moments (limit torques, springs, dampers), per
+  // Model::coordinate_moments [N m or N]; 0 for those not in the gait selection.
+  std::vector<double> coordinate_moment;
 };
 
 // The Jacobian of one point. Dynamics rows: dense over (q, qdot, qddot) of every coordinate, fT of
@@ -94,6 +104,8 @@ struct GaitPointJacobian {
     double d_fT = 0, d_dfT = 0, d_a = 0;
   };
   std::vector<MuscleRow> hill, metabolic;  // per muscle
+  // Per Model::coordinate_moments: d moment / d q of its own coordinate (0 when that is locked).
+  std::vector<double> coordinate_moment_dq;
 };
 
 // Scratch of the evaluations (one per thread).

@@ -41,20 +41,19 @@ StaticCoordinates find_static_coordinates(const Model& m) {
   return c;
 }
 
+ForceChoice static_force_choice(const StaticCase& c, const MonotoneCubicTable* ligament_table) {
+  ForceChoice choice;
+  choice.setting = ForceSetting::kStaticTest;
+  choice.ligaments_present = c.ligament_present;
+  choice.muscles_present = c.muscle_present;
+  choice.fascia_present = c.fascia_present;
+  choice.ligament_table = ligament_table;
+  return choice;
+}
+
 ForceSelection static_force_selection(const Model& m, const StaticCase& c,
                                       const MonotoneCubicTable* ligament_table) {
-  ForceSelection s;
-  s.gravity = true;
-  for (const ContactSphere& sp : m.contact_spheres) s.spheres.push_back(sp.in_static_tests);
-  for (std::size_t i = 0; i < m.ligaments.size(); ++i)
-    s.ligaments.push_back(!ligament_table && c.ligament_present[i]);
-  for (std::size_t i = 0; i < m.plantar_fasciae.size(); ++i) s.fasciae.push_back(c.fascia_present);
-  for (std::size_t i = 0; i < m.muscles.size(); ++i) s.muscles.push_back(c.muscle_present[i]);
-  for (const CoordinateMoment& cm : m.coordinate_moments) s.coordinate_moments.push_back(cm.in_static_tests);
-  s.actuators = false;
-  if (ligament_table) s.lumped_ligament_moments.push_back({m.require_coordinate("mtj_angle_r"), ligament_table});
-  s.conditional_point_blend_width = 0;
-  return s;
+  return select_forces(m, static_force_choice(c, ligament_table));
 }
 
 StaticLayout make_static_layout(const Model& m, const StaticCase& c,

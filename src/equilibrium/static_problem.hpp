@@ -65,10 +65,11 @@ struct StaticLayout {
   ForceSelection forces;
 };
 
-// Which applied forces act in a static test: gravity, the spheres with in_static_tests, the
-// present ligaments (none when `ligament_table` stands in for them), the fascia when present,
-// the present muscles, the coordinate moments with in_static_tests, no actuators; conditional
-// path points switch sharply (OpenSim).
+// Which applied forces act in a static test (ForceSetting::kStaticTest): gravity, the spheres
+// with in_static_tests, the case's present ligaments (none when `ligament_table` stands in for
+// them), the fascia when present, the present muscles, the coordinate moments with
+// in_static_tests, no actuators; conditional path points switch sharply (OpenSim).
+ForceChoice static_force_choice(const StaticCase& c, const MonotoneCubicTable* ligament_table);
 ForceSelection static_force_selection(const Model& m, const StaticCase& c,
                                       const MonotoneCubicTable* ligament_table);
 

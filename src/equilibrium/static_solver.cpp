@@ -403,11 +403,9 @@ MonotoneCubicTable make_midtarsal_ligament_table(const Model& m, const StaticCas
   std::vector<double> q(m.coordinates.size(), 0.0);
   for (std::size_t i = 0; i < q.size(); ++i) q[i] = m.coordinates[i].default_value;
   // Only the present ligament bundles act.
-  ForceSelection only_ligaments = static_force_selection(m, c, nullptr);
-  only_ligaments.gravity = false;
-  for (auto* mask : {&only_ligaments.spheres, &only_ligaments.fasciae, &only_ligaments.muscles,
-                     &only_ligaments.coordinate_moments})
-    std::fill(mask->begin(), mask->end(), 0);
+  ForceChoice choice = static_force_choice(c, nullptr);
+  choice.kinds = ForceKindSet::only({ForceKind::kLigament});
+  const ForceSelection only_ligaments = select_forces(m, choice);
   ForceWorkspace<double> ws;
   std::vector<double> xs(points), ys(points);
   for (int k = 0; k < points; ++k) {

@@ -2,12 +2,20 @@
 // ligaments and plantar fasciae, the muscles' tendon forces, the coordinate moments (limit
 // torques, springs, dampers, the insole) and the coordinate actuators. Used by the static
 // problem (qdot = 0, equilibrium/), its reports (experiments/) and the gait module (dynamics/)
-// alike; which elements act is a ForceSelection. Templated on the scalar (double, ceres::Jet).
+// alike; which elements act is a ForceSelection, built by select_forces (the one list of the
+// kinds of element and of their gait / static-test flags). Templated on the scalar (double,
+// ceres::Jet).
 //
 //   calc_applied_forces(model, selection, q, qdot, tendon_forces, activations, ws):
-//     poses and body velocities from (q, qdot), then every selected element's own output (contact
-//     force and point, path length and lengthening speed, tension, moment) and its generalized
-//     forces, summed in ws.Q (and per kind in ws.Q_part when ws.keep_parts is set).
+//     poses (and body velocities when contact acts) from (q, qdot), then every selected element's
+//     own output (contact force and point, path length and lengthening speed, tension, moment) and
+//     its generalized forces, summed in ws.Q (and per kind in ws.Q_part when ws.keep_parts is set).
+//   subtract_applied_forces(...): the same elements in the same order, each subtracted in turn
+//     from ws.Q as given: the balance inertial - Q_1 - Q_2 - ... of a caller that assembles it in
+//     parts (the gait point's structured Jacobian, dynamics/gait_point.hpp, one coupling group of
+//     Jet slots at a time).
+//   With ws.keep_linear_gains also the gains of the inputs the outputs are linear in: dQ/d(tendon
+//     force), dQ/d(activation) and d(muscle speed)/d(qdot) = dl/dq (values).
 //
 // Contact (Hunt & Crossley 1975; Serrancolí et al. 2019): indentation d of the sphere into the
 // floor half-space, contact point P midway through the overlap, v = velocity of P as a point of the
@@ -23,10 +31,16 @@
 // Units: N, N m, m, m/s, W.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "laws/monotone_table.hpp"
 #include "laws/registry.hpp"
@@ -56,11 +70,8 @@ struct ForceSelection {
   bool measure_inactive_paths = true;
 };
 
-// Everything the gait module applies: every sphere, ligament, fascia, muscle, the coordinate
-// moments marked in_gait, the actuators; the model's gait settings (blend width, MTP exception).
-ForceSelection gait_force_selection(const Model& model);
-
-// Kinds of applied force, for the per-kind generalized forces (reports: joint moment parts).
+// Kinds of applied force, for the selections and the per-kind generalized forces (reports: joint
+// moment parts).
 enum class ForceKind {
   kGravity,
   kContact,
@@ -71,6 +82,54 @@ enum class ForceKind {
   kActuator,
 };
 inline constexpr int kForceKinds = 7;
+
+// A set of kinds (default: every kind).
+class ForceKindSet {
+ public:
+  ForceKindSet() = default;
+  static ForceKindSet only(std::initializer_list<ForceKind> kinds) {
+    ForceKindSet s;
+    s.bits_ = 0;
+    for (ForceKind k : kinds) s.bits_ |= bit(k);
+    return s;
+  }
+  ForceKindSet without(std::initializer_list<ForceKind> kinds) const {
+    ForceKindSet s = *this;
+    for (ForceKind k : kinds) s.bits_ &= ~bit(k);
+    return s;
+  }
+  bool has(ForceKind k) const { return (bits_ & bit(k)) != 0; }
+
+ private:
+  static unsigned bit(ForceKind k) { return 1u << static_cast<int>(k); }
+  unsigned bits_ = (1u << kForceKinds) - 1;
+};
+
+// Where the forces act. In a gait simulation: every sphere, ligament, fascia, muscle, the
+// coordinate moments marked in_gait, the actuators, the model's gait settings (conditional-point
+// blend width, the coordinates without muscle moments). In a static test: the spheres and
+// coordinate moments marked in_static_tests, the case's present ligaments (or their lumped moment),
+// fascia and muscles, no actuators, OpenSim's sharp conditional points.
+enum class ForceSetting { kGait, kStaticTest };
+
+struct ForceChoice {
+  ForceSetting setting = ForceSetting::kGait;
+  ForceKindSet kinds;  // the kinds that act (default all)
+  // Static tests: the case's present elements (per Model::ligaments / muscles; empty: all).
+  std::vector<bool> ligaments_present, muscles_present;
+  bool fascia_present = true;
+  // Static tests: a lumped midtarsal moment table (owned by the caller) standing in for the
+  // ligament bundles (on mtj_angle_r).
+  const MonotoneCubicTable* ligament_table = nullptr;
+  bool measure_inactive_paths = true;  // ForceSelection::measure_inactive_paths
+};
+
+// The one selection builder: which elements act for `choice`. Throws std::invalid_argument when
+// a mask does not match the model.
+ForceSelection select_forces(const Model& model, const ForceChoice& choice = {});
+
+// Everything the gait module applies: select_forces(model) (ForceSetting::kGait, every kind).
+ForceSelection gait_force_selection(const Model& model);
 
 template <typename T>
 struct SphereContact {
@@ -92,7 +151,11 @@ struct PathElementOutput {
 template <typename T>
 struct ForceWorkspace {
   Kinematics<T> kin;
-  BodyMotion<T> motion;  // velocities only
+  BodyMotion<T> motion;  // velocities, when a contact sphere is selected or `qddot` is set
+  // Set by a caller that needs the body accelerations too (its inertial forces,
+  // multibody/dynamics.hpp): one per coordinate, read during the call; ws.motion then also holds
+  // the accelerations, from the same velocity pass.
+  std::span<const T> qddot;
   std::vector<T> Q;      // total generalized force per coordinate [N m or N]
   bool keep_parts = false;
   std::array<std::vector<T>, kForceKinds> Q_part;  // per kind, when keep_parts
@@ -105,35 +168,82 @@ struct ForceWorkspace {
   std::vector<std::vector<T>> muscle_moment_arms;
   std::vector<T> coordinate_moments;  // per Model::coordinate_moments [N m or N]
   std::vector<T> lumped_ligament_moments;  // per ForceSelection::lumped_ligament_moments [N m]
+  // The gains of the inputs that Q and the speeds are linear in, as values, when keep_linear_gains
+  // (columns of the selected muscles; every actuator when the actuators are selected):
+  bool keep_linear_gains = false;
+  Eigen::MatrixXd dQ_dtendon_force;  // n x muscles: -dl/dq where the muscle's moment applies, else 0 [m or 1]
+  Eigen::MatrixXd dl_dq;             // n x muscles: d speed / d qdot [m or 1]
+  Eigen::MatrixXd dQ_dactivation;    // n x actuators: optimal force on its coordinate [N m or N]
+  // Leave out a path element's term on a coordinate when it is 0 in value with derivatives within
+  // 1e-12 (Eigen's isZero), judged for a muscle by its -dl/dq, for a ligament or fascia by its
+  // generalized force. The gait point's path-group passes set it (dynamics/gait_point.cpp): it is
+  // the rule of their earlier hand-written sum, kept so that the gait iterates stay the same to
+  // the bit (it drops derivative terms of order 1e-13 relative).
+  bool skip_negligible_path_terms = false;
   // Scratch.
   PathState<T> path;
   BlendScratch<T> blend;
   std::vector<T> zero_speeds;
 };
 
-namespace forces_detail {
-template <typename T>
-void add(ForceWorkspace<T>& ws, ForceKind kind, std::size_t j, const T& value) {
-  ws.Q[j] += value;
-  if (ws.keep_parts) ws.Q_part[static_cast<int>(kind)][j] += value;
+// Does a muscle's tendon force have a moment on coordinate j under `sel` (not on
+// ForceSelection::no_muscle_moment_coordinates)? The assembly's one rule, for the structure of
+// callers' Jacobians too.
+inline bool muscle_moment_applies(const ForceSelection& sel, std::size_t j) {
+  for (int e : sel.no_muscle_moment_coordinates)
+    if (e == static_cast<int>(j)) return false;
+  return true;
 }
-// Adds tension * unit_Q to the generalized forces, except on the excluded coordinates.
-template <typename T>
-void add_tension(ForceWorkspace<T>& ws, ForceKind kind, const std::vector<T>& unit_Q,
-                 const T& tension, const std::vector<int>* excluded = nullptr) {
-  for (std::size_t j = 0; j < unit_Q.size(); ++j) {
-    if (excluded && !excluded->empty()) {
-      bool skip = false;
-      for (int e : *excluded) skip |= e == static_cast<int>(j);
-      if (skip) continue;
-    }
-    add(ws, kind, j, T(tension * unit_Q[j]));
+
+namespace forces_detail {
+inline bool is_zero(double x) { return x == 0.0; }
+template <typename J>
+bool is_zero(const J& x) {  // a ceres::Jet: value and derivatives exactly 0
+  return x.a == 0.0 && (x.v.array() == 0.0).all();
+}
+inline double value_of(double x) { return x; }
+template <typename J>
+double value_of(const J& x) {
+  return x.a;
+}
+// Q_j += value (calc_applied_forces) or Q_j -= value (subtract_applied_forces).
+template <bool kSubtract, typename T>
+void add(ForceWorkspace<T>& ws, ForceKind kind, std::size_t j, const T& value) {
+  if constexpr (kSubtract) {
+    ws.Q[j] -= value;
+  } else {
+    ws.Q[j] += value;
+    if (ws.keep_parts) ws.Q_part[static_cast<int>(kind)][j] += value;
   }
 }
+// 0 in value with derivatives within Eigen's isZero() (1e-12): ForceWorkspace::
+// skip_negligible_path_terms.
+inline bool is_negligible(double x) { return x == 0.0; }
+template <typename J>
+bool is_negligible(const J& x) {
+  return x.a == 0.0 && x.v.isZero();
+}
+// Adds tension * unit_Q to the generalized forces, except on the coordinates without muscle
+// moments for a muscle. Exactly zero terms are skipped (Q is unchanged by them); with
+// ws.skip_negligible_path_terms the negligible ones instead (see there).
+template <bool kSubtract, typename T>
+void add_tension(ForceWorkspace<T>& ws, const ForceSelection& sel, ForceKind kind,
+                 const std::vector<T>& unit_Q, const T& tension) {
+  const bool muscle = kind == ForceKind::kMuscle;
+  for (std::size_t j = 0; j < unit_Q.size(); ++j) {
+    if (muscle && !muscle_moment_applies(sel, j)) continue;
+    if (ws.skip_negligible_path_terms && muscle && is_negligible(unit_Q[j])) continue;
+    const T f = tension * unit_Q[j];
+    if (ws.skip_negligible_path_terms ? !muscle && is_negligible(f) : is_zero(f)) continue;
+    add<kSubtract>(ws, kind, j, f);
+  }
+}
+// a . b, exactly zero terms of a skipped.
 template <typename T>
 T dot(const std::vector<T>& a, std::span<const T> b) {
   T s = T(0.0);
-  for (std::size_t j = 0; j < a.size(); ++j) s += a[j] * b[j];
+  for (std::size_t j = 0; j < a.size(); ++j)
+    if (!is_zero(a[j])) s += a[j] * b[j];
   return s;
 }
 }  // namespace forces_detail
@@ -158,26 +268,24 @@ SphereContact<T> sphere_contact(const Model& model, const ContactSphere& s, cons
   return c;
 }
 
-// The assembly (see the header). `qdot` empty: at rest. `tendon_forces` per Model::muscles [N]
-// (empty: 0); `activations` per Model::actuators (empty: 0).
-template <typename T>
-void calc_applied_forces(const Model& model, const ForceSelection& sel, std::span<const T> q,
-                         std::span<const T> qdot, std::span<const T> tendon_forces,
-                         std::span<const T> activations, ForceWorkspace<T>& ws) {
-  using forces_detail::add;
+namespace forces_detail {
+// The assembly (see the header), adding to or subtracting from ws.Q as given.
+template <bool kSubtract, typename T>
+void assemble(const Model& model, const ForceSelection& sel, std::span<const T> q,
+              std::span<const T> qdot, std::span<const T> tendon_forces,
+              std::span<const T> activations, ForceWorkspace<T>& ws) {
   const std::size_t n = model.coordinates.size();
   calc_kinematics(model, q, ws.kin);
   if (qdot.empty()) {
     ws.zero_speeds.assign(n, T(0.0));
     qdot = std::span<const T>(ws.zero_speeds);
   }
-  calc_body_motion(model, ws.kin, qdot, std::span<const T>(), ws.motion);
-  ws.Q.assign(n, T(0.0));
-  if (ws.keep_parts)
-    for (auto& part : ws.Q_part) part.assign(n, T(0.0));
+  if (!ws.qddot.empty() || std::find(sel.spheres.begin(), sel.spheres.end(), 1) != sel.spheres.end())
+    calc_body_motion(model, ws.kin, qdot, ws.qddot, ws.motion);
   auto apply_wrench = [&](ForceKind kind, int body, const Vec3T<T>& tau, const Vec3T<T>& f) {
     for (int j : model.body_coordinates[body])
-      add(ws, kind, static_cast<std::size_t>(j), T(ws.kin.S[j].w.dot(tau) + ws.kin.S[j].v.dot(f)));
+      add<kSubtract>(ws, kind, static_cast<std::size_t>(j),
+                     T(ws.kin.S[j].w.dot(tau) + ws.kin.S[j].v.dot(f)));
   };
 
   if (sel.gravity)
@@ -204,9 +312,9 @@ void calc_applied_forces(const Model& model, const ForceSelection& sel, std::spa
     if (!on && !sel.measure_inactive_paths) return;
     calc_path_state(model, ws.kin, e.path, w, ws.path, ws.blend);
     out.length = ws.path.length;
-    out.speed = -forces_detail::dot(ws.path.unit_Q, qdot);
+    out.speed = -dot(ws.path.unit_Q, qdot);
     out.tension = on ? path_force(e.law, out.length, e.slack_length, e.area) : T(0.0);
-    if (on) forces_detail::add_tension(ws, kind, ws.path.unit_Q, out.tension);
+    if (on) add_tension<kSubtract>(ws, sel, kind, ws.path.unit_Q, out.tension);
   };
   ws.ligaments.assign(model.ligaments.size(), PathElementOutput<T>{});
   for (std::size_t i = 0; i < model.ligaments.size(); ++i)
@@ -219,22 +327,34 @@ void calc_applied_forces(const Model& model, const ForceSelection& sel, std::spa
   for (std::size_t k = 0; k < sel.lumped_ligament_moments.size(); ++k) {
     const auto& [c, table] = sel.lumped_ligament_moments[k];
     ws.lumped_ligament_moments[k] = (*table)(q[static_cast<std::size_t>(c)]);
-    add(ws, ForceKind::kLigament, static_cast<std::size_t>(c), ws.lumped_ligament_moments[k]);
+    add<kSubtract>(ws, ForceKind::kLigament, static_cast<std::size_t>(c),
+                   ws.lumped_ligament_moments[k]);
   }
 
-  ws.muscles.assign(model.muscles.size(), PathElementOutput<T>{});
-  if (ws.keep_muscle_moment_arms) ws.muscle_moment_arms.resize(model.muscles.size());
-  for (std::size_t i = 0; i < model.muscles.size(); ++i) {
+  const std::size_t nm = model.muscles.size();
+  ws.muscles.assign(nm, PathElementOutput<T>{});
+  if (ws.keep_muscle_moment_arms) ws.muscle_moment_arms.resize(nm);
+  if (ws.keep_linear_gains) {
+    ws.dQ_dtendon_force.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nm));
+    ws.dl_dq.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(nm));
+  }
+  for (std::size_t i = 0; i < nm; ++i) {
     if (!sel.muscles[i]) continue;
     calc_path_state(model, ws.kin, model.muscles[i].path, w, ws.path, ws.blend);
     PathElementOutput<T>& out = ws.muscles[i];
     out.length = ws.path.length;
-    out.speed = -forces_detail::dot(ws.path.unit_Q, qdot);
+    out.speed = -dot(ws.path.unit_Q, qdot);
     out.tension = tendon_forces.empty() ? T(0.0) : tendon_forces[i];
     if (!tendon_forces.empty())
-      forces_detail::add_tension(ws, ForceKind::kMuscle, ws.path.unit_Q, out.tension,
-                                 &sel.no_muscle_moment_coordinates);
+      add_tension<kSubtract>(ws, sel, ForceKind::kMuscle, ws.path.unit_Q, out.tension);
     if (ws.keep_muscle_moment_arms) ws.muscle_moment_arms[i] = ws.path.unit_Q;
+    if (ws.keep_linear_gains)
+      for (std::size_t j = 0; j < n; ++j) {
+        const double u = value_of(ws.path.unit_Q[j]);
+        const auto r = static_cast<Eigen::Index>(j), col = static_cast<Eigen::Index>(i);
+        ws.dQ_dtendon_force(r, col) = muscle_moment_applies(sel, j) ? u : 0.0;
+        ws.dl_dq(r, col) = -u;
+      }
   }
 
   ws.coordinate_moments.assign(model.coordinate_moments.size(), T(0.0));
@@ -243,15 +363,49 @@ void calc_applied_forces(const Model& model, const ForceSelection& sel, std::spa
     const CoordinateMoment& cm = model.coordinate_moments[i];
     const std::size_t c = static_cast<std::size_t>(cm.coordinate);
     ws.coordinate_moments[i] = coordinate_moment(cm.law, q[c], qdot[c]);
-    add(ws, ForceKind::kCoordinateMoment, c, ws.coordinate_moments[i]);
+    add<kSubtract>(ws, ForceKind::kCoordinateMoment, c, ws.coordinate_moments[i]);
   }
 
+  if (sel.actuators && ws.keep_linear_gains) {
+    ws.dQ_dactivation.setZero(static_cast<Eigen::Index>(n),
+                              static_cast<Eigen::Index>(model.actuators.size()));
+    for (std::size_t i = 0; i < model.actuators.size(); ++i)
+      ws.dQ_dactivation(model.actuators[i].coordinate, static_cast<Eigen::Index>(i)) =
+          model.actuators[i].optimal_force;
+  }
   if (sel.actuators && !activations.empty())
     for (std::size_t i = 0; i < model.actuators.size(); ++i) {
       const CoordinateActuator& a = model.actuators[i];
-      add(ws, ForceKind::kActuator, static_cast<std::size_t>(a.coordinate),
-          T(T(a.optimal_force) * activations[i]));
+      add<kSubtract>(ws, ForceKind::kActuator, static_cast<std::size_t>(a.coordinate),
+                     T(T(a.optimal_force) * activations[i]));
     }
+}
+}  // namespace forces_detail
+
+// The assembly (see the header). `qdot` empty: at rest. `tendon_forces` per Model::muscles [N]
+// (empty: 0); `activations` per Model::actuators (empty: 0).
+template <typename T>
+void calc_applied_forces(const Model& model, const ForceSelection& sel, std::span<const T> q,
+                         std::span<const T> qdot, std::span<const T> tendon_forces,
+                         std::span<const T> activations, ForceWorkspace<T>& ws) {
+  const std::size_t n = model.coordinates.size();
+  ws.Q.assign(n, T(0.0));
+  if (ws.keep_parts)
+    for (auto& part : ws.Q_part) part.assign(n, T(0.0));
+  forces_detail::assemble<false>(model, sel, q, qdot, tendon_forces, activations, ws);
+}
+
+// The same elements in the same order, each one's generalized forces subtracted in turn from ws.Q
+// as given (one per coordinate); ws.Q_part is not used.
+template <typename T>
+void subtract_applied_forces(const Model& model, const ForceSelection& sel, std::span<const T> q,
+                             std::span<const T> qdot, std::span<const T> tendon_forces,
+                             std::span<const T> activations, ForceWorkspace<T>& ws) {
+  if (ws.Q.size() != model.coordinates.size())
+    throw std::invalid_argument("subtract_applied_forces: ws.Q has " + std::to_string(ws.Q.size()) +
+                                " entries for " + std::to_string(model.coordinates.size()) +
+                                " coordinates");
+  forces_detail::assemble<true>(model, sel, q, qdot, tendon_forces, activations, ws);
 }
 
 }  // namespace footbench

@@ -37,9 +37,9 @@ GaitAnalysis analyze_gait(const Model& m, const CoordinateTrajectory& t) {
         (m.coordinates[c].is_translation ? out.pelvis_translations : out.pelvis_rotations).push_back(c);
 
   // Everything but the muscles (their forces are unknown) and the actuators.
-  ForceSelection sel = gait_force_selection(m);
-  std::fill(sel.muscles.begin(), sel.muscles.end(), 0);
-  sel.actuators = false;
+  ForceChoice choice;
+  choice.kinds = ForceKindSet().without({ForceKind::kMuscle, ForceKind::kActuator});
+  const ForceSelection sel = select_forces(m, choice);
   ForceWorkspace<double> ws;
   ws.keep_parts = true;
   BodyMotion<double> motion;

@@ -192,15 +192,4 @@ void add_body_torque(const Model& model, const Kinematics<T>& ws, int b, const V
   for (int j : model.body_coordinates[b]) Q[j] += m_W.dot(ws.S[j].w);
 }
 
-// Q += generalized forces of gravity on every body.
-template <typename T>
-void add_gravity(const Model& model, const Kinematics<T>& ws, std::span<T> Q) {
-  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
-    const Body& body = model.bodies[b];
-    if (body.is_frame) continue;
-    const Vec3T<T> f = to_T<T>(model.gravity * body.mass);
-    add_point_force(model, ws, static_cast<int>(b), point_in_ground(ws, b, body.com_B), f, Q);
-  }
-}
-
 }  // namespace footbench

@@ -12,8 +12,6 @@
 //     tangent points held fixed in the cylinder body, and the helix length between two points fixed
 //     in one body is constant.
 //   moment_arms(model, kin, geom): r_j = -dl/dq_j (OpenSim sign convention, OpenSim's conventions).
-//   add_path_force_element(model, kin, element, Q, scratch): tension of a ligament / the plantar
-//     fascia from its law (laws/registry.hpp path_force) and its generalized forces.
 //
 // Lengths are soft norms sqrt(|d|^2 + eps^2), eps = 1e-12 m, so no Jet ever takes sqrt(0).
 // Which path segment a wrap acts on follows OpenSim GeometryPath::applyWrapObjects (opensim-core
@@ -35,7 +33,6 @@
 
 #include "multibody/kinematics.hpp"
 #include "multibody/wrap_cylinder.hpp"
-#include "laws/registry.hpp"
 #include "model/model.hpp"
 
 namespace footbench {
@@ -412,17 +409,5 @@ template <typename T>
   }
 }
 }  // namespace path_detail
-
-// Tension [N] of a ligament / plantar fascia at the pose in `kin`, from its law; adds its
-// generalized forces -F dl/dq to Q. `scratch` receives the path geometry.
-template <typename T>
-T add_path_force_element(const Model& model, const Kinematics<T>& kin,
-                         const PathForceElement& element, std::span<T> Q,
-                         PathGeometry<T>& scratch) {
-  const T l = calc_path(model, kin, element.path, scratch);
-  const T tension = path_force(element.law, l, element.slack_length, element.area);
-  add_path_tension(model, kin, scratch, tension, Q);
-  return tension;
-}
 
 }  // namespace footbench

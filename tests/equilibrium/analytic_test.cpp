@@ -21,6 +21,7 @@
 #include "multibody/paths.hpp"
 #include "laws/registry.hpp"
 #include "model/load_model.hpp"
+#include "../force_elements.hpp"
 
 namespace footbench {
 namespace {
@@ -163,10 +164,9 @@ struct BallResidual {
     std::vector<T> q(m->coordinates.size(), T(0.0));
     q[ty] = y[0];
     // Gravity and contact only, at rest.
-    ForceSelection sel = gait_force_selection(*m);
-    for (auto* mask : {&sel.ligaments, &sel.fasciae, &sel.muscles, &sel.coordinate_moments})
-      std::fill(mask->begin(), mask->end(), 0);
-    sel.actuators = false;
+    ForceChoice choice;
+    choice.kinds = ForceKindSet::only({ForceKind::kGravity, ForceKind::kContact});
+    const ForceSelection sel = select_forces(*m, choice);
     ForceWorkspace<T> ws;
     calc_applied_forces(*m, sel, std::span<const T>(q), {}, {}, {}, ws);
     r[0] = ws.Q[ty] - T(load);

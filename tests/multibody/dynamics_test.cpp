@@ -21,11 +21,9 @@ namespace {
 
 // Gravity only (no contact, no damping, no muscles): a passive, conservative tree.
 ForceSelection gravity_only(const Model& m) {
-  ForceSelection s = gait_force_selection(m);
-  for (auto* mask : {&s.spheres, &s.ligaments, &s.fasciae, &s.muscles, &s.coordinate_moments})
-    std::fill(mask->begin(), mask->end(), 0);
-  s.actuators = false;
-  return s;
+  ForceChoice choice;
+  choice.kinds = ForceKindSet::only({ForceKind::kGravity});
+  return select_forces(m, choice);
 }
 
 struct Energies {

@@ -13,6 +13,7 @@
 
 #include "multibody/kinematics.hpp"
 #include "multibody/paths.hpp"
+#include "../force_elements.hpp"
 #include "laws/registry.hpp"
 #include "model/load_model.hpp"
 #include "test_models.hpp"

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "multibody/paths.hpp"
+#include "../force_elements.hpp"
 #include "multibody/wrap_cylinder.hpp"
 #include "laws/registry.hpp"
 #include "test_models.hpp"

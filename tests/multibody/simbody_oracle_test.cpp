@@ -128,14 +128,11 @@ double max_abs(const std::vector<double>& v) {
 // Our inertial forces minus gravity (and contact with `contact`) = tau_ID.
 std::vector<double> our_inverse_dynamics(const Model& m, const RandomState& s, bool gravity,
                                          bool contact) {
-  ForceSelection sel = gait_force_selection(m);
-  std::fill(sel.ligaments.begin(), sel.ligaments.end(), 0);
-  std::fill(sel.fasciae.begin(), sel.fasciae.end(), 0);
-  std::fill(sel.muscles.begin(), sel.muscles.end(), 0);
-  std::fill(sel.coordinate_moments.begin(), sel.coordinate_moments.end(), 0);
-  sel.actuators = false;
-  sel.gravity = gravity;
-  if (!contact) std::fill(sel.spheres.begin(), sel.spheres.end(), 0);
+  ForceChoice choice;
+  choice.kinds = ForceKindSet::only({ForceKind::kGravity, ForceKind::kContact});
+  if (!gravity) choice.kinds = choice.kinds.without({ForceKind::kGravity});
+  if (!contact) choice.kinds = choice.kinds.without({ForceKind::kContact});
+  const ForceSelection sel = select_forces(m, choice);
   ForceWorkspace<double> ws;
   calc_applied_forces(m, sel, std::span<const double>(s.q), std::span<const double>(s.qdot), {}, {}, ws);
   BodyMotion<double> motion;

@@ -41,6 +41,7 @@
 #include "report/gait_analysis_report.hpp"
 #include "report/gait_prediction_report.hpp"
 #include "report/opensim_export.hpp"
+#include "../force_elements.hpp"
 #include "../temp_path.hpp"
 
 namespace footbench {
