@@ -54,6 +54,7 @@
 #include <random>
 #include <sstream>
 #include <streambuf>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -265,8 +266,13 @@ int main(int argc, char** argv) {
   std::vector<int> dgemm_sizes{1000, 1500, 2000};
   int from_iteration = 20;
   bool echo_progress = false, keep_iterate = true;
-  GaitPredictionOptions o;
+  GaitRun o;
   o.out_root = "results";
+  std::optional<int> mesh, max_iterations;
+  std::optional<double> tolerance;
+  std::optional<std::string> ordering, hessian;
+  std::string guess;
+  bool hold_missing = false;
   std::vector<std::string> ipopt_texts;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -283,8 +289,8 @@ int main(int argc, char** argv) {
       keep_iterate = false;
     } else if (a == "--mesh" || a == "--max-iter" || a == "--threads" || a == "--from-iteration") {
       if (!value(v) || !parse_int(v, n)) return usage(a + " needs a non-negative integer");
-      if (a == "--mesh") o.mesh_intervals = n;
-      if (a == "--max-iter") o.max_iterations = n;
+      if (a == "--mesh") mesh = n;
+      if (a == "--max-iter") max_iterations = n;
       if (a == "--threads") o.threads = n;
       if (a == "--from-iteration") from_iteration = n;
     } else if (a == "--tol") {
@@ -292,21 +298,21 @@ int main(int argc, char** argv) {
       char* end = nullptr;
       const double t = std::strtod(v.c_str(), &end);
       if (*end != '\0' || !(t > 0)) return usage("--tol needs a positive number, not \"" + v + "\"");
-      o.tolerance = t;
+      tolerance = t;
     } else if (a == "--ordering") {
       if (!value(v)) return usage("--ordering needs a name");
       const auto& names = ocp::mumps_orderings();
       if (std::find(names.begin(), names.end(), v) == names.end()) return usage("unknown --ordering \"" + v + "\"");
-      o.ordering = v;
+      ordering = v;
     } else if (a == "--hessian") {
       if (!value(v)) return usage("--hessian needs a name");
-      o.hessian = v;
+      hessian = v;
     } else if (a == "--guess") {
       if (!value(v)) return usage("--guess needs a file or folder");
-      o.guess = v;
+      guess = v;
     } else if (a == "--guess-missing") {
       if (!value(v) || (v != "default" && v != "error")) return usage("--guess-missing takes default or error");
-      o.guess_hold_missing = v == "default";
+      hold_missing = v == "default";
     } else if (a == "--ipopt") {
       if (!value(v)) return usage("--ipopt needs NAME=VALUE");
       ipopt_texts.push_back(v);
@@ -341,8 +347,19 @@ int main(int argc, char** argv) {
   if (case_path.empty()) return usage("no STUDY/CASE");
 
   try {
-    for (const std::string& t : ipopt_texts) o.ipopt_options.push_back(cli::parse_ipopt_option(t));
-    const GaitCase c = find_gait_case(case_path);
+    // The case as gait predict overlays these options on it (cli/cmd_gait_predict.cpp).
+    GaitCase c = find_gait_case(case_path);
+    if (mesh) c.ocp.mesh_intervals = *mesh;
+    if (max_iterations) c.max_iterations = *max_iterations;
+    if (tolerance) c.tolerance = *tolerance;
+    if (ordering) c.ordering = *ordering;
+    if (hessian) c.hessian = *hessian;
+    if (!guess.empty()) {
+      c.guess.kind = GuessKind::kFile;
+      c.guess.file = guess;
+    }
+    c.guess.hold_missing = hold_missing;
+    cli::add_command_line_ipopt_options(c, ipopt_texts);
 
     // The dense rate first, with OpenBLAS on one thread as the solve will have it (unless
     // OPENBLAS_NUM_THREADS says otherwise: the solve then keeps the user's count too).

@@ -19,7 +19,6 @@
 #include <memory>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/option_checks.hpp"
@@ -50,7 +49,7 @@ std::vector<double> percent_of(const Eigen::VectorXd& time, double period) {
 
 }  // namespace
 
-std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_option(const std::string& text) {
+ocp::IpoptOptionList::value_type parse_ipopt_option(const std::string& text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw InputError("command line", "--ipopt", quote(text), "must be NAME=VALUE");
@@ -166,103 +165,133 @@ ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_p
   return g;
 }
 
-GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
-  if (r.coarse_mesh) {
-    // Two solves: at the coarse mesh from the request's guess, into <case>.mesh<N>/, then at the
-    // request's mesh from that solution, carried across (predict/mesh_resampling.hpp) and started
-    // with warm_start_ipopt_options() (predict/gait_prediction.hpp; the request's own --ipopt
-    // after them).
-    const GaitCase c = find_gait_case(r.case_path);
-    const int fine = r.mesh.value_or(c.ocp.mesh_intervals);
-    if (*r.coarse_mesh >= fine)
-      throw InputError("command line", "--coarse-mesh", std::to_string(*r.coarse_mesh),
-                       "must be below the mesh of the solve (" + std::to_string(fine) + ")");
-    GaitPredictionOptions where;
-    where.out_root = r.out_root;
-    where.out_dir = r.out_dir;
-    const std::filesystem::path target = gait_case_dir(c, where);
-    GaitPredictRequest first = r;
-    first.coarse_mesh.reset();
-    first.mesh = *r.coarse_mesh;
-    first.out_dir = target.string() + ".mesh" + std::to_string(*r.coarse_mesh);
-    first.compare.clear();
-    first.compare_gaits.clear();
-    if (r.progress) *r.progress << "gait predict: first at " << *r.coarse_mesh << " mesh intervals, then at " << fine << "\n";
-    const GaitPredictCommandResult coarse = run_gait_predict(first);
-    if (r.progress)
-      *r.progress << ocp::format_summary(coarse.prediction.solve) << "\nthen at " << fine
-                  << " mesh intervals from that solution (" << coarse.out_dir.string() << ")\n";
-    GaitPredictRequest second = r;
-    second.coarse_mesh.reset();
-    second.guess = coarse.out_dir.string();
-    second.warm_start = true;
-    CoarseStage stage;
-    stage.mesh_intervals = *r.coarse_mesh;
-    stage.converged = coarse.prediction.converged();
-    stage.status = coarse.prediction.solve.status;
-    stage.iterations = coarse.prediction.solve.iterations;
-    stage.solve_time_s = coarse.prediction.solve.solve_time_s;
-    stage.objective = coarse.prediction.solve.objective;
-    stage.folder = coarse.out_dir;
-    second.coarse_stage = stage;
-    return run_gait_predict(second);
+void add_command_line_ipopt_options(GaitCase& c, const std::vector<std::string>& texts) {
+  for (const std::string& text : texts) {
+    const auto [name, value] = parse_ipopt_option(text);
+    if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
+      throw InputError("command line", "--ipopt", name + "=" + ipopt_option_text(value), why);
+    c.ipopt_options.emplace_back(name, value);
   }
-  GaitCase c = find_gait_case(r.case_path);
+}
+
+namespace {
+
+// The --law choices, parsed (a relative table path from the working directory); the case's model
+// installs them, after --set's edits, when it is loaded (model/law_choice.hpp).
+void add_law_choices(GaitCase& c, const std::vector<std::string>& laws) {
+  c.laws = laws;
+  for (const std::string& l : laws) c.law_choices.push_back(parse_law_choice(l, std::filesystem::current_path()));
+}
+
+// The case as the command line runs it: the study's, overlaid by what the request gives. IPOPT's
+// options in the order they apply: the case's, a warm start's, then --ipopt's.
+GaitCase case_for(GaitCase c, const GaitPredictRequest& r) {
   if (!r.model.empty()) c.model_file = r.model;
-  GaitPredictionOptions o;
-  o.model_overrides = r.overrides;
-  // The --law choices (a relative table path from the working directory), installed by the model.
-  for (const std::string& l : r.laws) o.laws.push_back(parse_law_choice(l, std::filesystem::current_path()));
-  o.mesh_intervals = r.mesh;
-  o.tolerance = r.tolerance;
-  o.max_iterations = r.max_iterations;
-  o.max_wall_time_s = r.max_time_s;
-  o.ordering = r.ordering;
-  o.hessian = r.hessian;
-  for (const std::string& option : r.ipopt_options) o.ipopt_options.push_back(parse_ipopt_option(option));
-  o.guess = r.guess;
-  o.guess_hold_missing = r.guess_hold_missing;
-  o.warm_start = r.warm_start;
-  o.out_root = r.out_root;
-  o.out_dir = r.out_dir;
-  o.threads = r.threads;
-  o.progress = r.progress;
-  const std::filesystem::path target = gait_case_dir(c, o);
+  c.command_line_overrides = r.overrides;
+  add_law_choices(c, r.laws);
+  if (r.mesh) c.ocp.mesh_intervals = *r.mesh;
+  if (r.tolerance) c.tolerance = *r.tolerance;
+  if (r.max_iterations) c.max_iterations = *r.max_iterations;
+  if (r.max_time_s) c.max_wall_time_s = *r.max_time_s;
+  if (r.ordering) c.ordering = *r.ordering;
+  if (r.hessian) c.hessian = *r.hessian;
+  if (!r.guess.empty()) {
+    c.guess.kind = GuessKind::kFile;
+    c.guess.file = r.guess;
+  }
+  c.guess.hold_missing = r.guess_hold_missing;
+  if (r.warm_start) use_warm_start(c);
+  add_command_line_ipopt_options(c, r.ipopt_options);
+  return c;
+}
+
+// One solve of the request, written to its folder with gait.png.
+GaitPredictCommandResult predict_once(const GaitPredictRequest& r, const std::optional<CoarseStage>& coarse_stage) {
+  const GaitCase study_case = find_gait_case(r.case_path);
+  const GaitCase c = case_for(study_case, r);
+  GaitRun run;
+  run.out_root = r.out_root;
+  run.out_dir = r.out_dir;
+  run.threads = r.threads;
+  run.progress = r.progress;
+  run.command_line = r.command_line;
+  run.coarse_stage = coarse_stage;
+  const std::filesystem::path target = gait_case_dir(c, run);
   std::vector<std::filesystem::path> inputs{c.model_file};
   if (!r.guess.empty()) inputs.push_back(r.guess);
   if (!r.compare.empty()) inputs.push_back(r.compare);
   OutputDir out(target, inputs);  // a bad --out is refused before the solve
-  o.iterate_file = target.string() + ".last_iterate";
+  run.iterate_file = target.string() + ".last_iterate";
   if (r.progress) {
     // The case's description names its own mesh; a --mesh run says what it uses.
-    const int mesh = o.mesh_intervals.value_or(c.ocp.mesh_intervals);
+    const int mesh = c.ocp.mesh_intervals;
     *r.progress << "gait predict " << c.label() << ": " << InputError::short_value(c.description, 200)
-                << (mesh != c.ocp.mesh_intervals ? " [this run: " + std::to_string(mesh) + " mesh intervals]" : "")
+                << (mesh != study_case.ocp.mesh_intervals ? " [this run: " + std::to_string(mesh) + " mesh intervals]" : "")
                 << "\n";
   }
   GaitPredictCommandResult result;
   {
     const StopOnSignal on_signal;  // Ctrl-C / SIGTERM: stop at the next iteration, write it all
-    o.stop = on_signal.flag();
-    result.prediction = predict_gait(c, o);
+    run.stop = on_signal.flag();
+    result.prediction = predict_gait(c, run);
+    run.stop = nullptr;
   }
-  GaitPrediction& p = result.prediction;
-  GaitPredictionRun run;
-  run.command_line = r.command_line;
-  run.model_overrides = o.model_overrides;  // then the edits that installed the --law choices
-  run.model_overrides.insert(run.model_overrides.end(), p.model->law_overrides.begin(), p.model->law_overrides.end());
-  run.laws = r.laws;
-  run.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  run.coarse_stage = r.coarse_stage;
+  const GaitPrediction& p = result.prediction;
   result.report = write_gait_prediction(out.path(), p, run);
   std::vector<ComparedGait> compare = r.compare_gaits;
   if (!r.compare.empty()) compare.push_back(read_compared_gait(r.compare, p.model, ""));
   draw_gait_prediction(p, compare, out.path() / "gait.png", r.command_line);
   out.commit();
   std::error_code ec;
-  if (p.converged()) std::filesystem::remove(o.iterate_file, ec);  // the solution is in the folder
+  if (p.converged()) std::filesystem::remove(run.iterate_file, ec);  // the solution is in the folder
   result.out_dir = target;
   return result;
+}
+
+// Two solves: at the coarse mesh from the request's guess, into <case>.mesh<N>/, then at the
+// request's mesh from that solution, carried across (predict/mesh_resampling.hpp) and started
+// with warm_start_ipopt_options() (predict/gait_prediction.hpp; the request's own --ipopt after
+// them).
+GaitPredictCommandResult predict_from_coarse_mesh(const GaitPredictRequest& r) {
+  const GaitCase c = find_gait_case(r.case_path);
+  const int fine = r.mesh.value_or(c.ocp.mesh_intervals);
+  if (*r.coarse_mesh >= fine)
+    throw InputError("command line", "--coarse-mesh", std::to_string(*r.coarse_mesh),
+                     "must be below the mesh of the solve (" + std::to_string(fine) + ")");
+  GaitRun where;
+  where.out_root = r.out_root;
+  where.out_dir = r.out_dir;
+  const std::filesystem::path target = gait_case_dir(c, where);
+  GaitPredictRequest first = r;
+  first.coarse_mesh.reset();
+  first.mesh = *r.coarse_mesh;
+  first.out_dir = target.string() + ".mesh" + std::to_string(*r.coarse_mesh);
+  first.compare.clear();
+  first.compare_gaits.clear();
+  if (r.progress) *r.progress << "gait predict: first at " << *r.coarse_mesh << " mesh intervals, then at " << fine << "\n";
+  const GaitPredictCommandResult coarse = predict_once(first, std::nullopt);
+  if (r.progress)
+    *r.progress << ocp::format_summary(coarse.prediction.solve) << "\nthen at " << fine
+                << " mesh intervals from that solution (" << coarse.out_dir.string() << ")\n";
+  GaitPredictRequest second = r;
+  second.coarse_mesh.reset();
+  second.guess = coarse.out_dir.string();
+  second.warm_start = true;
+  CoarseStage stage;
+  stage.mesh_intervals = *r.coarse_mesh;
+  stage.converged = coarse.prediction.converged();
+  stage.status = coarse.prediction.solve.status;
+  stage.iterations = coarse.prediction.solve.iterations;
+  stage.solve_time_s = coarse.prediction.solve.solve_time_s;
+  stage.objective = coarse.prediction.solve.objective;
+  stage.folder = coarse.out_dir;
+  return predict_once(second, stage);
+}
+
+}  // namespace
+
+GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r) {
+  return r.coarse_mesh ? predict_from_coarse_mesh(r) : predict_once(r, std::nullopt);
 }
 
 void add_gait_predict_command(CLI::App& gait, VerbOutcome& outcome) {

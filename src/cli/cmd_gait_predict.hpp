@@ -9,7 +9,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -35,18 +34,21 @@ struct ComparedGait {
   }
 };
 
+// The command line of `gait predict` as given (validate --gait builds one too). run_gait_predict
+// overlays it on the study's case once: that GaitCase (predict/gait_study.hpp) is what the solver
+// and the report see; what is no property of the case (folders, threads, progress) goes in a
+// GaitRun (predict/gait_prediction.hpp).
 struct GaitPredictRequest {
   std::string case_path;  // STUDY/CASE
   std::string model;      // instead of the case's (empty: the case's)
   std::vector<std::string> overrides, laws;
   std::string guess;
   bool guess_hold_missing = false;
-  bool warm_start = false;  // --warm-start (GaitPredictionOptions::warm_start)
+  bool warm_start = false;  // --warm-start (GaitGuess::warm_start)
   std::optional<int> mesh, max_iterations;
   // Solve first at this mesh, then at `mesh` (the case's otherwise) from that solution
   // (--coarse-mesh; run_gait_predict).
   std::optional<int> coarse_mesh;
-  std::optional<CoarseStage> coarse_stage;  // set by run_gait_predict for the second solve
   std::optional<double> tolerance, max_time_s;
   std::optional<std::string> ordering, hessian;
   std::vector<std::string> ipopt_options;  // --ipopt NAME=VALUE
@@ -68,7 +70,10 @@ struct GaitPredictCommandResult {
 GaitPredictCommandResult run_gait_predict(const GaitPredictRequest& r);
 
 // "--ipopt NAME=VALUE": an integer, else a number, else a string (InputError without "=").
-std::pair<std::string, std::variant<std::string, int, double>> parse_ipopt_option(const std::string& text);
+ocp::IpoptOptionList::value_type parse_ipopt_option(const std::string& text);
+// --ipopt's options appended to the case's, each checked by IPOPT first (InputError naming the
+// command line).
+void add_command_line_ipopt_options(GaitCase& c, const std::vector<std::string>& texts);
 
 ComparedGait read_compared_gait(const std::filesystem::path& file, std::shared_ptr<const Model> model,
                                 const std::string& label);

@@ -60,8 +60,7 @@ void run_gait_validation(const GaitValidateOptions& g, const std::vector<std::st
   const GaitCase c = find_gait_case(g.gait_case);
   fs::path nominal = g.nominal_dir;
   if (nominal.empty()) {
-    GaitPredictionOptions defaults;
-    const fs::path own = gait_case_dir(c, defaults);
+    const fs::path own = gait_case_dir(c, GaitRun{});
     if (fs::exists(own / "solution.iterate") && !g.mesh) nominal = own;
   }
   nlohmann::json nominal_report;

@@ -104,6 +104,95 @@ std::string validate_markdown(const json& report) {
   return md.str();
 }
 
+namespace {
+
+// The candidate laws as given and as read.
+json laws_json(const std::vector<LawChoice>& choices) {
+  json laws = json::array();
+  for (const LawChoice& c : choices) {
+    json p = json::object(), t = json::object();
+    for (const auto& [k, v] : c.parameters) p[k] = v;
+    for (const auto& [k, v] : c.text_parameters) t[k] = v;
+    laws.push_back({{"given", c.text}, {"part", to_string(c.part)}, {"law", c.law},
+                    {"parameters", p}, {"text_parameters", t}});
+  }
+  return laws;
+}
+
+// One experiment side by side: its cases, shifts and stiffness ratios from the comparisons of the
+// nominal (jn) and candidate (jc) runs; the load points and failures counted into `out`.
+json side_by_side(const Experiment& e, const std::filesystem::path& file, const json& jn, const json& jc,
+                  const std::vector<bool>& changed, ValidateOutcome& out) {
+  json ex = {{"name", e.name}, {"title", e.title}, {"file", file.string()},
+             {"sha256", sha256_file(file)}, {"measure", jn["measure"]}, {"cases", json::array()},
+             {"shifts", json::array()}, {"stiffness_ratios", json::array()}};
+  for (std::size_t i = 0; i < e.cases.size(); ++i) {
+    const json& n = jn["cases"][i];
+    const json& k = jc["cases"][i];
+    ex["cases"].push_back({{"name", n["name"]}, {"label", n["label"]}, {"reference", n["reference"]},
+                           {"changed", static_cast<bool>(changed[i])}, {"nominal", n}, {"candidate", k}});
+    out.points += n["points"].get<int>();
+    out.failed_nominal += n["failed"].get<int>();
+    out.failed_candidate += k["failed"].get<int>();
+  }
+  for (std::size_t i = 0; i < jn["shifts"].size(); ++i) {
+    const json& n = jn["shifts"][i];
+    const json& k = jc["shifts"][i];
+    json s = {{"first", n["first"]}, {"second", n["second"]}};
+    if (n.contains("experimental")) s["experimental"] = n["experimental"];
+    if (n.contains("experimental_error")) s["experimental_error"] = n["experimental_error"];
+    if (n.contains("simulated")) s["nominal"] = n["simulated"];
+    if (n.contains("simulated_error")) s["nominal_error"] = n["simulated_error"];
+    if (k.contains("simulated")) s["candidate"] = k["simulated"];
+    if (k.contains("simulated_error")) s["candidate_error"] = k["simulated_error"];
+    ex["shifts"].push_back(s);
+  }
+  for (std::size_t i = 0; i < jn["stiffness_ratios"].size(); ++i) {
+    const json& n = jn["stiffness_ratios"][i];
+    const json& k = jc["stiffness_ratios"][i];
+    json r = {{"group", n["group"]}, {"first", n["first"]}, {"second", n["second"]}};
+    if (n.contains("experimental")) r["experimental"] = n["experimental"];
+    if (n.contains("experimental_error")) r["experimental_error"] = n["experimental_error"];
+    if (n.contains("simulated")) r["nominal"] = n["simulated"];
+    if (n.contains("simulated_error")) r["nominal_error"] = n["simulated_error"];
+    if (k.contains("simulated")) r["candidate"] = k["simulated"];
+    if (k.contains("simulated_error")) r["candidate_error"] = k["simulated_error"];
+    ex["stiffness_ratios"].push_back(r);
+  }
+  return ex;
+}
+
+// Fig 2 with the candidate over the nominal: whole when all three experiments ran, else a panel
+// per experiment; the files' final paths (under req.out_dir) into out.figures.
+void draw_validate_figures(const ValidateRequest& req, const std::filesystem::path& dir, const std::set<std::string>& names,
+                           const std::string& legend_name, const std::string& laws_text, ValidateOutcome& out) {
+  const std::filesystem::path nominal_dir = dir / "nominal";
+  const std::filesystem::path candidate_dir = dir / "candidate";
+  const plot::ReferenceLookup refs = plot::project_reference_lookup();
+  if (names == std::set<std::string>{"ker1987", "yawar2021", "welte2018"}) {
+    plot::Fig2Data nd = plot::load_fig2_data(nominal_dir, refs);
+    plot::Fig2Data cd = plot::load_fig2_data(candidate_dir, refs);
+    nd.name = "nominal";
+    cd.name = legend_name;
+    cd.description = laws_text;
+    const plot::OutputPaths paths{dir / "fig2_validate"};
+    plot::draw_fig2(nd, &cd, paths);
+    const plot::OutputPaths final_paths{req.out_dir / "fig2_validate"};
+    out.figures = {final_paths.png().string(), final_paths.svg().string(), final_paths.pdf().string()};
+  } else {
+    for (const std::string& en : names) {
+      if (en != "ker1987" && en != "yawar2021" && en != "welte2018") continue;
+      const plot::Panel np = plot::load_panel(nominal_dir, en, refs);
+      const plot::Panel cp = plot::load_panel(candidate_dir, en, refs);
+      const std::string stem = "fig2" + np.letter + "_validate";
+      plot::draw_panel(np, &cp, "nominal", legend_name, plot::OutputPaths{dir / stem}, laws_text);
+      out.figures.push_back(plot::OutputPaths{req.out_dir / stem}.png().string());
+    }
+  }
+}
+
+}  // namespace
+
 ValidateOutcome run_validate(const ValidateRequest& req) {
   const auto t0 = std::chrono::steady_clock::now();
   if (req.laws.empty()) throw InputError("command line", "--law", "", "at least one --law is needed");
@@ -136,14 +225,6 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   std::filesystem::create_directories(candidate_dir);
 
   ValidateOutcome out;
-  json laws = json::array();
-  for (const LawChoice& c : req.laws) {
-    json p = json::object(), t = json::object();
-    for (const auto& [k, v] : c.parameters) p[k] = v;
-    for (const auto& [k, v] : c.text_parameters) t[k] = v;
-    laws.push_back({{"given", c.text}, {"part", to_string(c.part)}, {"law", c.law},
-                    {"parameters", p}, {"text_parameters", t}});
-  }
   json report = {{"format", "footbench-validate-1"},
                  {"model", model_file.string()},
                  {"model_sha256", sha256_file(model_file)},
@@ -152,7 +233,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
                  {"reference_dir", ref_dir.string()},
                  {"nominal_fascia_law", nominal_law},
                  {"candidate",
-                  {{"name", name}, {"laws", laws},
+                  {{"name", name}, {"laws", laws_json(req.laws)},
                    {"model_overrides_every_case", edits.every_case},
                    {"model_overrides_nominal_fascia_cases", edits.nominal_fascia_cases}}},
                  {"experiments", json::array()}};
@@ -173,43 +254,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
     candidate_reports.push_back(jc);
     append(out.shortfalls, experiment_shortfalls(jn, "nominal"));
     append(out.shortfalls, experiment_shortfalls(jc, "candidate"));
-    json ex = {{"name", e.name}, {"title", e.title}, {"file", file.string()},
-               {"sha256", sha256_file(file)}, {"measure", jn["measure"]}, {"cases", json::array()},
-               {"shifts", json::array()}, {"stiffness_ratios", json::array()}};
-    for (std::size_t i = 0; i < e.cases.size(); ++i) {
-      const json& n = jn["cases"][i];
-      const json& k = jc["cases"][i];
-      ex["cases"].push_back({{"name", n["name"]}, {"label", n["label"]}, {"reference", n["reference"]},
-                             {"changed", static_cast<bool>(changed[i])}, {"nominal", n}, {"candidate", k}});
-      out.points += n["points"].get<int>();
-      out.failed_nominal += n["failed"].get<int>();
-      out.failed_candidate += k["failed"].get<int>();
-    }
-    for (std::size_t i = 0; i < jn["shifts"].size(); ++i) {
-      const json& n = jn["shifts"][i];
-      const json& k = jc["shifts"][i];
-      json s = {{"first", n["first"]}, {"second", n["second"]}};
-      if (n.contains("experimental")) s["experimental"] = n["experimental"];
-      if (n.contains("experimental_error")) s["experimental_error"] = n["experimental_error"];
-      if (n.contains("simulated")) s["nominal"] = n["simulated"];
-      if (n.contains("simulated_error")) s["nominal_error"] = n["simulated_error"];
-      if (k.contains("simulated")) s["candidate"] = k["simulated"];
-      if (k.contains("simulated_error")) s["candidate_error"] = k["simulated_error"];
-      ex["shifts"].push_back(s);
-    }
-    for (std::size_t i = 0; i < jn["stiffness_ratios"].size(); ++i) {
-      const json& n = jn["stiffness_ratios"][i];
-      const json& k = jc["stiffness_ratios"][i];
-      json r = {{"group", n["group"]}, {"first", n["first"]}, {"second", n["second"]}};
-      if (n.contains("experimental")) r["experimental"] = n["experimental"];
-      if (n.contains("experimental_error")) r["experimental_error"] = n["experimental_error"];
-      if (n.contains("simulated")) r["nominal"] = n["simulated"];
-      if (n.contains("simulated_error")) r["nominal_error"] = n["simulated_error"];
-      if (k.contains("simulated")) r["candidate"] = k["simulated"];
-      if (k.contains("simulated_error")) r["candidate_error"] = k["simulated_error"];
-      ex["stiffness_ratios"].push_back(r);
-    }
-    report["experiments"].push_back(ex);
+    report["experiments"].push_back(side_by_side(e, file, jn, jc, changed, out));
   }
   report["points"] = out.points;
   report["failed_nominal"] = out.failed_nominal;
@@ -226,29 +271,7 @@ ValidateOutcome run_validate(const ValidateRequest& req) {
   write_output_file(dir / "validate.json", json_file_text(report));
   write_output_file(dir / "validate.md", out.table + shortfalls_markdown(out.shortfalls));
 
-  if (req.figure) {
-    const plot::ReferenceLookup refs = plot::project_reference_lookup();
-    if (names == std::set<std::string>{"ker1987", "yawar2021", "welte2018"}) {
-      plot::Fig2Data nd = plot::load_fig2_data(nominal_dir, refs);
-      plot::Fig2Data cd = plot::load_fig2_data(candidate_dir, refs);
-      nd.name = "nominal";
-      cd.name = legend_name;
-      cd.description = laws_text;
-      const plot::OutputPaths paths{dir / "fig2_validate"};
-      plot::draw_fig2(nd, &cd, paths);
-      const plot::OutputPaths final_paths{req.out_dir / "fig2_validate"};
-      out.figures = {final_paths.png().string(), final_paths.svg().string(), final_paths.pdf().string()};
-    } else {
-      for (const std::string& en : names) {
-        if (en != "ker1987" && en != "yawar2021" && en != "welte2018") continue;
-        const plot::Panel np = plot::load_panel(nominal_dir, en, refs);
-        const plot::Panel cp = plot::load_panel(candidate_dir, en, refs);
-        const std::string stem = "fig2" + np.letter + "_validate";
-        plot::draw_panel(np, &cp, "nominal", legend_name, plot::OutputPaths{dir / stem}, laws_text);
-        out.figures.push_back(plot::OutputPaths{req.out_dir / stem}.png().string());
-      }
-    }
-  }
+  if (req.figure) draw_validate_figures(req, dir, names, legend_name, laws_text, out);
   staged.commit();
   out.report = std::move(report);
   return out;

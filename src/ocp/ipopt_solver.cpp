@@ -16,6 +16,7 @@
 #endif
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include <mutex>
 #include <ostream>
 #include <stdexcept>
+#include <system_error>
 
 #include "ocp/progress.hpp"
 
@@ -539,7 +541,7 @@ class Adapter : public Ipopt::TNLP {
 };
 
 void set_option(Ipopt::OptionsList& list, const std::string& name,
-                const std::variant<std::string, int, double>& value) {
+                const IpoptOptionValue& value) {
   bool ok = false;
   std::string text;
   if (const auto* s = std::get_if<std::string>(&value)) {
@@ -560,17 +562,38 @@ void set_option(Ipopt::OptionsList& list, const std::string& name,
                                 ": rejected by IPOPT (unknown option, wrong type or out of range)");
 }
 
+// A number as written: the shortest text that reads back as the same double ("2.5", "1e-08").
+std::string shortest_text(double d) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, d);
+  return ec == std::errc() ? std::string(buffer, end) : std::to_string(d);
+}
+
+// Why IPOPT could not take `value` in the type it registered the option with, or "": a number
+// given for an Integer option must be a whole number within 32 bits.
+std::string registered_type_problem(Ipopt::IpoptApplication& app, const std::string& name,
+                                    const IpoptOptionValue& value) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = app.RegOptions()->GetOption(name);
+  const auto* d = std::get_if<double>(&value);
+  if (!Ipopt::IsValid(o) || !d || o->Type() != Ipopt::OT_Integer) return "";
+  if (std::trunc(*d) != *d) return "is an Integer option of IPOPT: " + shortest_text(*d) + " is not a whole number";
+  if (std::abs(*d) > 2147483647.0)
+    return "is an Integer option of IPOPT: " + shortest_text(*d) + " does not fit in 32 bits";
+  return "";
+}
+
 // The value in the type IPOPT registered the option with: an integer given for a Number option
-// (--ipopt mu_init=1) is that number, an integral number given for an Integer option
-// (max_soc = 4.0) that integer. Other values are left for IPOPT to refuse.
-std::variant<std::string, int, double> as_registered_type(Ipopt::IpoptApplication& app, const std::string& name,
-                                                        const std::variant<std::string, int, double>& value) {
+// (--ipopt mu_init=1) is that number, a whole number given for an Integer option (max_soc = 4.0)
+// that integer; a number that is not whole for an Integer option (max_iter = 2.5) is refused here,
+// by name and value (std::invalid_argument). Other values are left for IPOPT to refuse.
+IpoptOptionValue as_registered_type(Ipopt::IpoptApplication& app, const std::string& name,
+                                    const IpoptOptionValue& value) {
+  if (const std::string why = registered_type_problem(app, name, value); !why.empty())
+    throw std::invalid_argument("IPOPT option " + name + " = " + shortest_text(std::get<double>(value)) + ": " + why);
   const Ipopt::SmartPtr<const Ipopt::RegisteredOption> o = app.RegOptions()->GetOption(name);
   if (!Ipopt::IsValid(o)) return value;
   if (const auto* i = std::get_if<int>(&value); i && o->Type() == Ipopt::OT_Number) return static_cast<double>(*i);
-  if (const auto* d = std::get_if<double>(&value);
-      d && o->Type() == Ipopt::OT_Integer && std::trunc(*d) == *d && std::abs(*d) <= 2147483647.0)
-    return static_cast<int>(*d);
+  if (const auto* d = std::get_if<double>(&value); d && o->Type() == Ipopt::OT_Integer) return static_cast<int>(*d);
   return value;
 }
 
@@ -631,8 +654,9 @@ const std::vector<std::string>& ipopt_options_set_by_fields() {
   return names;
 }
 
-std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value) {
+std::string ipopt_option_problem(const std::string& name, const IpoptOptionValue& value) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  if (const std::string why = registered_type_problem(*app, name, value); !why.empty()) return why;
   try {
     set_option(*app->Options(), name, as_registered_type(*app, name, value));
   } catch (const std::invalid_argument&) {
@@ -761,15 +785,12 @@ bool mumps_ordering_is_deterministic(const std::string& o) {
   return false;
 }
 
-SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
-  const Clock::time_point start = Clock::now();
-  SolveResult result;
-  result.hessian = options.hessian;
-  result.ordering = options.linear_solver == "mumps" ? options.ordering : "";
+namespace {
 
-  // IPOPT's console journal exists only if its output is wanted (print_level > 0).
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(options.print_level > 0);
-  Ipopt::OptionsList& list = *app->Options();
+// The options of `options` on IPOPT's list: footbench's fields, a resumed solve's, then `extra`
+// (in the type IPOPT registered each with).
+void set_solver_options(Ipopt::IpoptApplication& app, const IpoptOptions& options) {
+  Ipopt::OptionsList& list = *app.Options();
   list.SetStringValue("sb", "yes");  // no banner
   set_option(list, "hessian_approximation",
              std::string(options.hessian == HessianMode::kExact ? "exact" : "limited-memory"));
@@ -799,7 +820,63 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
                              "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
       set_option(list, push, 1e-9);
   }
-  for (const auto& [name, value] : options.extra) set_option(list, name, as_registered_type(*app, name, value));
+  for (const auto& [name, value] : options.extra) set_option(list, name, as_registered_type(app, name, value));
+}
+
+// IPOPT's four termination tests at the returned iterate (SolveResult::termination_tests).
+void add_termination_tests(Ipopt::IpoptApplication& app, SolveResult& result) {
+  Ipopt::OptionsList& list = *app.Options();
+  if (Ipopt::IsValid(app.Statistics())) {
+    double dual = 0, constr = 0, compl_ = 0, overall_unscaled = 0;
+    double dual_scaled = 0, constr_scaled = 0, compl_scaled = 0, overall = 0;
+    app.Statistics()->Infeasibilities(dual, constr, compl_, overall_unscaled);
+    app.Statistics()->ScaledInfeasibilities(dual_scaled, constr_scaled, compl_scaled, overall);
+    const auto test = [&](const char* option, const char* measure, double value) {
+      double tolerance = 0;
+      list.GetNumericValue(option, tolerance, "");  // IPOPT's default if not set
+      result.termination_tests.push_back({option, measure, value, tolerance, value <= tolerance});
+    };
+    test("tol", "overall NLP error (scaled)", overall);
+    test("dual_inf_tol", "dual infeasibility (unscaled)", dual);
+    test("constr_viol_tol", "constraint violation (unscaled)", constr);
+    test("compl_inf_tol", "complementarity (unscaled)", compl_);
+  }
+}
+
+// No final point from IPOPT: the last accepted iterate (or the start), evaluated here.
+void take_last_iterate(Nlp& nlp, Adapter& adapter_ref, SolveResult& result) {
+  Adapter* adapter = &adapter_ref;
+  result.x = adapter->last_x();
+  result.x_source = adapter->have_iterate() ? "last iteration" : "starting point";
+  std::vector<double> g(static_cast<std::size_t>(nlp.num_constraints()));
+  try {
+    nlp.new_point(result.x);
+    result.objective = nlp.objective(result.x);
+    nlp.constraints(result.x, g);
+    result.constraint_violation =
+        std::max(bound_violation(result.x, adapter->x_lower(), adapter->x_upper()),
+                 bound_violation(g, adapter->g_lower(), adapter->g_upper()));
+    result.largest_constraint_violation =
+        largest_violations(nlp, g, adapter->g_lower(), adapter->g_upper(), result.x,
+                           adapter->x_lower(), adapter->x_upper(), 5);
+  } catch (const EvaluationError& e) {
+    result.objective = result.constraint_violation = std::numeric_limits<double>::quiet_NaN();
+    result.status += std::string(" (the iterate cannot be evaluated: ") + e.what() + ")";
+  }
+}
+
+}  // namespace
+
+SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
+  const Clock::time_point start = Clock::now();
+  SolveResult result;
+  result.hessian = options.hessian;
+  result.ordering = options.linear_solver == "mumps" ? options.ordering : "";
+
+  // IPOPT's console journal exists only if its output is wanted (print_level > 0).
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(options.print_level > 0);
+  Ipopt::OptionsList& list = *app->Options();
+  set_solver_options(*app, options);
   if (options.hessian != HessianMode::kExact)
     list.GetStringValue("limited_memory_aug_solver", result.limited_memory_aug_solver, "");
   if (app->Initialize("") != Ipopt::Solve_Succeeded)
@@ -831,42 +908,11 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
 
   result.largest_dual_infeasibility = adapter->largest_dual_entries(5);
   result.objective_scaling = adapter->objective_scaling();
-  if (Ipopt::IsValid(app->Statistics())) {
-    double dual = 0, constr = 0, compl_ = 0, overall_unscaled = 0;
-    double dual_scaled = 0, constr_scaled = 0, compl_scaled = 0, overall = 0;
-    app->Statistics()->Infeasibilities(dual, constr, compl_, overall_unscaled);
-    app->Statistics()->ScaledInfeasibilities(dual_scaled, constr_scaled, compl_scaled, overall);
-    const auto test = [&](const char* option, const char* measure, double value) {
-      double tolerance = 0;
-      list.GetNumericValue(option, tolerance, "");  // IPOPT's default if not set
-      result.termination_tests.push_back({option, measure, value, tolerance, value <= tolerance});
-    };
-    test("tol", "overall NLP error (scaled)", overall);
-    test("dual_inf_tol", "dual infeasibility (unscaled)", dual);
-    test("constr_viol_tol", "constraint violation (unscaled)", constr);
-    test("compl_inf_tol", "complementarity (unscaled)", compl_);
-  }
+  add_termination_tests(*app, result);
   if (adapter->finalized()) {
     result.x_source = "final";
   } else {
-    // No final point from IPOPT: the last accepted iterate (or the start), evaluated here.
-    result.x = adapter->last_x();
-    result.x_source = adapter->have_iterate() ? "last iteration" : "starting point";
-    std::vector<double> g(static_cast<std::size_t>(nlp.num_constraints()));
-    try {
-      nlp.new_point(result.x);
-      result.objective = nlp.objective(result.x);
-      nlp.constraints(result.x, g);
-      result.constraint_violation =
-          std::max(bound_violation(result.x, adapter->x_lower(), adapter->x_upper()),
-                   bound_violation(g, adapter->g_lower(), adapter->g_upper()));
-      result.largest_constraint_violation =
-          largest_violations(nlp, g, adapter->g_lower(), adapter->g_upper(), result.x,
-                             adapter->x_lower(), adapter->x_upper(), 5);
-    } catch (const EvaluationError& e) {
-      result.objective = result.constraint_violation = std::numeric_limits<double>::quiet_NaN();
-      result.status += std::string(" (the iterate cannot be evaluated: ") + e.what() + ")";
-    }
+    take_last_iterate(nlp, *adapter, result);
   }
 
   result.evaluation_time_s = result.evaluations.seconds();

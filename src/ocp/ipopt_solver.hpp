@@ -22,10 +22,9 @@
 #include <iosfwd>
 #include <limits>
 #include <string>
-#include <utility>
-#include <variant>
 #include <vector>
 
+#include "ocp/ipopt_option.hpp"
 #include "ocp/iterate_file.hpp"
 #include "ocp/nlp.hpp"
 
@@ -96,7 +95,7 @@ struct IpoptOptions {
   const SolverState* resume_from = nullptr;
 
   // Any other IPOPT option by name (applied last, so it overrides the fields above).
-  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> extra;
+  IpoptOptionList extra;
 };
 
 // The orderings `IpoptOptions::ordering` takes, in IPOPT's mumps_pivot_order numbering (0 amd,
@@ -191,7 +190,7 @@ struct SolveResult {
 const std::vector<std::string>& ipopt_options_set_by_fields();
 
 // Whether IPOPT takes an option (its name, type and range): empty if it does, else why not.
-std::string ipopt_option_problem(const std::string& name, const std::variant<std::string, int, double>& value);
+std::string ipopt_option_problem(const std::string& name, const IpoptOptionValue& value);
 
 // IPOPT's text for a return status (its ApplicationReturnStatus codes).
 std::string ipopt_status_text(int ipopt_status);

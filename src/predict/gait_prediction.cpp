@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "dynamics/gait_point.hpp"
 #include "gait/trajectory.hpp"
@@ -162,121 +163,147 @@ void start_cycle_at(GaitCycle& c, const std::vector<bool>& stance, int fwd) {
   c.q.col(fwd).array() -= c.q(0, fwd);
 }
 
-std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptions& o) {
-  if (!o.out_dir.empty()) return o.out_dir;
-  return o.out_root / c.study / c.name;
+std::filesystem::path gait_case_dir(const GaitCase& c, const GaitRun& run) {
+  if (!run.out_dir.empty()) return run.out_dir;
+  return run.out_root / c.study / c.name;
 }
 
-ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
-                                   const GaitPredictionOptions& o, std::string& description) {
-  namespace fs = std::filesystem;
-  // --warm-start (IPOPT's options for a start near an optimum) needs a guess that is a solution.
-  const std::string warm_note = o.warm_start ? "; IPOPT started near it (warm-start options)" : "";
-  const std::string guess_text = o.guess.empty() ? quote(c.guess.text()) : o.guess.string();
-  // A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
-  // state resumes the solve that wrote it.
-  const auto from_iterate = [&](const fs::path& file, const std::string& what, bool resume) {
-    // Read once, whatever its size: a solution of the same case at another mesh is carried over to
-    // this one (mesh_resampling.hpp), without its state.
-    ocp::NlpIterate it = ocp::read_iterate_file(file);
-    if (static_cast<int>(it.x.size()) != ocp.num_variables()) {
-      const int mesh = ocp.mesh_with_variables(static_cast<int>(it.x.size()));
-      if (mesh < 1)
-        throw InputError(file.string(), "n", std::to_string(it.x.size()),
-                         "is the size of no mesh of this problem (" + std::to_string(ocp.num_variables()) +
-                             " variables at " + std::to_string(ocp.mesh_intervals()) +
-                             " intervals): an iterate of another case or model?");
-      GaitOcpSettings settings = ocp.settings();
-      settings.mesh_intervals = mesh;
-      settings.differenced_hessian = false;
-      settings.threads = 1;
-      const GaitOcp other(ocp.model(), settings);
-      ocp::NlpIterate carried;
-      carried.x = ocp.scaled_from(resample_mesh(other.trajectories(it.x), ocp.mesh_intervals()));
-      description = what + " at " + std::to_string(mesh) + " mesh intervals, carried to " +
-                    std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")" + warm_note;
-      return carried;
-    }
-    ocp::check_constraint_count(it, file, ocp.num_constraints());
-    if (resume && it.has_state) {
-      if (o.warm_start)
-        throw InputError("command line", "--warm-start", guess_text,
-                         "is a stopped solve's state, resumed with its multipliers and barrier parameter; "
-                         "leave out --warm-start, or give the solve's folder to start from its x alone");
-      description = "resumed from a stopped solve's state (" + file.string() +
-                    ": x, the multipliers, IPOPT's scaling and the barrier parameter mu = " +
-                    number_text(it.state.mu) + ")";
-      return it;
-    }
-    it.has_state = false;
-    it.state = {};
-    description = what + " (" + file.string() + ")" + warm_note;
+namespace {
+
+namespace fs = std::filesystem;
+
+// --warm-start's note in the guess's description.
+std::string warm_note(const GaitCase& c) {
+  return c.guess.warm_start ? "; IPOPT started near it (warm-start options)" : "";
+}
+
+// The guess as the refusals of --warm-start name it.
+std::string guess_text(const GaitCase& c) {
+  return c.guess.kind == GuessKind::kFile ? c.guess.file.string() : quote(c.guess.text());
+}
+
+// An iterate of this case at another mesh, carried over to this one (mesh_resampling.hpp),
+// without its state.
+ocp::NlpIterate carried_to_this_mesh(const GaitOcp& ocp, const GaitCase& c, const ocp::NlpIterate& it,
+                                     const fs::path& file, const std::string& what, std::string& description) {
+  const int mesh = ocp.mesh_with_variables(static_cast<int>(it.x.size()));
+  if (mesh < 1)
+    throw InputError(file.string(), "n", std::to_string(it.x.size()),
+                     "is the size of no mesh of this problem (" + std::to_string(ocp.num_variables()) +
+                         " variables at " + std::to_string(ocp.mesh_intervals()) +
+                         " intervals): an iterate of another case or model?");
+  GaitOcpSettings settings = ocp.settings();
+  settings.mesh_intervals = mesh;
+  settings.differenced_hessian = false;
+  settings.threads = 1;
+  const GaitOcp other(ocp.model(), settings);
+  ocp::NlpIterate carried;
+  carried.x = ocp.scaled_from(resample_mesh(other.trajectories(it.x), ocp.mesh_intervals()));
+  description = what + " at " + std::to_string(mesh) + " mesh intervals, carried to " +
+                std::to_string(ocp.mesh_intervals()) + " (" + file.string() + ")" + warm_note(c);
+  return carried;
+}
+
+// A solution (or any .iterate) is a warm start from its x; a .last_iterate with the solver's
+// state (`resume`) resumes the solve that wrote it.
+ocp::NlpIterate from_iterate(const GaitOcp& ocp, const GaitCase& c, const fs::path& file, const std::string& what,
+                             bool resume, std::string& description) {
+  // Read once, whatever its size: a solution of the same case at another mesh is carried over.
+  ocp::NlpIterate it = ocp::read_iterate_file(file);
+  if (static_cast<int>(it.x.size()) != ocp.num_variables())
+    return carried_to_this_mesh(ocp, c, it, file, what, description);
+  ocp::check_constraint_count(it, file, ocp.num_constraints());
+  if (resume && it.has_state) {
+    if (c.guess.warm_start)
+      throw InputError("command line", "--warm-start", guess_text(c),
+                       "is a stopped solve's state, resumed with its multipliers and barrier parameter; "
+                       "leave out --warm-start, or give the solve's folder to start from its x alone");
+    description = "resumed from a stopped solve's state (" + file.string() +
+                  ": x, the multipliers, IPOPT's scaling and the barrier parameter mu = " +
+                  number_text(it.state.mu) + ")";
     return it;
-  };
-  // A start that is no solution (the quasi-random guess, a trajectory): --warm-start is refused
-  // before the guess is made or its file read.
-  const auto cold_start = [&](const auto& make_guess) {
-    if (o.warm_start)
-      throw InputError("command line", "--warm-start", guess_text,
-                       "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
-                       "solution.iterate), not the quasi-random guess or a .mot");
-    ocp::NlpIterate it;
-    it.x = make_guess();
-    return it;
-  };
-  const auto from_trajectory = [&](const fs::path& file) {
-    return cold_start([&] {
-      TrajectoryOptions opt;
-      opt.hold_missing_at_default = o.guess_hold_missing;  // Falisse et al. 2019, data-informed guess holds e.g. mtj at 0
-      opt.periodic = Periodicity::kNo;
-      CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
-      differentiate(t, ocp.model(), opt);
-      std::string held;
-      for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
-      description = "data-informed from " + file.string() + " (Falisse et al. 2019, data-informed guess" +
-                    (held.empty() ? "" : "; held at their defaults: " + held) + ")";
-      return ocp.guess_from_trajectory(t);
-    });
-  };
-  if (!o.guess.empty()) {
-    const fs::path g = o.guess;
-    if (fs::is_directory(g)) {
-      if (!fs::exists(g / "solution.iterate"))
-        throw InputError("command line", "--guess", g.string(),
-                         "a folder must be a footbench gait predict output with solution.iterate");
-      return from_iterate(g / "solution.iterate", "warm start from a previous solution", false);
-    }
-    const std::string ext = g.extension().string();
-    if (ext == ".mot" || ext == ".sto") return from_trajectory(g);
-    if (ext == ".iterate" || ext == ".last_iterate")
-      return from_iterate(g, "warm start from an iterate", ext == ".last_iterate");
-    throw InputError("command line", "--guess", g.string(),
-                     "must be a .mot or .sto of coordinates, a solution.iterate or a gait predict "
-                     "output folder");
   }
+  it.has_state = false;
+  it.state = {};
+  description = what + " (" + file.string() + ")" + warm_note(c);
+  return it;
+}
+
+// A start that is no solution (the quasi-random guess, a trajectory): --warm-start is refused
+// before the guess is made or its file read.
+template <typename MakeGuess>
+ocp::NlpIterate cold_start(const GaitCase& c, const MakeGuess& make_guess) {
+  if (c.guess.warm_start)
+    throw InputError("command line", "--warm-start", guess_text(c),
+                     "starts IPOPT near its guess: give a previous solution (--guess DIR or its "
+                     "solution.iterate), not the quasi-random guess or a .mot");
+  ocp::NlpIterate it;
+  it.x = make_guess();
+  return it;
+}
+
+ocp::NlpIterate from_trajectory(const GaitOcp& ocp, const GaitCase& c, const fs::path& file,
+                                std::string& description) {
+  return cold_start(c, [&] {
+    TrajectoryOptions opt;
+    opt.hold_missing_at_default = c.guess.hold_missing;  // Falisse et al. 2019, data-informed guess holds e.g. mtj at 0
+    opt.periodic = Periodicity::kNo;
+    CoordinateTrajectory t = read_coordinate_trajectory(file, ocp.model(), opt);
+    differentiate(t, ocp.model(), opt);
+    std::string held;
+    for (const std::string& h : t.held_at_default) held += (held.empty() ? "" : ", ") + h;
+    description = "data-informed from " + file.string() + " (Falisse et al. 2019, data-informed guess" +
+                  (held.empty() ? "" : "; held at their defaults: " + held) + ")";
+    return ocp.guess_from_trajectory(t);
+  });
+}
+
+// --guess: a folder with solution.iterate, a .mot/.sto, a .iterate or a .last_iterate.
+ocp::NlpIterate from_command_line_file(const GaitOcp& ocp, const GaitCase& c, std::string& description) {
+  const fs::path& g = c.guess.file;
+  if (fs::is_directory(g)) {
+    if (!fs::exists(g / "solution.iterate"))
+      throw InputError("command line", "--guess", g.string(),
+                       "a folder must be a footbench gait predict output with solution.iterate");
+    return from_iterate(ocp, c, g / "solution.iterate", "warm start from a previous solution", false, description);
+  }
+  const std::string ext = g.extension().string();
+  if (ext == ".mot" || ext == ".sto") return from_trajectory(ocp, c, g, description);
+  if (ext == ".iterate" || ext == ".last_iterate")
+    return from_iterate(ocp, c, g, "warm start from an iterate", ext == ".last_iterate", description);
+  throw InputError("command line", "--guess", g.string(),
+                   "must be a .mot or .sto of coordinates, a solution.iterate or a gait predict "
+                   "output folder");
+}
+
+}  // namespace
+
+ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c, const fs::path& out_root,
+                                   std::string& description) {
   switch (c.guess.kind) {
+    case GuessKind::kFile: return from_command_line_file(ocp, c, description);
     case GuessKind::kQuasiRandom:
       description = "quasi-random (Falisse et al. 2019, quasi-random guess)";
-      return cold_start([&] { return ocp.quasi_random_guess(); });
+      return cold_start(c, [&] { return ocp.quasi_random_guess(); });
     case GuessKind::kAntiphase:
       description = "quasi-random (Falisse et al. 2019, quasi-random guess) with the hips in antiphase, +-0.3 rad";
-      return cold_start([&] { return ocp.antiphase_guess(0.3); });
-    case GuessKind::kTrajectory: return from_trajectory(c.guess.trajectory);
+      return cold_start(c, [&] { return ocp.antiphase_guess(0.3); });
+    case GuessKind::kTrajectory: return from_trajectory(ocp, c, c.guess.file, description);
     case GuessKind::kCase: {
       GaitCase other = c;
       other.name = c.guess.case_name;
-      GaitPredictionOptions root;
-      root.out_root = o.out_root;
+      GaitRun root;
+      root.out_root = out_root;
       const fs::path file = gait_case_dir(other, root) / "solution.iterate";
       if (!fs::exists(file))
         throw InputError(c.label(), "guess", quote(c.guess.text()),
                          "warm start needs the solution of case " + c.guess.case_name + " in " +
                              file.string() + ": run `footbench gait predict " + c.study + "/" +
                              c.guess.case_name + "` first (same --out), or give --guess");
-      return from_iterate(file, "warm start from case " + c.guess.case_name, false);
+      return from_iterate(ocp, c, file, "warm start from case " + c.guess.case_name, false, description);
     }
   }
-  return cold_start([&] { return ocp.quasi_random_guess(); });
+  return cold_start(c, [&] { return ocp.quasi_random_guess(); });
 }
 
 void decode_prediction(GaitPrediction& p, std::span<const double> x) {
@@ -336,8 +363,8 @@ void decode_prediction(GaitPrediction& p, std::span<const double> x) {
   p.cost_of_transport_predsim = MD > 0 ? trap / MD : 0.0;
 }
 
-const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& warm_start_ipopt_options() {
-  static const std::vector<std::pair<std::string, std::variant<std::string, int, double>>> options{
+const ocp::IpoptOptionList& warm_start_ipopt_options() {
+  static const ocp::IpoptOptionList options{
       {"bound_push", 1e-8},
       {"bound_frac", 1e-8},
       {"mu_init", 1e-4},
@@ -346,83 +373,100 @@ const std::vector<std::pair<std::string, std::variant<std::string, int, double>>
   return options;
 }
 
-GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  GaitPrediction p;
-  p.gait_case = c;
-  GaitOcpSettings settings = c.ocp;
-  if (o.mesh_intervals) settings.mesh_intervals = *o.mesh_intervals;
-  settings.threads = o.threads;
-  const std::string hessian = o.hessian.value_or(c.hessian);
-  if (hessian == "exact")
-    throw InputError(c.label(), "hessian", "\"exact\"",
-                     "the gait problem has no second derivatives by AD; use \"finite_difference\" "
-                     "(its exact Jacobian differenced along the problem's structure) or "
-                     "\"limited_memory\" (L-BFGS, as PredSim)");
-  settings.differenced_hessian = hessian == "finite_difference";
-  settings.label = c.label();
-  p.gait_case.ocp = settings;
-  p.model = std::make_shared<const Model>(load_case_model(c, o.model_overrides, o.laws));
-  p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
-  const ocp::NlpIterate start = starting_point_for(*p.ocp, c, o, p.guess_description);
-  p.ocp->set_starting_point(start.x);
+void use_warm_start(GaitCase& c) {
+  c.guess.warm_start = true;
+  c.ipopt_options.insert(c.ipopt_options.end(), warm_start_ipopt_options().begin(), warm_start_ipopt_options().end());
+}
 
+namespace {
+
+// Every `iterations`-th accepted iterate written to `file` (with IPOPT's multipliers and mu when
+// the solve hands them over: resumable), so that a killed run leaves its state there.
+std::function<bool(const ocp::IterationInfo&)> keep_iterates_in(const fs::path& file, const std::string& label) {
+  return [file, label](const ocp::IterationInfo& info) {
+    if (info.iteration % 10 != 0 || info.x.empty()) return true;
+    ocp::NlpIterate it;
+    it.x.assign(info.x.begin(), info.x.end());
+    if (!info.z_lower.empty()) {
+      it.has_state = true;
+      it.state.mu = info.mu;
+      it.state.z_lower.assign(info.z_lower.begin(), info.z_lower.end());
+      it.state.z_upper.assign(info.z_upper.begin(), info.z_upper.end());
+      it.state.lambda.assign(info.lambda.begin(), info.lambda.end());
+      it.state.objective_scaling = info.objective_scaling;
+      it.state.constraint_scaling.assign(info.constraint_scaling.begin(), info.constraint_scaling.end());
+    }
+    ocp::write_iterate(file, it,
+                       label + ": iteration " + std::to_string(info.iteration) + ", objective " +
+                           number_text(info.objective) + ", inf_pr " + number_text(info.inf_pr) +
+                           (it.has_state ? "; with IPOPT's multipliers and mu: resumable" : ""));
+    return true;
+  };
+}
+
+// IPOPT's options for the case: its tolerance, limits, Hessian, ordering and options by name
+// (each checked by IPOPT first: InputError naming the case's key).
+ocp::IpoptOptions ipopt_options_for(const GaitCase& c, const GaitOcp& ocp) {
   ocp::IpoptOptions opt;
-  opt.tol = o.tolerance.value_or(c.tolerance);
-  opt.max_iter = o.max_iterations.value_or(c.max_iterations);
-  if (o.max_wall_time_s) opt.max_wall_time_s = *o.max_wall_time_s;
-  else if (c.max_wall_time_s > 0) opt.max_wall_time_s = c.max_wall_time_s;
-  opt.hessian = p.ocp->has_hessian()                      ? ocp::HessianMode::kExact
-                : hessian == "limited_memory_nonlinear" ? ocp::HessianMode::kLimitedMemoryNonlinear
-                                                        : ocp::HessianMode::kLimitedMemory;
-  opt.ordering = o.ordering.value_or(c.ordering);
+  opt.tol = c.tolerance;
+  opt.max_iter = c.max_iterations;
+  if (c.max_wall_time_s > 0) opt.max_wall_time_s = c.max_wall_time_s;
+  opt.hessian = ocp.has_hessian()                           ? ocp::HessianMode::kExact
+                : c.hessian == "limited_memory_nonlinear" ? ocp::HessianMode::kLimitedMemoryNonlinear
+                                                          : ocp::HessianMode::kLimitedMemory;
+  opt.ordering = c.ordering;
   // L-BFGS's low-rank part inside the factorised system, not by back-solves (ocp/ipopt_solver.hpp):
   // the same steps, computed faster once L-BFGS's memory is full, because the low-rank part's
   // back-solves are what makes Sherman-Morrison slower (docs/gait.md has the timings; the decision
   // is in docs/decisions.md). --ipopt limited_memory_aug_solver=sherman-morrison restores IPOPT's
   // default; the report names the one used.
   opt.limited_memory_aug_solver = "extended";
-  const auto option_text = [](const std::variant<std::string, int, double>& v) {
-    if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);
-    if (const auto* i = std::get_if<int>(&v)) return std::to_string(*i);
-    return number_text(std::get<double>(v));
-  };
+  // The command line's --ipopt options were checked when they were read (naming the command line).
   for (const auto& [name, value] : c.ipopt_options)
     if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
-      throw InputError(c.label(), "ipopt." + name, option_text(value), why);
-  for (const auto& [name, value] : o.ipopt_options)
-    if (const std::string why = ocp::ipopt_option_problem(name, value); !why.empty())
-      throw InputError("command line", "--ipopt", name + "=" + option_text(value), why);
+      throw InputError(c.label(), "ipopt." + name, ipopt_option_text(value), why);
   opt.extra = c.ipopt_options;
-  if (o.warm_start) opt.extra.insert(opt.extra.end(), warm_start_ipopt_options().begin(), warm_start_ipopt_options().end());
-  opt.extra.insert(opt.extra.end(), o.ipopt_options.begin(), o.ipopt_options.end());
-  p.gait_case.ipopt_options = opt.extra;  // as run (reported)
-  opt.progress = o.progress;
-  opt.stop = o.stop;
+  return opt;
+}
+
+}  // namespace
+
+std::string ipopt_option_text(const ocp::IpoptOptionValue& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return quote(*s);
+  if (const auto* i = std::get_if<int>(&v)) return std::to_string(*i);
+  return number_text(std::get<double>(v));
+}
+
+GaitPrediction predict_gait(const GaitCase& c, const GaitRun& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GaitPrediction p;
+  p.gait_case = c;
+  GaitOcpSettings settings = c.ocp;
+  settings.threads = run.threads;
+  if (c.hessian == "exact")
+    throw InputError(c.label(), "hessian", "\"exact\"",
+                     "the gait problem has no second derivatives by AD; use \"finite_difference\" "
+                     "(its exact Jacobian differenced along the problem's structure) or "
+                     "\"limited_memory\" (L-BFGS, as PredSim)");
+  settings.differenced_hessian = c.hessian == "finite_difference";
+  settings.label = c.label();
+  p.gait_case.ocp = settings;
+  p.model = std::make_shared<const Model>(load_case_model(c, c.command_line_overrides, c.law_choices));
+  // Reported after --set's: the edits that installed the --law choices.
+  p.gait_case.command_line_overrides.insert(p.gait_case.command_line_overrides.end(), p.model->law_overrides.begin(),
+                                            p.model->law_overrides.end());
+  p.ocp = std::make_unique<GaitOcp>(*p.model, settings);
+  const ocp::NlpIterate start = starting_point_for(*p.ocp, c, run.out_root, p.guess_description);
+  p.ocp->set_starting_point(start.x);
+
+  ocp::IpoptOptions opt = ipopt_options_for(c, *p.ocp);
+  opt.progress = run.progress;
+  opt.stop = run.stop;
   if (start.has_state) opt.resume_from = &start.state;
-  if (!o.iterate_file.empty()) {
-    const std::filesystem::path file = o.iterate_file;
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  if (!run.iterate_file.empty()) {
+    if (run.iterate_file.has_parent_path()) fs::create_directories(run.iterate_file.parent_path());
     opt.capture_state = true;
-    opt.on_iteration = [file, label = c.label()](const ocp::IterationInfo& info) {
-      if (info.iteration % 10 != 0 || info.x.empty()) return true;
-      ocp::NlpIterate it;
-      it.x.assign(info.x.begin(), info.x.end());
-      if (!info.z_lower.empty()) {
-        it.has_state = true;
-        it.state.mu = info.mu;
-        it.state.z_lower.assign(info.z_lower.begin(), info.z_lower.end());
-        it.state.z_upper.assign(info.z_upper.begin(), info.z_upper.end());
-        it.state.lambda.assign(info.lambda.begin(), info.lambda.end());
-        it.state.objective_scaling = info.objective_scaling;
-        it.state.constraint_scaling.assign(info.constraint_scaling.begin(), info.constraint_scaling.end());
-      }
-      ocp::write_iterate(file, it,
-                         label + ": iteration " + std::to_string(info.iteration) + ", objective " +
-                             number_text(info.objective) + ", inf_pr " + number_text(info.inf_pr) +
-                             (it.has_state ? "; with IPOPT's multipliers and mu: resumable" : ""));
-      return true;
-    };
+    opt.on_iteration = keep_iterates_in(run.iterate_file, c.label());
   }
   p.setup_time_s = seconds_since(t0);
   p.solve = ocp::solve_with_ipopt(*p.ocp, opt);

@@ -16,7 +16,6 @@
 #include <span>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,27 +28,20 @@
 
 namespace footbench {
 
-struct GaitPredictionOptions {
-  std::vector<std::string> model_overrides;  // --set edits, after the case's own
-  std::vector<LawChoice> laws;  // --law choices, installed after them (model/law_choice.hpp)
-  std::optional<int> mesh_intervals;
-  std::optional<double> tolerance;
-  std::optional<int> max_iterations;
-  std::optional<double> max_wall_time_s;
-  std::optional<std::string> hessian;  // as the study key (the case's otherwise)
-  std::optional<std::string> ordering;  // MUMPS ordering (the case's otherwise)
-  // IPOPT options by name, after the case's (--ipopt NAME=VALUE).
-  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;
-  // --guess: a .mot/.sto of coordinates, a footbench solution folder or its solution.iterate, or
-  // the .last_iterate of a stopped solve (resumed with its multipliers if it has them).
-  std::filesystem::path guess;
-  // --warm-start: IPOPT starts near the guess, a solution (or an x-only iterate) near an optimum,
-  // with warm_start_ipopt_options() after the case's options and before ipopt_options. Refused for
-  // a guess that is no solution (the quasi-random guess, a .mot) and for a resumed solve's state.
-  bool warm_start = false;
-  // A trajectory guess without a column for a free coordinate: an error (false), or the
-  // coordinate at its default (true; Falisse et al. 2019, data-informed guess holds e.g. mtj at 0).
-  bool guess_hold_missing = false;
+// A solve at a coarser mesh whose solution started this one (gait predict --coarse-mesh).
+struct CoarseStage {
+  int mesh_intervals = 0;
+  bool converged = false;
+  std::string status;  // IPOPT's
+  int iterations = 0;
+  double solve_time_s = 0, objective = 0;
+  std::filesystem::path folder;  // its own outputs
+};
+
+// What a prediction needs besides its case (GaitCase, predict/gait_study.hpp, which says what is
+// solved): where it is written, its threads, where its progress goes, when it stops, and what the
+// manifest says about how it was started.
+struct GaitRun {
   std::filesystem::path out_root = "results";  // the case goes to out_root/<study>/<case>
   std::filesystem::path out_dir;               // if given, exactly here instead
   int threads = 0;                             // 0: every core
@@ -57,6 +49,8 @@ struct GaitPredictionOptions {
   const std::atomic<bool>* stop = nullptr;     // set to stop at the next iteration (not converged)
   // Where the last iterate is kept during the solve (empty: not kept).
   std::filesystem::path iterate_file;
+  std::string command_line;                    // reported (manifest.json)
+  std::optional<CoarseStage> coarse_stage;     // reported (report.json)
 };
 
 // IPOPT's options for a start from a point near an optimum without its multipliers (--warm-start,
@@ -65,7 +59,14 @@ struct GaitPredictionOptions {
 // multipliers mu / slack (complementarity mu from the start, not 1), and the least-squares
 // constraint multipliers kept however large (IPOPT sets them to 0 above 1e3, which the gait
 // problems' are). docs/gait.md "Starting from a coarser mesh" has the measurements.
-const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& warm_start_ipopt_options();
+const ocp::IpoptOptionList& warm_start_ipopt_options();
+
+// An IPOPT option's value as the refusals name it: a string quoted, a number as written.
+std::string ipopt_option_text(const ocp::IpoptOptionValue& value);
+
+// --warm-start on the case: c.guess.warm_start, and warm_start_ipopt_options() appended to the case's
+// IPOPT options (so that options given after them, --ipopt's, still override them).
+void use_warm_start(GaitCase& c);
 
 // The full gait cycle rebuilt from a half-cycle solution (docs/gait.md), 2N rows.
 struct GaitCycle {
@@ -101,20 +102,20 @@ struct GaitPrediction {
   bool converged() const { return solve.converged; }
 };
 
-// Resolves the case's guess: `o.guess` (--guess) wins, then the case's; a warm start from another
-// case reads <out_root>/<study>/<case>/solution.iterate. A .last_iterate that carries IPOPT's
-// state (written during a solve) comes back with it (has_state), to resume that solve; every other
-// guess is x only; with o.warm_start the description says so, and a guess that is no solution or
-// that resumes a state is refused. InputError naming what is missing.
-ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c,
-                                   const GaitPredictionOptions& o, std::string& description);
+// Resolves the case's guess (c.guess: the study's, or the command line's file); a warm start from
+// another case reads <out_root>/<study>/<case>/solution.iterate. A .last_iterate that carries
+// IPOPT's state (written during a solve) comes back with it (has_state), to resume that solve;
+// every other guess is x only; with c.guess.warm_start the description says so, and a guess that
+// is no solution or that resumes a state is refused. InputError naming what is missing.
+ocp::NlpIterate starting_point_for(const GaitOcp& ocp, const GaitCase& c, const std::filesystem::path& out_root,
+                                   std::string& description);
 
-// The case's folder: out_root/<study>/<case>.
-std::filesystem::path gait_case_dir(const GaitCase& c, const GaitPredictionOptions& o);
+// The case's folder: run.out_dir if given, else out_root/<study>/<case>.
+std::filesystem::path gait_case_dir(const GaitCase& c, const GaitRun& run);
 
 // Throws InputError for bad input (case, model, guess); a solve that fails is returned with
 // solve.converged == false.
-GaitPrediction predict_gait(const GaitCase& c, const GaitPredictionOptions& o);
+GaitPrediction predict_gait(const GaitCase& c, const GaitRun& run);
 
 // Decodes an iterate (used by predict_gait; exposed for tests).
 void decode_prediction(GaitPrediction& p, std::span<const double> x);

@@ -30,7 +30,7 @@ struct CasePatch {
   std::optional<double> speed, tolerance, metabolic_smoothing, tendon_force_upper,
       activation_lower, max_wall_time;
   std::optional<std::pair<double, double>> final_time;
-  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt;
+  ocp::IpoptOptionList ipopt;
   std::optional<std::vector<DistanceConstraint>> distances;
   std::optional<GaitWeights> weights;
   // [bounds] is taken as a whole: a case that gives it gives every rule it wants.
@@ -121,6 +121,103 @@ std::pair<double, double> interval(const TableReader& r, std::string_view k, boo
   return {v[0], v[1]};
 }
 
+// [insole]: a coordinate moment the case adds to the model.
+AddedCoordinateMoment read_insole(const TableReader& r) {
+  const TableReader t = r.get_table("insole", {"law", "coordinates", "parameters"});
+  AddedCoordinateMoment m;
+  m.law = t.get_string("law");
+  m.coordinates = t.get_strings("coordinates");
+  if (m.coordinates.empty()) t.fail("coordinates", "must name at least one coordinate");
+  if (t.has("parameters"))
+    for (const auto& [name, value] : t.get_float_table("parameters")) m.parameters[name] = value;
+  // The law and its parameters are checked here, so that the study names the error.
+  (void)make_coordinate_moment_law(m.law, m.parameters, r.file(), t.key("law"));
+  return m;
+}
+
+// ipopt = { NAME = VALUE, ... }: IPOPT options by name; footbench's own settings have their own keys.
+ocp::IpoptOptionList read_ipopt_options(const TableReader& r) {
+  ocp::IpoptOptionList options;
+  const std::vector<std::string>& own = ocp::ipopt_options_set_by_fields();
+  for (const auto& [name, value] : r.get_table("ipopt")) {
+    const std::string n(name.str());
+    const std::string key = r.key("ipopt") + "." + n;
+    if (std::find(own.begin(), own.end(), n) != own.end())
+      throw InputError(r.file(), key, "", "is set by footbench's own keys (tolerance, max_iterations, hessian, ordering, ...)");
+    if (const auto* v = value.as_string()) options.emplace_back(n, v->get());
+    else if (const auto* i = value.as_integer()) {
+      if (i->get() < std::numeric_limits<int>::min() || i->get() > std::numeric_limits<int>::max())
+        throw InputError(r.file(), key, std::to_string(i->get()), "must fit in a 32-bit integer (an IPOPT option)");
+      options.emplace_back(n, static_cast<int>(i->get()));
+    }
+    else if (const auto* f = value.as_floating_point()) {
+      if (!std::isfinite(f->get())) throw InputError(r.file(), key, number_text(f->get()), "must be a finite number");
+      // IPOPT takes 1e19 and beyond as infinity (nlp_upper_bound_inf): a larger number is no setting.
+      if (std::abs(f->get()) > 1e20) throw InputError(r.file(), key, number_text(f->get()), "must lie in [-1e20, 1e20]");
+      options.emplace_back(n, f->get());
+    }
+    else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
+  }
+  return options;
+}
+
+// [bounds], taken as a whole; a file relative to the study's folder (`resolve`).
+template <typename Resolve>
+CasePatch::Bounds read_bounds(const TableReader& r, const Resolve& resolve) {
+  const TableReader b = r.get_table(
+      "bounds", {"file", "pelvis_tilt_lower", "pelvis_ty", "pelvis_height_guess",
+                 "pelvis_height_factors"});
+  CasePatch::Bounds bp;
+  if (b.has("file")) bp.file = resolve(b.get_string("file"));
+  if (b.has("pelvis_tilt_lower"))
+    bp.pelvis_tilt_lower = in_range(b, "pelvis_tilt_lower", b.get_float("pelvis_tilt_lower"), range::kPelvisTilt);
+  if (b.has("pelvis_ty")) bp.pelvis_ty = interval(b, "pelvis_ty", true, range::kPelvisHeight);
+  if (b.has("pelvis_height_guess"))
+    bp.pelvis_height_guess = positive(b, "pelvis_height_guess", range::kPelvisHeight);
+  if (b.has("pelvis_height_factors"))
+    bp.pelvis_height_factors = interval(b, "pelvis_height_factors", true, range::kPelvisHeightFactor);
+  return bp;
+}
+
+// [[distances]]: bounds on the distance between two bodies [m].
+std::vector<DistanceConstraint> read_distances(const TableReader& r) {
+  std::vector<DistanceConstraint> d;
+  for (const TableEntry& e : r.get_table_array("distances")) {
+    const TableReader t(*e.table, r.file(), e.path, {"body1", "body2", "lower", "upper"});
+    DistanceConstraint c;
+    c.body1 = t.get_string("body1");
+    c.body2 = t.get_string("body2");
+    c.lower = t.get_float("lower");
+    c.upper = t.get_float("upper");
+    if (!(c.lower >= 0)) t.fail("lower", "must be >= 0 (m)");
+    in_range(t, "lower", c.lower, range::kDistance);
+    if (!(c.upper > c.lower)) t.fail("upper", "must be > lower (m)");
+    in_range(t, "upper", c.upper, range::kDistance);
+    d.push_back(c);
+  }
+  return d;
+}
+
+// [weights]: every objective weight.
+GaitWeights read_weights(const TableReader& r) {
+  const TableReader w = r.get_table("weights", {"metabolic", "activation", "joint_acceleration",
+                                                "limit_torque", "slack", "arm_excitation"});
+  GaitWeights g;
+  const auto get = [&](const char* k, double& v) {
+    if (!w.has(k)) w.fail(k, "missing key (a weights table gives every weight)");
+    v = w.get_float(k);
+    if (!(v >= 0)) w.fail(k, "must be >= 0");
+    in_range(w, k, v, range::kWeight);
+  };
+  get("metabolic", g.metabolic);
+  get("activation", g.activation);
+  get("joint_acceleration", g.joint_acceleration);
+  get("limit_torque", g.limit_torque);
+  get("slack", g.slack);
+  get("arm_excitation", g.arm_excitation);
+  return g;
+}
+
 CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_dir) {
   CasePatch p;
   const auto resolve = [&](const std::string& s) {
@@ -145,18 +242,7 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
   }
   if (r.has("remove_muscles")) p.remove_muscles = r.get_strings("remove_muscles");
   if (r.has("fixed_activation")) p.fixed_activation = r.get_strings("fixed_activation");
-  if (r.has("insole")) {
-    const TableReader t = r.get_table("insole", {"law", "coordinates", "parameters"});
-    AddedCoordinateMoment m;
-    m.law = t.get_string("law");
-    m.coordinates = t.get_strings("coordinates");
-    if (m.coordinates.empty()) t.fail("coordinates", "must name at least one coordinate");
-    if (t.has("parameters"))
-      for (const auto& [name, value] : t.get_float_table("parameters")) m.parameters[name] = value;
-    // The law and its parameters are checked here, so that the study names the error.
-    (void)make_coordinate_moment_law(m.law, m.parameters, r.file(), t.key("law"));
-    p.insole = m;
-  }
+  if (r.has("insole")) p.insole = read_insole(r);
   if (r.has("mesh_intervals")) {
     const std::int64_t n = r.get_int("mesh_intervals");
     if (n < 2 || n > 1000) r.fail("mesh_intervals", "must be an integer from 2 to 1000");
@@ -186,29 +272,7 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
       r.fail("ordering", "must be one of " + list + " (MUMPS orderings; scotch, amf, amd, pord and qamd are reproducible)");
     }
   }
-  if (r.has("ipopt")) {
-    // IPOPT options by name; footbench's own settings have their own keys.
-    const std::vector<std::string>& own = ocp::ipopt_options_set_by_fields();
-    for (const auto& [name, value] : r.get_table("ipopt")) {
-      const std::string n(name.str());
-      const std::string key = r.key("ipopt") + "." + n;
-      if (std::find(own.begin(), own.end(), n) != own.end())
-        throw InputError(r.file(), key, "", "is set by footbench's own keys (tolerance, max_iterations, hessian, ordering, ...)");
-      if (const auto* v = value.as_string()) p.ipopt.emplace_back(n, v->get());
-      else if (const auto* i = value.as_integer()) {
-        if (i->get() < std::numeric_limits<int>::min() || i->get() > std::numeric_limits<int>::max())
-          throw InputError(r.file(), key, std::to_string(i->get()), "must fit in a 32-bit integer (an IPOPT option)");
-        p.ipopt.emplace_back(n, static_cast<int>(i->get()));
-      }
-      else if (const auto* f = value.as_floating_point()) {
-        if (!std::isfinite(f->get())) throw InputError(r.file(), key, number_text(f->get()), "must be a finite number");
-        // IPOPT takes 1e19 and beyond as infinity (nlp_upper_bound_inf): a larger number is no setting.
-        if (std::abs(f->get()) > 1e20) throw InputError(r.file(), key, number_text(f->get()), "must lie in [-1e20, 1e20]");
-        p.ipopt.emplace_back(n, f->get());
-      }
-      else throw InputError(r.file(), key, "", "must be a string, an integer or a number (an IPOPT option)");
-    }
-  }
+  if (r.has("ipopt")) p.ipopt = read_ipopt_options(r);
   if (r.has("guess")) {
     p.guess = r.get_string("guess");
     const std::string& g = *p.guess;
@@ -221,56 +285,9 @@ CasePatch read_patch(const TableReader& r, const std::filesystem::path& study_di
   if (r.has("tendon_force_upper")) p.tendon_force_upper = positive(r, "tendon_force_upper", range::kTendonForceUpper);
   if (r.has("activation_lower"))
     p.activation_lower = in_range(r, "activation_lower", r.get_float("activation_lower"), range::kActivationLower);
-  if (r.has("bounds")) {
-    const TableReader b = r.get_table(
-        "bounds", {"file", "pelvis_tilt_lower", "pelvis_ty", "pelvis_height_guess",
-                   "pelvis_height_factors"});
-    CasePatch::Bounds bp;
-    if (b.has("file")) bp.file = resolve(b.get_string("file"));
-    if (b.has("pelvis_tilt_lower"))
-      bp.pelvis_tilt_lower = in_range(b, "pelvis_tilt_lower", b.get_float("pelvis_tilt_lower"), range::kPelvisTilt);
-    if (b.has("pelvis_ty")) bp.pelvis_ty = interval(b, "pelvis_ty", true, range::kPelvisHeight);
-    if (b.has("pelvis_height_guess"))
-      bp.pelvis_height_guess = positive(b, "pelvis_height_guess", range::kPelvisHeight);
-    if (b.has("pelvis_height_factors"))
-      bp.pelvis_height_factors = interval(b, "pelvis_height_factors", true, range::kPelvisHeightFactor);
-    p.bounds = bp;
-  }
-  if (r.has("distances")) {
-    std::vector<DistanceConstraint> d;
-    for (const TableEntry& e : r.get_table_array("distances")) {
-      const TableReader t(*e.table, r.file(), e.path, {"body1", "body2", "lower", "upper"});
-      DistanceConstraint c;
-      c.body1 = t.get_string("body1");
-      c.body2 = t.get_string("body2");
-      c.lower = t.get_float("lower");
-      c.upper = t.get_float("upper");
-      if (!(c.lower >= 0)) t.fail("lower", "must be >= 0 (m)");
-      in_range(t, "lower", c.lower, range::kDistance);
-      if (!(c.upper > c.lower)) t.fail("upper", "must be > lower (m)");
-      in_range(t, "upper", c.upper, range::kDistance);
-      d.push_back(c);
-    }
-    p.distances = d;
-  }
-  if (r.has("weights")) {
-    const TableReader w = r.get_table("weights", {"metabolic", "activation", "joint_acceleration",
-                                                  "limit_torque", "slack", "arm_excitation"});
-    GaitWeights g;
-    const auto get = [&](const char* k, double& v) {
-      if (!w.has(k)) w.fail(k, "missing key (a weights table gives every weight)");
-      v = w.get_float(k);
-      if (!(v >= 0)) w.fail(k, "must be >= 0");
-      in_range(w, k, v, range::kWeight);
-    };
-    get("metabolic", g.metabolic);
-    get("activation", g.activation);
-    get("joint_acceleration", g.joint_acceleration);
-    get("limit_torque", g.limit_torque);
-    get("slack", g.slack);
-    get("arm_excitation", g.arm_excitation);
-    p.weights = g;
-  }
+  if (r.has("bounds")) p.bounds = read_bounds(r, resolve);
+  if (r.has("distances")) p.distances = read_distances(r);
+  if (r.has("weights")) p.weights = read_weights(r);
   return p;
 }
 
@@ -367,7 +384,7 @@ GaitCase make_case(const std::string& study, const std::string& name, const Case
     c.guess.case_name = g.substr(5);
   } else if (g.rfind("trajectory:", 0) == 0) {
     c.guess.kind = GuessKind::kTrajectory;
-    c.guess.trajectory = g.substr(11);
+    c.guess.file = g.substr(11);
   }
   return c;
 }
@@ -378,8 +395,9 @@ std::string GaitGuess::text() const {
   switch (kind) {
     case GuessKind::kQuasiRandom: return "quasi_random";
     case GuessKind::kAntiphase: return "antiphase";
-    case GuessKind::kTrajectory: return "trajectory:" + trajectory.string();
+    case GuessKind::kTrajectory: return "trajectory:" + file.string();
     case GuessKind::kCase: return "case:" + case_name;
+    case GuessKind::kFile: return file.string();
   }
   return "";
 }

@@ -18,11 +18,11 @@
 #include <string>
 #include <string_view>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include "model/law_choice.hpp"
 #include "model/model.hpp"
+#include "ocp/ipopt_option.hpp"
 #include "predict/gait_problem.hpp"
 
 namespace footbench {
@@ -34,13 +34,25 @@ inline const std::vector<std::string>& gait_hessians() {
   return names;
 }
 
-enum class GuessKind { kQuasiRandom, kAntiphase, kTrajectory, kCase };
+// kFile is the command line's --guess (the study file has no such key): a .mot/.sto of
+// coordinates, a footbench solution folder or its solution.iterate, or the .last_iterate of a
+// stopped solve (resumed with its multipliers if it has them); its refusals name the command line.
+enum class GuessKind { kQuasiRandom, kAntiphase, kTrajectory, kCase, kFile };
 
 struct GaitGuess {
   GuessKind kind = GuessKind::kQuasiRandom;
-  std::filesystem::path trajectory;  // kTrajectory: an OpenSim .mot/.sto of coordinates
-  std::string case_name;             // kCase: warm start from that case's solution
-  std::string text() const;          // as written in the study ("quasi_random", ...)
+  std::filesystem::path file;  // kTrajectory: an OpenSim .mot/.sto of coordinates; kFile: --guess
+  std::string case_name;       // kCase: warm start from that case's solution
+  // A trajectory guess without a column for a free coordinate: an error (false), or the
+  // coordinate at its default (true, --guess-missing default; Falisse et al. 2019, data-informed
+  // guess holds e.g. mtj at 0).
+  bool hold_missing = false;
+  // --warm-start: IPOPT starts near the guess, a solution (or an x-only iterate) near an optimum,
+  // with warm_start_ipopt_options() (predict/gait_prediction.hpp) among the case's IPOPT options.
+  // Refused for a guess that is no solution (the quasi-random guess, a .mot) and for a resumed
+  // solve's state.
+  bool warm_start = false;
+  std::string text() const;  // as written in the study ("quasi_random", ...); kFile: the path
 };
 
 // An extra coordinate moment added to the model by the case (the insole of D'Hondt et al. 2024).
@@ -50,11 +62,18 @@ struct AddedCoordinateMoment {
   std::map<std::string, double> parameters;
 };
 
+// One case as it is solved: the study's settings, overlaid by the command line (gait predict's
+// --mesh, --tol, --guess, ...: cli/cmd_gait_predict.cpp). This one value reaches the solver
+// (predict_gait, predict/gait_prediction.hpp) and the report, which records it as run.
 struct GaitCase {
   std::string study, name, description;
   std::vector<std::string> bases;  // the chain of base cases, nearest first
   std::filesystem::path model_file;  // absolute or relative to the working directory
   std::vector<std::string> model_overrides;  // "KEY=VALUE" (model/toml_overrides.hpp)
+  // The command line's model edits, applied after the case's own (--set, then the edits of the
+  // --law choices, added once the model is loaded), and the --law texts as given; both reported.
+  std::vector<std::string> command_line_overrides, laws;
+  std::vector<LawChoice> law_choices;  // the --law texts parsed, installed by load_case_model
   std::vector<std::pair<std::string, double>> lock;  // coordinate, value [rad or m]
   std::vector<std::string> remove_muscles;
   std::optional<AddedCoordinateMoment> insole;
@@ -67,9 +86,10 @@ struct GaitCase {
   // differenced_hessian) or "exact" (second derivatives by AD: not available, refused by name).
   std::string hessian = "limited_memory";
   std::string ordering = "scotch";  // MUMPS ordering (ocp/ipopt_solver.hpp: scotch is the fastest reproducible one)
-  // Further IPOPT options by name (study key `ipopt`), applied after footbench's own; IPOPT
-  // checks names, types and ranges when the solve starts.
-  std::vector<std::pair<std::string, std::variant<std::string, int, double>>> ipopt_options;
+  // Further IPOPT options by name (study key `ipopt`; then a warm start's, then --ipopt's), applied
+  // after footbench's own, in this order; IPOPT checks names, types and ranges when the solve
+  // starts. As run, they are the report's `ipopt_options`.
+  ocp::IpoptOptionList ipopt_options;
   GaitGuess guess;
   std::string label() const { return study + "/" + name; }
 };

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "io/output_dir.hpp"
 #include "io/sha256.hpp"
@@ -44,7 +45,7 @@ double max_of(const Eigen::VectorXd& v) { return v.size() ? v.maxCoeff() : 0.0; 
 
 json nullable(int c, double v) { return c < 0 ? json(nullptr) : json(v); }
 
-json ipopt_options_json(const std::vector<std::pair<std::string, std::variant<std::string, int, double>>>& options) {
+json ipopt_options_json(const ocp::IpoptOptionList& options) {
   json j = json::object();
   for (const auto& [name, value] : options) std::visit([&, &n = name](const auto& v) { j[n] = v; }, value);
   return j;
@@ -125,35 +126,13 @@ CollocationCycle collocation_cycle(const GaitOcp& ocp, const GaitTrajectories& h
   return out;
 }
 
-json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run) {
-  const Model& m = *p.model;
-  const GaitCycle& c = p.cycle;
-  const GaitAnalysis& a = p.analysis;
+namespace {
+
+// The solve: IPOPT's outcome, timings and settings as run, the guess and the NLP's size.
+json solve_json(const GaitPrediction& p, const GaitRun& run) {
   const ocp::SolveResult& s = p.solve;
-  const int rows = static_cast<int>(c.time.size());
-  const double mass = p.body_mass_kg;
-  // Stance rows of the right foot (the analysis's rule).
-  std::vector<bool> stance_r(static_cast<std::size_t>(rows));
-  for (int i = 0; i < rows; ++i)
-    stance_r[static_cast<std::size_t>(i)] = a.samples[static_cast<std::size_t>(i)].feet[0].force.y() > a.stance_threshold_N;
-  const int ankle = coordinate(m, "ankle_angle_r"), mtp = coordinate(m, "mtp_angle_r"),
-            mtj = coordinate(m, "mtj_angle_r");
-  double peak_df = -HUGE_VAL;
-  for (int i = 0; i < rows && ankle >= 0; ++i)
-    if (stance_r[static_cast<std::size_t>(i)]) peak_df = std::max(peak_df, c.q(i, ankle) * kDeg);
-  const bool mtj_free = mtj >= 0 && !m.coordinates[static_cast<std::size_t>(mtj)].locked;
-  double peak_ankle_power = 0;
-  for (int i = 0; i < rows && ankle >= 0; ++i)
-    peak_ankle_power = std::max(peak_ankle_power,
-                                a.samples[static_cast<std::size_t>(i)].tau_id[static_cast<std::size_t>(ankle)] * c.qdot(i, ankle) / mass);
-  const double d = c.stride_length_m / 2, tf = c.stride_time_s / 2;
-  const ObjectiveTerms& t = p.terms;
-  const double J = t.total();
-  json terms = json::object();
-  for (const ObjectiveTerms::Term& term : t.terms) terms[term.name] = term.value;
-  json shares = json::object();
-  for (auto& [k, v] : terms.items()) shares[k] = J != 0 ? 100.0 * v.get<double>() / J : 0.0;
-  json j = {
+  const int threads = run.threads > 0 ? run.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return {
       {"study", p.gait_case.study},
       {"case", p.gait_case.name},
       {"description", p.gait_case.description},
@@ -191,7 +170,7 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"limited_memory_aug_solver", s.limited_memory_aug_solver},
       {"ipopt_options", ipopt_options_json(p.gait_case.ipopt_options)},
       {"reproducible", ocp::mumps_ordering_is_deterministic(s.ordering)},
-      {"threads", run.threads},
+      {"threads", threads},
       {"blas_threads", ocp::blas_threads()},
       {"heap_keeps_freed_memory", ocp::heap_keeps_freed_memory()},
       {"guess", p.guess_description},
@@ -202,9 +181,40 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
       {"equalities", p.ocp->num_equalities()},
       {"inequalities", p.ocp->num_inequalities()},
       {"objective", s.objective},
+      {"constraint_violation", s.constraint_violation}};
+}
+
+// The gait: the objective's terms, stride, stance, loads and the foot's peak figures.
+json gait_json(const GaitPrediction& p) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  const GaitAnalysis& a = p.analysis;
+  const int rows = static_cast<int>(c.time.size());
+  const double mass = p.body_mass_kg;
+  // Stance rows of the right foot (the analysis's rule).
+  std::vector<bool> stance_r(static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; ++i)
+    stance_r[static_cast<std::size_t>(i)] = a.samples[static_cast<std::size_t>(i)].feet[0].force.y() > a.stance_threshold_N;
+  const int ankle = coordinate(m, "ankle_angle_r"), mtp = coordinate(m, "mtp_angle_r"),
+            mtj = coordinate(m, "mtj_angle_r");
+  double peak_df = -HUGE_VAL;
+  for (int i = 0; i < rows && ankle >= 0; ++i)
+    if (stance_r[static_cast<std::size_t>(i)]) peak_df = std::max(peak_df, c.q(i, ankle) * kDeg);
+  const bool mtj_free = mtj >= 0 && !m.coordinates[static_cast<std::size_t>(mtj)].locked;
+  double peak_ankle_power = 0;
+  for (int i = 0; i < rows && ankle >= 0; ++i)
+    peak_ankle_power = std::max(peak_ankle_power,
+                                a.samples[static_cast<std::size_t>(i)].tau_id[static_cast<std::size_t>(ankle)] * c.qdot(i, ankle) / mass);
+  const double d = c.stride_length_m / 2, tf = c.stride_time_s / 2;
+  const ObjectiveTerms& t = p.terms;
+  const double J = t.total();
+  json terms = json::object();
+  for (const ObjectiveTerms::Term& term : t.terms) terms[term.name] = term.value;
+  json shares = json::object();
+  for (auto& [k, v] : terms.items()) shares[k] = J != 0 ? 100.0 * v.get<double>() / J : 0.0;
+  return {
       {"objective_terms", terms},
       {"objective_terms_percent", shares},
-      {"constraint_violation", s.constraint_violation},
       {"target_speed_m_per_s", p.gait_case.ocp.speed},
       {"half_cycle_time_s", tf},
       {"stride_time_s", c.stride_time_s},
@@ -227,10 +237,18 @@ json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run)
        mtj_free ? json((c.q.col(mtj).maxCoeff() - c.q.col(mtj).minCoeff()) * kDeg) : json(nullptr)},
       {"peak_plantar_fascia_force_N",
        p.model->plantar_fasciae.empty() ? json(nullptr) : json(a.peak_plantar_fascia_force_N)},  // none: null
-      {"peak_ankle_power_W_per_kg", nullable(ankle, peak_ankle_power)},
-      {"model_overrides", run.model_overrides},
-      {"laws", run.laws},
-      {"git_revision", git_revision()}};
+      {"peak_ankle_power_W_per_kg", nullable(ankle, peak_ankle_power)}};
+}
+
+}  // namespace
+
+json gait_prediction_json(const GaitPrediction& p, const GaitRun& run) {
+  const ocp::SolveResult& s = p.solve;
+  json j = solve_json(p, run);
+  j.update(gait_json(p));
+  j["model_overrides"] = p.gait_case.command_line_overrides;
+  j["laws"] = p.gait_case.laws;
+  j["git_revision"] = git_revision();
   j["gait_quantities"] = gait_prediction_quantities(p);  // the paper's per-case quantities (gait/gait_metrics.hpp)
   // Solved first at a coarser mesh: that stage, and the whole from the guess.
   if (const std::optional<CoarseStage>& st = run.coarse_stage) {
@@ -330,111 +348,126 @@ std::string gait_prediction_markdown(const json& r) {
   return s.str();
 }
 
-json write_gait_prediction(const std::filesystem::path& dir, const GaitPrediction& p,
-                           const GaitPredictionRun& run) {
+namespace {
+
+// gait.mot: coordinates (degrees for rotations) and activations at every collocation point.
+void write_collocation_mot(const std::filesystem::path& dir, const GaitPrediction& p) {
+  const Model& m = *p.model;
+  const CollocationCycle cc = collocation_cycle(*p.ocp, p.half, p.cycle);
+  StorageTable t;
+  t.name = p.gait_case.label();
+  t.in_degrees = true;
+  t.columns = {"time"};
+  for (const Coordinate& co : m.coordinates) t.columns.push_back(co.name);
+  for (const Muscle& mu : m.muscles) t.columns.push_back(mu.name + "/activation");
+  t.data.resize(cc.time.size(), static_cast<Eigen::Index>(t.columns.size()));
+  t.data.col(0) = cc.time;
+  for (std::size_t k = 0; k < m.coordinates.size(); ++k)
+    t.data.col(static_cast<Eigen::Index>(k + 1)) =
+        cc.q.col(static_cast<Eigen::Index>(k)) * (m.coordinates[k].is_translation ? 1.0 : kDeg);
+  for (std::size_t k = 0; k < m.muscles.size(); ++k)
+    t.data.col(static_cast<Eigen::Index>(1 + m.coordinates.size() + k)) = cc.a.col(static_cast<Eigen::Index>(k));
+  t.description.push_back(std::string("footbench gait predict: ") +
+                          (p.converged() ? "converged solution" : "NOT CONVERGED (last iterate)") +
+                          "; full cycle from right initial contact, at every mesh and Radau collocation point");
+  write_storage(dir / "gait.mot", t);
+}
+
+// OpenSim's InverseDynamicsTool setup for gait.mot (report/opensim_export.hpp).
+void write_opensim_setup(const std::filesystem::path& dir, const GaitPrediction& p) {
+  const GaitCycle& c = p.cycle;
+  InverseDynamicsSetup setup;
+  const std::optional<OsimSource> osim = osim_source_of(p.gait_case.model_file);
+  setup.model_file = osim ? osim->file_name() : p.gait_case.model_file.filename().replace_extension(".osim").string();
+  if (osim) setup.forces_to_exclude = osim->forces_to_exclude;
+  setup.coordinates_file = "gait.mot";
+  setup.external_loads_file = "grf_external_loads.xml";
+  setup.start_time = c.time.size() ? c.time[0] : 0.0;
+  setup.end_time = c.time.size() ? c.time[c.time.size() - 1] : 0.0;
+  write_output_file(dir / "opensim_id_setup.xml", inverse_dynamics_setup_xml(setup));
+}
+
+// activations.sto: muscles' activations and excitations, then the actuators'.
+void write_activations(const std::filesystem::path& dir, const GaitPrediction& p) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  std::vector<std::string> labels;
+  std::vector<Eigen::VectorXd> cols;
+  for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+    labels.push_back(m.muscles[k].name + "/activation");
+    cols.push_back(c.a.col(static_cast<Eigen::Index>(k)));
+    labels.push_back(m.muscles[k].name + "/excitation");
+    cols.push_back(c.excitation.col(static_cast<Eigen::Index>(k)));
+  }
+  for (std::size_t k = 0; k < m.actuators.size(); ++k) {
+    labels.push_back(m.actuators[k].name + "/activation");
+    cols.push_back(c.a_act.col(static_cast<Eigen::Index>(k)));
+    labels.push_back(m.actuators[k].name + "/excitation");
+    cols.push_back(c.e_act.col(static_cast<Eigen::Index>(k)));
+  }
+  StorageTable t = make_table("activations", c.time, labels, cols);
+  t.description.push_back("units: 1; excitation from the activation rate by Raasch's model (De Groote et al. 2016)");
+  write_storage(dir / "activations.sto", t);
+}
+
+// tendon_forces.sto: normalised and in N.
+void write_tendon_forces(const std::filesystem::path& dir, const GaitPrediction& p) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  std::vector<std::string> labels;
+  std::vector<Eigen::VectorXd> cols;
+  for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+    labels.push_back(m.muscles[k].name + "/tendon_force_norm");
+    cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)));
+    labels.push_back(m.muscles[k].name + "/tendon_force_N");
+    cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)) * m.muscles[k].hill.max_isometric_force);
+  }
+  write_storage(dir / "tendon_forces.sto", make_table("tendon forces", c.time, labels, cols));
+}
+
+// metabolics.sto: per muscle and the total with the basal rate.
+void write_metabolics(const std::filesystem::path& dir, const GaitPrediction& p) {
+  const Model& m = *p.model;
+  const GaitCycle& c = p.cycle;
+  std::vector<std::string> labels;
+  std::vector<Eigen::VectorXd> cols;
+  for (std::size_t k = 0; k < m.muscles.size(); ++k) {
+    labels.push_back(m.muscles[k].name + "/metabolic_rate_W");
+    cols.push_back(p.metabolic_W.col(static_cast<Eigen::Index>(k)));
+  }
+  labels.push_back("total_metabolic_rate_W");
+  cols.push_back(p.total_metabolic_W);
+  StorageTable t = make_table("metabolics", c.time, labels, cols);
+  t.description.push_back("Bhargava et al. 2004 as PredSim smooths it; total with basal 1.2 W/kg");
+  write_storage(dir / "metabolics.sto", t);
+}
+
+// powers.sto: inverse-dynamics moments (forces) and powers per coordinate.
+void write_powers(const std::filesystem::path& dir, const GaitPrediction& p) {
   const Model& m = *p.model;
   const GaitCycle& c = p.cycle;
   const Eigen::Index rows = c.time.size();
-  // gait.mot: coordinates (degrees for rotations) and activations at every collocation point.
-  {
-    const CollocationCycle cc = collocation_cycle(*p.ocp, p.half, c);
-    StorageTable t;
-    t.name = p.gait_case.label();
-    t.in_degrees = true;
-    t.columns = {"time"};
-    for (const Coordinate& co : m.coordinates) t.columns.push_back(co.name);
-    for (const Muscle& mu : m.muscles) t.columns.push_back(mu.name + "/activation");
-    t.data.resize(cc.time.size(), static_cast<Eigen::Index>(t.columns.size()));
-    t.data.col(0) = cc.time;
-    for (std::size_t k = 0; k < m.coordinates.size(); ++k)
-      t.data.col(static_cast<Eigen::Index>(k + 1)) =
-          cc.q.col(static_cast<Eigen::Index>(k)) * (m.coordinates[k].is_translation ? 1.0 : kDeg);
-    for (std::size_t k = 0; k < m.muscles.size(); ++k)
-      t.data.col(static_cast<Eigen::Index>(1 + m.coordinates.size() + k)) = cc.a.col(static_cast<Eigen::Index>(k));
-    t.description.push_back(std::string("footbench gait predict: ") +
-                            (p.converged() ? "converged solution" : "NOT CONVERGED (last iterate)") +
-                            "; full cycle from right initial contact, at every mesh and Radau collocation point");
-    write_storage(dir / "gait.mot", t);
-  }
-  {
-    InverseDynamicsSetup setup;
-    const std::optional<OsimSource> osim = osim_source_of(p.gait_case.model_file);
-    setup.model_file = osim ? osim->file_name() : p.gait_case.model_file.filename().replace_extension(".osim").string();
-    if (osim) setup.forces_to_exclude = osim->forces_to_exclude;
-    setup.coordinates_file = "gait.mot";
-    setup.external_loads_file = "grf_external_loads.xml";
-    setup.start_time = c.time.size() ? c.time[0] : 0.0;
-    setup.end_time = c.time.size() ? c.time[c.time.size() - 1] : 0.0;
-    write_output_file(dir / "opensim_id_setup.xml", inverse_dynamics_setup_xml(setup));
-  }
-  write_gait_analysis_tables(dir, m, p.analysis);
-  {
-    std::vector<std::string> labels;
-    std::vector<Eigen::VectorXd> cols;
-    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
-      labels.push_back(m.muscles[k].name + "/activation");
-      cols.push_back(c.a.col(static_cast<Eigen::Index>(k)));
-      labels.push_back(m.muscles[k].name + "/excitation");
-      cols.push_back(c.excitation.col(static_cast<Eigen::Index>(k)));
+  std::vector<std::string> labels;
+  std::vector<Eigen::VectorXd> cols;
+  for (std::size_t k = 0; k < m.coordinates.size(); ++k) {
+    const Coordinate& co = m.coordinates[k];
+    Eigen::VectorXd tau(rows), power(rows);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      tau[i] = p.analysis.samples[static_cast<std::size_t>(i)].tau_id[k];
+      power[i] = tau[i] * c.qdot(i, static_cast<Eigen::Index>(k));
     }
-    for (std::size_t k = 0; k < m.actuators.size(); ++k) {
-      labels.push_back(m.actuators[k].name + "/activation");
-      cols.push_back(c.a_act.col(static_cast<Eigen::Index>(k)));
-      labels.push_back(m.actuators[k].name + "/excitation");
-      cols.push_back(c.e_act.col(static_cast<Eigen::Index>(k)));
-    }
-    StorageTable t = make_table("activations", c.time, labels, cols);
-    t.description.push_back("units: 1; excitation from the activation rate by Raasch's model (De Groote et al. 2016)");
-    write_storage(dir / "activations.sto", t);
+    labels.push_back(co.name + (co.is_translation ? "_force" : "_moment"));
+    cols.push_back(tau);
+    labels.push_back(co.name + "_power_W");
+    cols.push_back(power);
   }
-  {
-    std::vector<std::string> labels;
-    std::vector<Eigen::VectorXd> cols;
-    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
-      labels.push_back(m.muscles[k].name + "/tendon_force_norm");
-      cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)));
-      labels.push_back(m.muscles[k].name + "/tendon_force_N");
-      cols.push_back(c.fT.col(static_cast<Eigen::Index>(k)) * m.muscles[k].hill.max_isometric_force);
-    }
-    write_storage(dir / "tendon_forces.sto", make_table("tendon forces", c.time, labels, cols));
-  }
-  {
-    std::vector<std::string> labels;
-    std::vector<Eigen::VectorXd> cols;
-    for (std::size_t k = 0; k < m.muscles.size(); ++k) {
-      labels.push_back(m.muscles[k].name + "/metabolic_rate_W");
-      cols.push_back(p.metabolic_W.col(static_cast<Eigen::Index>(k)));
-    }
-    labels.push_back("total_metabolic_rate_W");
-    cols.push_back(p.total_metabolic_W);
-    StorageTable t = make_table("metabolics", c.time, labels, cols);
-    t.description.push_back("Bhargava et al. 2004 as PredSim smooths it; total with basal 1.2 W/kg");
-    write_storage(dir / "metabolics.sto", t);
-  }
-  {
-    std::vector<std::string> labels;
-    std::vector<Eigen::VectorXd> cols;
-    for (std::size_t k = 0; k < m.coordinates.size(); ++k) {
-      const Coordinate& co = m.coordinates[k];
-      Eigen::VectorXd tau(rows), power(rows);
-      for (Eigen::Index i = 0; i < rows; ++i) {
-        tau[i] = p.analysis.samples[static_cast<std::size_t>(i)].tau_id[k];
-        power[i] = tau[i] * c.qdot(i, static_cast<Eigen::Index>(k));
-      }
-      labels.push_back(co.name + (co.is_translation ? "_force" : "_moment"));
-      cols.push_back(tau);
-      labels.push_back(co.name + "_power_W");
-      cols.push_back(power);
-    }
-    StorageTable t = make_table("joint moments and powers", c.time, labels, cols);
-    t.description.push_back("units: N m (_moment), N (_force), W (_power_W, moment times speed)");
-    write_storage(dir / "powers.sto", t);
-  }
-  ocp::write_iterate(dir / "solution.iterate", p.solve.x,
-                     p.gait_case.label() + (p.converged() ? " solution" : " last iterate, not converged"));
-  const json report = gait_prediction_json(p, run);
-  write_output_file(dir / "report.json", report.dump(2) + "\n");
-  write_output_file(dir / "report.md", gait_prediction_markdown(report));
+  StorageTable t = make_table("joint moments and powers", c.time, labels, cols);
+  t.description.push_back("units: N m (_moment), N (_force), W (_power_W, moment times speed)");
+  write_storage(dir / "powers.sto", t);
+}
+
+// manifest.json: what made the prediction (the command, the model as edited, the versions).
+void write_manifest(const std::filesystem::path& dir, const GaitPrediction& p, const GaitRun& run) {
   json manifest = {{"footbench_version", "0.1.0"},
                    {"git_revision", git_revision()},
                    {"command", run.command_line},
@@ -443,8 +476,8 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
                    {"model_file", p.gait_case.model_file.string()},
                    {"model_sha256", p.model->file_sha256},  // of the bytes the model was loaded from
                    {"case_model_edits", p.gait_case.model_overrides},
-                   {"model_overrides", run.model_overrides},
-                   {"laws", run.laws},
+                   {"model_overrides", p.gait_case.command_line_overrides},
+                   {"laws", p.gait_case.laws},
                    {"ipopt_version", ocp::ipopt_version()},
                    {"finished_utc", now_utc()}};
   // The OpenSim model to open gait.mot with (docs/opensim-export.md); the case's model edits and
@@ -452,6 +485,25 @@ json write_gait_prediction(const std::filesystem::path& dir, const GaitPredictio
   if (const std::optional<OsimSource> osim = osim_source_of(p.gait_case.model_file))
     manifest["opensim_model"] = {{"file", osim->file_name()}, {"imported_from", osim->path}, {"sha256", osim->sha256}};
   write_output_file(dir / "manifest.json", manifest.dump(2) + "\n");
+}
+
+}  // namespace
+
+json write_gait_prediction(const std::filesystem::path& dir, const GaitPrediction& p,
+                           const GaitRun& run) {
+  write_collocation_mot(dir, p);
+  write_opensim_setup(dir, p);
+  write_gait_analysis_tables(dir, *p.model, p.analysis);
+  write_activations(dir, p);
+  write_tendon_forces(dir, p);
+  write_metabolics(dir, p);
+  write_powers(dir, p);
+  ocp::write_iterate(dir / "solution.iterate", p.solve.x,
+                     p.gait_case.label() + (p.converged() ? " solution" : " last iterate, not converged"));
+  const json report = gait_prediction_json(p, run);
+  write_output_file(dir / "report.json", report.dump(2) + "\n");
+  write_output_file(dir / "report.md", gait_prediction_markdown(report));
+  write_manifest(dir, p, run);
   return report;
 }
 

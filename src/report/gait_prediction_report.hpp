@@ -18,7 +18,6 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,23 +26,6 @@
 #include "predict/gait_prediction.hpp"
 
 namespace footbench {
-
-// A solve at a coarser mesh whose solution started this one (gait predict --coarse-mesh).
-struct CoarseStage {
-  int mesh_intervals = 0;
-  bool converged = false;
-  std::string status;  // IPOPT's
-  int iterations = 0;
-  double solve_time_s = 0, objective = 0;
-  std::filesystem::path folder;  // its own outputs
-};
-
-struct GaitPredictionRun {
-  std::string command_line;
-  std::vector<std::string> model_overrides, laws;
-  int threads = 1;
-  std::optional<CoarseStage> coarse_stage;
-};
 
 // The cycle at every collocation point (gait.mot's rows): times, q (SI) and muscle activations,
 // from the half cycle's mesh and collocation values, mirrored into the second half and started
@@ -55,11 +37,13 @@ struct CollocationCycle {
 CollocationCycle collocation_cycle(const GaitOcp& ocp, const GaitTrajectories& half, const GaitCycle& cycle);
 
 // report.json's content (docs/gait.md; the keys listed in docs/gait-predict.md).
-nlohmann::json gait_prediction_json(const GaitPrediction& p, const GaitPredictionRun& run);
+// The case as run is p.gait_case (its command-line edits and --law texts included); `run` gives
+// the command line, the threads and a coarser stage that started the solve.
+nlohmann::json gait_prediction_json(const GaitPrediction& p, const GaitRun& run);
 std::string gait_prediction_markdown(const nlohmann::json& report);
 
 // Writes every file above into `dir` (which must exist); returns report.json's content.
 nlohmann::json write_gait_prediction(const std::filesystem::path& dir, const GaitPrediction& p,
-                                     const GaitPredictionRun& run);
+                                     const GaitRun& run);
 
 }  // namespace footbench

@@ -131,6 +131,47 @@ TEST(IpoptSolver, BothLinearSystemsOfLbfgsReachTheCycloidTime) {
   EXPECT_EQ(solve_with_ipopt(problem, tight(HessianMode::kExact)).limited_memory_aug_solver, "");
 }
 
+// An option's value goes to IPOPT in the type IPOPT registered it with: the integer 1 for the
+// Number option mu_init (`--ipopt mu_init=1`, a study's `ipopt = { mu_init = 1 }`) is the number
+// 1, and the solve starts with that barrier parameter (with the monotone barrier strategy IPOPT's
+// iteration 0 reports mu_init; its default is 0.1). A number that is not whole for the Integer option max_iter is refused before the
+// solve, naming the option and the value.
+TEST(IpoptSolver, AnIntegerForANumberOptionIsThatNumberAndAFractionForAnIntegerOneIsRefused) {
+  const auto first_mu = [](const IpoptOptionList& extra) {
+    DoubleIntegrator problem(4);
+    IpoptOptions o = tight(HessianMode::kLimitedMemory);
+    o.max_iter = 2;
+    o.mu_strategy = "monotone";
+    o.extra = extra;
+    double mu0 = -1;
+    o.on_iteration = [&mu0](const IterationInfo& info) {
+      if (info.iteration == 0) mu0 = info.mu;
+      return true;
+    };
+    (void)solve_with_ipopt(problem, o);
+    return mu0;
+  };
+  EXPECT_EQ(first_mu({}), 0.1);  // IPOPT's default mu_init
+  EXPECT_EQ(first_mu({{"mu_init", IpoptOptionValue(1)}}), 1.0);
+  EXPECT_EQ(first_mu({{"mu_init", IpoptOptionValue(2)}}), 2.0);
+  EXPECT_EQ(ipopt_option_problem("mu_init", 1), "");
+
+  DoubleIntegrator problem(4);
+  IpoptOptions o = tight(HessianMode::kLimitedMemory);
+  o.extra = {{"max_iter", IpoptOptionValue(2.5)}};
+  try {
+    (void)solve_with_ipopt(problem, o);
+    ADD_FAILURE() << "max_iter = 2.5 was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "IPOPT option max_iter = 2.5: is an Integer option of IPOPT: 2.5 is not a whole number");
+  }
+  EXPECT_EQ(ipopt_option_problem("max_iter", 2.5), "is an Integer option of IPOPT: 2.5 is not a whole number");
+  EXPECT_EQ(ipopt_option_problem("max_soc", 4294967296.0), "is an Integer option of IPOPT: 4294967296 does not fit in 32 bits");
+  // A whole number for an Integer option is that integer: the solve stops after it.
+  o.extra = {{"max_iter", IpoptOptionValue(2.0)}};
+  EXPECT_EQ(solve_with_ipopt(problem, o).iterations, 2);
+}
+
 // (d) The exact Hessian takes fewer iterations than L-BFGS to the same optimum.
 TEST(IpoptSolver, ExactHessianNeedsFewerIterationsThanLbfgs) {
   {

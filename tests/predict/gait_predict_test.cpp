@@ -281,12 +281,12 @@ TEST(GaitPredict, TheSameCommandGivesTheSameIteratesInEveryProcess) {
 // almost every variable (docs/decisions.md), as did validate --gait's candidate from `gait predict`
 // (tests/cli/validate_gait_test.cpp).
 TEST(GaitPredict, ASecondSolveInTheSameProcessGivesTheSameIterates) {
-  GaitPredictionOptions o;
-  o.mesh_intervals = 20;
-  o.tolerance = 1e-3;
-  o.max_iterations = 15;
+  GaitRun o;
   o.threads = 1;
-  const GaitCase c = find_gait_case("gait2024/gait1018");
+  GaitCase c = find_gait_case("gait2024/gait1018");
+  c.ocp.mesh_intervals = 20;
+  c.tolerance = 1e-3;
+  c.max_iterations = 15;
   ASSERT_EQ(c.ordering, "scotch");
   const GaitPrediction first = predict_gait(c, o);
   const GaitPrediction second = predict_gait(c, o);

@@ -560,7 +560,7 @@ TEST(GaitStudy, IpoptOptionsAreReadByTypeAndOverlaidByName) {
                            "ipopt = { limited_memory_max_history = 6, mu_strategy = \"monotone\" }\n"
                            "[cases.a]\ndescription = \"a\"\nipopt = { limited_memory_max_history = 20, mu_init = 0.01 }\n";
   const GaitStudy s = parse_gait_study(text, fs::temp_directory_path() / "s.toml");
-  using Value = std::variant<std::string, int, double>;
+  using Value = ocp::IpoptOptionValue;
   const std::vector<std::pair<std::string, Value>> expected = {
       {"limited_memory_max_history", Value(20)}, {"mu_strategy", Value(std::string("monotone"))}, {"mu_init", Value(0.01)}};
   EXPECT_EQ(s.at("a").ipopt_options, expected);
@@ -593,7 +593,7 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   {  // "exact" is read, and refused by the prediction before any work, by name.
     write(dir / "s.toml", head + "[cases.a]\ndescription = \"a\"\nhessian = \"exact\"\n");
     const GaitStudy st = read_gait_study(dir / "s.toml");
-    const std::string exact = error_of([&] { predict_gait(st.at("a"), GaitPredictionOptions{}); });
+    const std::string exact = error_of([&] { predict_gait(st.at("a"), GaitRun{}); });
     EXPECT_NE(exact.find("hessian = \"exact\": the gait problem has no second derivatives by AD; use \"finite_difference\""), std::string::npos) << exact;
   }
   // An unknown case lists the known ones.
@@ -618,18 +618,17 @@ TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   GaitCase plain = s.at("c");
   plain.ocp.fixed_activation_muscles.clear();
   GaitOcp ocp(m, plain.ocp);
-  GaitPredictionOptions o;
-  o.guess = dir / "guess.mot";
+  GaitCase from_file = plain;
+  from_file.guess.kind = GuessKind::kFile;
+  from_file.guess.file = dir / "guess.mot";
   std::string description;
-  const std::string missing = error_of([&] { starting_point_for(ocp, plain, o, description); });
+  const std::string missing = error_of([&] { starting_point_for(ocp, from_file, "results", description); });
   EXPECT_NE(missing.find("pelvis_tx"), std::string::npos) << missing;
   // A warm start from a case that has not been run names the file it needs.
   GaitCase warm = plain;
   warm.guess.kind = GuessKind::kCase;
   warm.guess.case_name = "b";
-  o.guess.clear();
-  o.out_root = dir / "no_results";
-  const std::string cold = error_of([&] { starting_point_for(ocp, warm, o, description); });
+  const std::string cold = error_of([&] { starting_point_for(ocp, warm, dir / "no_results", description); });
   EXPECT_NE(cold.find("solution.iterate"), std::string::npos) << cold;
   fs::remove_all(dir);
 }
