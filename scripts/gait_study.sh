@@ -18,7 +18,11 @@ case "$MESH" in *[!0-9]*|"") echo "gait_study: MESH=$MESH: not a mesh interval c
 OUT=results/gait_study
 DOCS=docs/gait-paper/study
 mkdir -p "$OUT"
-build/footbench gait study gait2024 --mesh "$MESH" --out "$OUT" "$@" 2>&1 | tee -a "$OUT/gait_study.log"
+# The report states how far nominal_4seg at MESH is from its solution at 100 intervals (the paper's
+# mesh; docs/gait-paper/nominal_4seg_N100).
+REF=()
+[ "$MESH" != 100 ] && REF=(--mesh-reference docs/gait-paper/nominal_4seg_N100)
+build/footbench gait study gait2024 --mesh "$MESH" --out "$OUT" "${REF[@]}" "$@" 2>&1 | tee -a "$OUT/gait_study.log"
 rc=${PIPESTATUS[0]}
 [ "$rc" -eq 2 ] && exit 2
 mkdir -p "$DOCS"

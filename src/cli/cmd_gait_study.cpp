@@ -34,6 +34,7 @@
 #include "predict/gait_study.hpp"
 #include "predict/gait_study_run.hpp"
 #include "report/gait_study_report.hpp"
+#include "report/mesh_comparison.hpp"
 #include "sweep/atomic_file.hpp"
 #include "sweep/process.hpp"
 #include "sweep/slurm.hpp"
@@ -56,6 +57,7 @@ struct StudyRequest {
   bool slurm = false;
   sweep::SlurmOptions slurm_options;
   std::optional<int> task;
+  std::string mesh_reference;  // a solution of one of the study's cases at another mesh
 };
 
 std::string last_line(const fs::path& log) {
@@ -240,6 +242,7 @@ class StudyRun {
   }
 
   std::string measured_error() const { return measured_error_; }
+  const StudyRequest& request() const { return r_; }
 
   static json record_json(const StudyCaseRecord& r) {
     return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"status", r.status},
@@ -255,13 +258,41 @@ class StudyRun {
   std::vector<std::string> solved_now_;  // the cases this run solved
 };
 
+// --mesh-reference is checked before anything is solved: a converged solution of one of the
+// study's cases at a mesh other than the study's.
+void check_mesh_reference(const std::string& reference, const GaitStudy& study, int mesh) {
+  const json other = read_solution_report(reference);
+  const std::string name = other.value("case", std::string());
+  if (study.cases.count(name) == 0)
+    throw InputError(reference, "case", name.empty() ? "(none)" : name, "must be a case of study " + study.name);
+  if (!other.value("converged", false))
+    throw InputError(reference, "converged", "false", "must be a converged solution");
+  if (other.value("mesh_intervals", 0) == mesh)
+    throw InputError(reference, "mesh_intervals", std::to_string(mesh), "must differ from the study's --mesh");
+}
+
+// The study's solution of the reference's case beside the reference (a solution at another mesh),
+// or why they are not compared (the case not converged here).
+json mesh_comparison(const std::string& reference, const std::vector<StudyCaseRecord>& recs) {
+  const json other = read_solution_report(reference);
+  const std::string name = other.value("case", std::string());
+  for (const StudyCaseRecord& r : recs) {
+    if (r.name != name) continue;
+    if (r.status != "converged" || !r.report.is_object())
+      return {{"case", name}, {"not_compared", "the study's " + name + " is " + r.status}};
+    return mesh_comparison_json(compare_meshes(r.report, other, reference));
+  }
+  return {{"case", name}, {"not_compared", "the study ran no case " + name}};
+}
+
 void write_report(const StudyRun& run, const GaitStudy& study, int mesh, double wall, VerbOutcome& outcome,
                   std::ostream& out) {
   std::vector<StudyCaseRecord> recs = run.records();
   for (StudyCaseRecord& r : recs)
     if (r.measured.is_object() && r.measured.contains("error")) r.measured = nullptr;
   const std::vector<StudyClaim> claims = evaluate_paper_claims(recs);
-  const json report = gait_study_json(study.name, mesh, recs, claims, wall);
+  json report = gait_study_json(study.name, mesh, recs, claims, wall);
+  if (!run.request().mesh_reference.empty()) report["mesh_comparison"] = mesh_comparison(run.request().mesh_reference, recs);
   fs::create_directories(run.dir());
   sweep::write_file_atomically(run.dir() / "report.json", report.dump(2) + "\n");
   const std::string md = gait_study_markdown(report);
@@ -391,6 +422,9 @@ void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome) {
   cmd->add_option("--time", r->slurm_options.time, "with --slurm: each task's time limit, [D-]HH:MM:SS");
   cmd->add_option("--cpus-per-task", r->slurm_options.cpus_per_task, "with --slurm: cores of each task")
       ->capture_default_str();
+  cmd->add_option("--mesh-reference", r->mesh_reference,
+                  "a converged solution of one of the study's cases at another mesh (its folder or report.json), "
+                  "e.g. nominal_4seg at 100 intervals: the report states how far the study's solution is from it");
   cmd->add_option("--task", r->task, "solve only the plan's case of this index (a SLURM array task)");
   cmd->callback([r, &outcome] {
     if (r->mesh < 2 || r->mesh > 1000)
@@ -398,6 +432,7 @@ void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome) {
     if (r->max_iterations && *r->max_iterations < 1)
       throw InputError("command line", "--max-iter", std::to_string(*r->max_iterations), "must be >= 1");
     const GaitStudy study = read_gait_study(gait_study_path(r->study));
+    if (!r->mesh_reference.empty()) check_mesh_reference(r->mesh_reference, study, r->mesh);
     StudyRun run(*r, study);
     const auto t0 = std::chrono::steady_clock::now();
     if (r->slurm) {

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -117,6 +118,42 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
   EXPECT_TRUE(row(r2, "capped")["ran_now"].get<bool>());
   EXPECT_FALSE(row(r2, "nominal")["ran_now"].get<bool>());
   EXPECT_EQ(row(r2, "stiff_achilles")["start"], "warm from nominal");  // kept from the first run
+
+  // --mesh-reference: nominal beside a solution "at 20 intervals" (its report with the objective
+  // 1 % higher and the stride time 0.1 s longer): the differences are the study's minus those.
+  {
+    json other = json::parse(text(dir / "nominal" / "report.json"));
+    const double objective = other["objective"].get<double>(), stride = other["stride_time_s"].get<double>();
+    other["mesh_intervals"] = 20;
+    other["objective"] = 1.01 * objective;
+    other["stride_time_s"] = stride + 0.1;
+    fs::create_directories(out / "nominal_mesh20");
+    std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
+    ASSERT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 3) << text(log);
+    const json m = json::parse(text(dir / "report.json"))["mesh_comparison"];
+    ASSERT_TRUE(m.is_object()) << text(log);
+    EXPECT_EQ(m["case"], "nominal");
+    EXPECT_EQ(m["study_mesh_intervals"], 10);
+    EXPECT_EQ(m["other_mesh_intervals"], 20);
+    std::map<std::string, json> by_key;
+    for (const json& q : m["quantities"]) by_key[q["quantity"].get<std::string>()] = q;
+    ASSERT_TRUE(by_key.count("objective"));
+    EXPECT_NEAR(by_key["objective"]["relative"].get<double>(), 1.0 / 1.01 - 1.0, 1e-12);
+    ASSERT_TRUE(by_key.count("stride_time_s"));
+    EXPECT_NEAR(by_key["stride_time_s"]["difference"].get<double>(), -0.1, 1e-12);
+    EXPECT_NE(text(dir / "report.md").find("## Mesh: nominal at 10 and 20 intervals"), std::string::npos);
+    // The study's own mesh, or a case the study does not have, is refused before anything runs.
+    other["mesh_intervals"] = 10;
+    std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
+    EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
+    EXPECT_NE(text(log).find("mesh_intervals"), std::string::npos) << text(log);
+    other["case"] = "no_such_case";
+    std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
+    EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
+    EXPECT_NE(text(log).find("no_such_case"), std::string::npos) << text(log);
+    EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "missing").string(), log), 2);
+    EXPECT_NE(text(log).find("missing"), std::string::npos) << text(log);
+  }
 
   // A case that cannot be solved at all: reported failed, with the error, the others kept.
   const fs::path broken = out / "broken_study.toml";
