@@ -220,12 +220,13 @@ void evaluate_gait_point(const GaitPointModel& gm, const GaitPointInput& in, Gai
   }
 }
 
-void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput& in,
-                                  GaitPointValues& out, GaitPointJacobian& J, GaitPointWorkspace& ws) {
-  check_sizes(gm, in);
+namespace {
+
+// Sizes the outputs and zeroes the Jacobian's blocks.
+void start_jacobian(const GaitPointModel& gm, GaitPointValues& out, GaitPointJacobian& J) {
   const Model& m = *gm.model;
   const int n = static_cast<int>(m.coordinates.size()), nm = static_cast<int>(m.muscles.size());
-  const int na = static_cast<int>(m.actuators.size()), nf = static_cast<int>(gm.free.size());
+  const int na = static_cast<int>(m.actuators.size());
   out.dynamics.assign(n, 0.0);
   out.hill.assign(nm, 0.0);
   out.metabolic.assign(nm, 0.0);
@@ -238,8 +239,13 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
   J.dyn_act.setZero(n, na);
   J.hill.resize(nm);
   J.metabolic.resize(nm);
+}
 
-  // 1. Skeleton: inertial - (gravity + contact + coordinate moments), Jets over free (q, qdot).
+// 1. Skeleton: inertial - (gravity + contact + coordinate moments), Jets over free (q, qdot).
+void skeleton_pass(const GaitPointModel& gm, const GaitPointInput& in, GaitPointValues& out,
+                   GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  const Model& m = *gm.model;
+  const int n = static_cast<int>(m.coordinates.size()), nf = static_cast<int>(gm.free.size());
   ws.q_j.resize(n);
   ws.qd_j.resize(n);
   ws.qdd_j.resize(n);
@@ -271,8 +277,14 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
     out.coordinate_moment[i] = t.a;
     if (k >= 0) J.coordinate_moment_dq[i] = t.v[k];
   }
-  // 2. Actuators: subtracted from the balance so far, in double; linear in a_act. The pass's
-  // kinematics give the mass matrix, d dynamics / d qddot.
+}
+
+// 2. Actuators: subtracted from the balance so far, in double; linear in a_act. The pass's
+// kinematics give the mass matrix, d dynamics / d qddot.
+void actuator_pass(const GaitPointModel& gm, const GaitPointInput& in, GaitPointValues& out,
+                   GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  const Model& m = *gm.model;
+  const int n = static_cast<int>(m.coordinates.size()), na = static_cast<int>(m.actuators.size());
   ForceWorkspace<double>& fa = ws.forces_act;
   fa.keep_linear_gains = true;
   fa.Q.assign(out.dynamics.begin(), out.dynamics.end());
@@ -286,9 +298,54 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
     for (int c : gm.free) J.dyn_qddot.col(c) = M.col(c);
   }
 
-  // 3. Paths per group: Jets over the group's coordinates, subtracted from the balance so far
-  // (its values and its derivatives by the group's coordinates); the tendon forces F = fT Fmax
-  // enter linearly (dQ/dF), the muscle speeds linearly in qdot (dl/dq).
+}
+
+// The Hill and metabolic rows of group g's muscles, by a 5-slot Jet chained with l(q), v(q, qdot).
+void group_muscle_rows(const GaitPointModel::Group& g, const GaitPointModel& gm, const GaitPointInput& in,
+                       GaitPointValues& out, GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  const Model& m = *gm.model;
+  const int n = static_cast<int>(m.coordinates.size());
+  ForceWorkspace<GJ>& fg = ws.forces_g;
+  for (int i : g.muscles) {
+    const double fmax = m.muscles[i].hill.max_isometric_force;
+    for (int j = 0; j < n; ++j) J.dyn_fT(j, i) = 0.0 - fmax * fg.dQ_dtendon_force(j, i);
+    const GJ& l = fg.muscles[i].length;
+    const GJ& v = fg.muscles[i].speed;
+    out.muscle_length[i] = l.a;
+    // + 0.0: a speed of exactly 0 as +0 (the assembly's -(dl/dq . qdot) gives -0), as this
+    // evaluation has always given it.
+    out.muscle_speed[i] = v.a + 0.0;
+    // Hill and metabolic rows by a 5-slot Jet, chained with l(q), v(q, qdot).
+    MJ h, e;
+    muscle_rows(gm, i, MJ(in.a[i], 0), MJ(in.fT[i], 1), MJ(in.dfT[i], 2), MJ(l.a, 3),
+                MJ(out.muscle_speed[i], 4), h, e);
+    out.hill[i] = h.a;
+    out.metabolic[i] = e.a;
+    const std::vector<int>& span = gm.muscle_span[i];
+    for (const auto& row_and_jet : {std::pair{&J.hill[i], &h}, std::pair{&J.metabolic[i], &e}}) {
+      GaitPointJacobian::MuscleRow& row = *row_and_jet.first;
+      const MJ& x = *row_and_jet.second;
+      row.d_a = x.v[0];
+      row.d_fT = x.v[1];
+      row.d_dfT = x.v[2];
+      row.d_q.assign(span.size(), 0.0);
+      row.d_qdot.assign(span.size(), 0.0);
+      for (std::size_t s = 0; s < span.size(); ++s) {
+        const int k = g.slot[span[s]];
+        row.d_q[s] = x.v[3] * l.v[k] + x.v[4] * v.v[k];
+        row.d_qdot[s] = x.v[4] * fg.dl_dq(span[s], i);
+      }
+    }
+  }
+}
+
+// 3. Paths per group: Jets over the group's coordinates, subtracted from the balance so far
+// (its values and its derivatives by the group's coordinates); the tendon forces F = fT Fmax
+// enter linearly (dQ/dF), the muscle speeds linearly in qdot (dl/dq).
+void group_passes(const GaitPointModel& gm, const GaitPointInput& in, GaitPointValues& out,
+                  GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  const Model& m = *gm.model;
+  const int n = static_cast<int>(m.coordinates.size()), nm = static_cast<int>(m.muscles.size());
   ForceWorkspace<GJ>& fg = ws.forces_g;
   fg.keep_linear_gains = true;
   fg.skip_negligible_path_terms = true;
@@ -311,39 +368,16 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
       out.dynamics[j] = fg.Q[j].a;
       for (int k = 0; k < ng; ++k) J.dyn_q(j, g.coordinates[k]) = fg.Q[j].v[k];
     }
-    for (int i : g.muscles) {
-      const double fmax = m.muscles[i].hill.max_isometric_force;
-      for (int j = 0; j < n; ++j) J.dyn_fT(j, i) = 0.0 - fmax * fg.dQ_dtendon_force(j, i);
-      const GJ& l = fg.muscles[i].length;
-      const GJ& v = fg.muscles[i].speed;
-      out.muscle_length[i] = l.a;
-      // + 0.0: a speed of exactly 0 as +0 (the assembly's -(dl/dq . qdot) gives -0), as this
-      // evaluation has always given it.
-      out.muscle_speed[i] = v.a + 0.0;
-      // Hill and metabolic rows by a 5-slot Jet, chained with l(q), v(q, qdot).
-      MJ h, e;
-      muscle_rows(gm, i, MJ(in.a[i], 0), MJ(in.fT[i], 1), MJ(in.dfT[i], 2), MJ(l.a, 3),
-                  MJ(out.muscle_speed[i], 4), h, e);
-      out.hill[i] = h.a;
-      out.metabolic[i] = e.a;
-      const std::vector<int>& span = gm.muscle_span[i];
-      for (const auto& row_and_jet : {std::pair{&J.hill[i], &h}, std::pair{&J.metabolic[i], &e}}) {
-        GaitPointJacobian::MuscleRow& row = *row_and_jet.first;
-        const MJ& x = *row_and_jet.second;
-        row.d_a = x.v[0];
-        row.d_fT = x.v[1];
-        row.d_dfT = x.v[2];
-        row.d_q.assign(span.size(), 0.0);
-        row.d_qdot.assign(span.size(), 0.0);
-        for (std::size_t s = 0; s < span.size(); ++s) {
-          const int k = g.slot[span[s]];
-          row.d_q[s] = x.v[3] * l.v[k] + x.v[4] * v.v[k];
-          row.d_qdot[s] = x.v[4] * fg.dl_dq(span[s], i);
-        }
-      }
-    }
+    group_muscle_rows(g, gm, in, out, J, ws);
   }
-  // Muscles whose length depends on no free coordinate.
+}
+
+// Muscles whose length depends on no free coordinate.
+void fixed_length_muscle_rows(const GaitPointModel& gm, const GaitPointInput& in, GaitPointValues& out,
+                              GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  const Model& m = *gm.model;
+  const int nm = static_cast<int>(m.muscles.size());
+  ForceWorkspace<double>& fa = ws.forces_act;
   for (int i = 0; i < nm; ++i) {
     if (gm.muscle_group[i] >= 0) continue;
     PathState<double> ps;
@@ -357,6 +391,18 @@ void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput
     J.hill[i] = {{}, {}, h.v[1], h.v[2], h.v[0]};
     J.metabolic[i] = {{}, {}, e.v[1], e.v[2], e.v[0]};
   }
+}
+
+}  // namespace
+
+void evaluate_gait_point_jacobian(const GaitPointModel& gm, const GaitPointInput& in,
+                                  GaitPointValues& out, GaitPointJacobian& J, GaitPointWorkspace& ws) {
+  check_sizes(gm, in);
+  start_jacobian(gm, out, J);
+  skeleton_pass(gm, in, out, J, ws);
+  actuator_pass(gm, in, out, J, ws);
+  group_passes(gm, in, out, J, ws);
+  fixed_length_muscle_rows(gm, in, out, J, ws);
 }
 
 }  // namespace footbench
