@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plot/text_metrics.hpp"
+
 namespace footbench::plot {
 
 std::vector<std::pair<double, double>> stance_intervals(const std::vector<double>& percent,
@@ -148,14 +150,51 @@ void draw_panel(Script& s, const CycleFigure& fig, std::size_t p, const PanelGri
   if (p == 0) s << "unset label";  // title and caption are drawn once, with the first panel
 }
 
-// The figure's key: one row under the title, right-aligned.
-void draw_figure_key(Script& s, const CycleFigure& fig, const std::vector<KeyEntry>& shared, const FigureSize& size) {
+// Where the figure's key goes: beside the title, right-aligned, from 35 % of the width; or, when
+// the title reaches into that, in a band of its own under the title, across the whole width.
+struct KeyPlace {
+  bool own_band = false;
+  double band_in = 0;  // the band's height [in] (0 beside the title)
+};
+
+// The key's entries as gnuplot lays out a horizontal key: columns of the widest entry (its label
+// at 7 pt, the sample and the gaps), as many as the width holds.
+int key_rows(const std::vector<std::string>& labels, double width_in, double& key_width_in) {
+  double widest_pt = 0;
+  for (const std::string& l : labels) widest_pt = std::max(widest_pt, text_width_pt(l, 7.0));
+  const double entry_in = (widest_pt + 30.0) / 72.0;
+  const int n = static_cast<int>(labels.size());
+  const int cols = std::clamp(static_cast<int>(width_in / entry_in), 1, std::max(1, n));
+  key_width_in = cols * entry_in;
+  return (n + cols - 1) / cols;
+}
+
+KeyPlace place_key(const CycleFigure& fig, const std::vector<KeyEntry>& shared, double width_in) {
+  std::vector<std::string> labels;
+  for (const KeyEntry& e : shared) labels.push_back(e.label);
+  if (!fig.stance.empty()) labels.push_back(fig.stance_label);
+  KeyPlace k;
+  if (labels.empty()) return k;
+  double key_in = 0;
+  key_rows(labels, 0.63 * width_in, key_in);
+  const double title_end_in = 0.02 * width_in + text_width_pt(fig.title, 10.0) / 72.0 + 0.15;
+  if (title_end_in <= 0.98 * width_in - key_in) return k;
+  k.own_band = true;
+  k.band_in = 0.13 * key_rows(labels, 0.96 * width_in, key_in) + 0.06;
+  return k;
+}
+
+// The figure's key: one row beside the title, right-aligned, or its own band under the title.
+void draw_figure_key(Script& s, const CycleFigure& fig, const std::vector<KeyEntry>& shared, const FigureSize& size,
+                     const KeyPlace& place) {
   s << "# the figure's key";
   s << "unset object; unset arrow 1; unset title; unset xlabel; unset ylabel; unset border; unset tics";
-  s << "set lmargin at screen 0.35; set rmargin at screen 0.98; set tmargin at screen " +
-           gp_number(1.0 - 0.04 / size.height_in) + "; set bmargin at screen " + gp_number(1.0 - 0.32 / size.height_in);
+  const double top_in = place.own_band ? 0.26 : 0.04;
+  s << "set lmargin at screen " + std::string(place.own_band ? "0.02" : "0.35") +
+           "; set rmargin at screen 0.98; set tmargin at screen " + gp_number(1.0 - top_in / size.height_in) +
+           "; set bmargin at screen " + gp_number(1.0 - (top_in + 0.28 + place.band_in) / size.height_in);
   s << "set xrange [0:1]; set yrange [0:1]";
-  s << "set key at screen 0.98," + gp_number(1.0 - 0.07 / size.height_in) +
+  s << "set key at screen 0.98," + gp_number(1.0 - (top_in + 0.03) / size.height_in) +
            " right top horizontal samplen 1.5 spacing 0.9 width 1 font ',7'";
   std::string cmd = "plot ";
   int drawn = 0;
@@ -183,7 +222,9 @@ void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const 
     for (const CycleCurve& c : p.curves)
       if (!is_shared(shared, c)) own_chars = std::max(own_chars, c.label.size());
   const double own_in = own_chars > 0 ? (3.4 * static_cast<double>(own_chars) + 26.0) / 72.0 : 0.0;
-  const FigureSize size{3.3 * grid.cols + (own_in > 0 ? 0.5 * own_in * grid.cols : 0.0), 2.0 * grid.rows + 1.05};
+  const double width_in = 3.3 * grid.cols + (own_in > 0 ? 0.5 * own_in * grid.cols : 0.0);
+  const KeyPlace key_place = place_key(fig, shared, width_in);
+  const FigureSize size{width_in, 2.0 * grid.rows + 1.05 + key_place.band_in};
   {
     Script s(out, size, command);
     std::vector<std::string> lines;
@@ -191,7 +232,7 @@ void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const 
       for (const auto& l : wrap_text(c, caption_width(size))) lines.push_back(l);
     const double line_h = 0.13 / size.height_in;
     const double bottom0 = 0.02 + line_h * static_cast<double>(lines.size()) + 0.25 / size.height_in;
-    grid.top0 = 1.0 - 0.50 / size.height_in;
+    grid.top0 = 1.0 - (0.50 + key_place.band_in) / size.height_in;
     s << "set multiplot";
     s << "set label 1 " + gp_quote(fig.title) + " at screen 0.02," + gp_number(1.0 - 0.18 / size.height_in) +
              " left font ',10'";
@@ -202,7 +243,7 @@ void draw_cycle_figure(const CycleFigure& fig_in, const OutputPaths& out, const 
     grid.cell_w = 1.0 / grid.cols;
     grid.own_w = own_in / size.width_in;
     for (std::size_t p = 0; p < fig.panels.size(); ++p) draw_panel(s, fig, p, grid, shared);
-    if (!shared.empty() || !fig.stance.empty()) draw_figure_key(s, fig, shared, size);
+    if (!shared.empty() || !fig.stance.empty()) draw_figure_key(s, fig, shared, size, key_place);
     s << "unset multiplot";
     s.finish();
   }

@@ -97,6 +97,41 @@ TEST(GaitPlotLayout, KeysStayOffTheDataAndCurvesReachTheCycleEnd) {
   }
 }
 
+// A title that reaches into the key's place beside it puts the key in a band of its own under the
+// title: no key text overlaps the title, and none lies on a panel.
+TEST(GaitPlotLayout, ALongTitleKeepsTheKeyOffIt) {
+  CycleFigure fig;
+  fig.title = "Nominal 4- and 3-segment models against measured walking (cf. D'Hondt et al. 2024 Fig 3)";
+  fig.columns = 3;
+  fig.stance = {{0, 56}};
+  fig.stance_label = "nominal_4seg stance";
+  fig.caption = {"Black: nominal_4seg."};
+  for (const char* t : {"knee angle", "ankle angle", "mtp angle"}) {
+    CyclePanel p{t, "angle (deg)", {}};
+    p.curves.push_back(curve("nominal_4seg", 0, 1, 0.0, 10));
+    p.curves.push_back(curve("nominal_3seg (NOT converged)", 1, 1, 0.2, 10));
+    p.curves.push_back(curve("measured mean", 2, 2, 0.4, 10));
+    fig.panels.push_back(p);
+  }
+  const fs::path base = test::process_temp_path("footbench_cycle_layout_long_title");
+  draw_cycle_figure(fig, OutputPaths{base}, "test");
+  const SvgLayout l = read_svg_layout(fs::path(base.string() + ".svg"));
+  const SvgText* title = nullptr;
+  for (const SvgText& t : l.texts)
+    if (t.text == fig.title) title = &t;
+  ASSERT_NE(title, nullptr);
+  int keyed = 0;
+  for (const SvgText& t : l.texts) {
+    const bool key = t.text == "nominal_4seg" || t.text == "nominal_3seg (NOT converged)" ||
+                     t.text == "measured mean" || t.text == "nominal_4seg stance";
+    if (!key) continue;
+    ++keyed;
+    EXPECT_FALSE(t.box.overlaps(title->box)) << "\"" << t.text << "\" lies on the title";
+    for (const SvgBox& a : l.axes) EXPECT_FALSE(t.box.overlaps(a)) << "\"" << t.text << "\" lies on a panel";
+  }
+  EXPECT_EQ(keyed, 4) << "each shared curve and the stance keyed once";
+}
+
 // plot sto: one panel per column, one curve per file, x in % of each file's cycle (report.json's
 // period next to the file: 10 rows 0.1 s apart over a 1 s cycle give 0, 10, ..., 90 %); a missing
 // column is a named error listing the columns.
