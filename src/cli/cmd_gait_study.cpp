@@ -260,22 +260,33 @@ class StudyRun {
 
 // --mesh-reference is checked before anything is solved: a converged solution of one of the
 // study's cases at a mesh other than the study's.
+// A report's "case" ("" when it has none or it is not a string).
+std::string case_of(const json& report) {
+  const auto it = report.find("case");
+  return it != report.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 void check_mesh_reference(const std::string& reference, const GaitStudy& study, int mesh) {
   const json other = read_solution_report(reference);
-  const std::string name = other.value("case", std::string());
+  const std::string name = case_of(other);
   if (study.cases.count(name) == 0)
     throw InputError(reference, "case", name.empty() ? "(none)" : name, "must be a case of study " + study.name);
-  if (!other.value("converged", false))
-    throw InputError(reference, "converged", "false", "must be a converged solution");
-  if (other.value("mesh_intervals", 0) == mesh)
-    throw InputError(reference, "mesh_intervals", std::to_string(mesh), "must differ from the study's --mesh");
+  const auto converged = other.find("converged");
+  if (converged == other.end() || !converged->is_boolean() || !converged->get<bool>())
+    throw InputError(reference, "converged", converged == other.end() ? "(none)" : converged->dump(),
+                     "must be a converged solution");
+  const auto m = other.find("mesh_intervals");
+  if (m == other.end() || !m->is_number_integer() || m->get<long long>() == mesh)
+    throw InputError(reference, "mesh_intervals", m == other.end() ? "(none)" : m->dump(),
+                     "must be a whole number of mesh intervals other than the study's --mesh " +
+                         std::to_string(mesh));
 }
 
 // The study's solution of the reference's case beside the reference (a solution at another mesh),
 // or why they are not compared (the case not converged here).
 json mesh_comparison(const std::string& reference, const std::vector<StudyCaseRecord>& recs) {
   const json other = read_solution_report(reference);
-  const std::string name = other.value("case", std::string());
+  const std::string name = case_of(other);
   for (const StudyCaseRecord& r : recs) {
     if (r.name != name) continue;
     if (r.status != "converged" || !r.report.is_object())

@@ -33,7 +33,11 @@ constexpr Quantity kQuantities[] = {
     {"mean_vertical_grf_bw", "mean vertical GRF (body weights)"},
 };
 
-bool is_converged(const json& r) { return r.is_object() && r.value("converged", false); }
+bool is_converged(const json& r) {
+  if (!r.is_object()) return false;
+  const auto it = r.find("converged");
+  return it != r.end() && it->is_boolean() && it->get<bool>();
+}
 
 int mesh_of(const json& r) {
   const auto it = r.find("mesh_intervals");

@@ -48,6 +48,9 @@ TEST(MeshComparison, RefusesAnotherCaseTheSameMeshOrAnUnconvergedSolution) {
     EXPECT_EQ(e.file(), "n100/report.json");
     EXPECT_EQ(e.key(), "converged");
   }
+  json text_flag = report(100, 333.0, 1.0);
+  text_flag["converged"] = "yes";  // not a boolean: not converged, and no type error
+  EXPECT_THROW(compare_meshes(report(50, 1, 1), text_flag, "x"), InputError);
   json study = report(50, 1, 1);
   study["converged"] = false;
   EXPECT_THROW(compare_meshes(study, report(100, 1, 1), "x"), InputError);

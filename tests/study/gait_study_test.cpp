@@ -147,6 +147,15 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
     std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
     EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
     EXPECT_NE(text(log).find("mesh_intervals"), std::string::npos) << text(log);
+    other["mesh_intervals"] = "twenty";
+    std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
+    EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
+    EXPECT_NE(text(log).find("\"twenty\""), std::string::npos) << text(log);
+    other["mesh_intervals"] = 20;
+    other["converged"] = "yes";
+    std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
+    EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
+    EXPECT_NE(text(log).find("converged"), std::string::npos) << text(log);
     other["case"] = "no_such_case";
     std::ofstream(out / "nominal_mesh20" / "report.json") << other.dump();
     EXPECT_EQ(run(args + " --report-only --mesh-reference " + (out / "nominal_mesh20").string(), log), 2);
