@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "util/text_parsing.hpp"
 #include "io/input_error.hpp"
 #include "io/toml_reader.hpp"
 #include "laws/registry.hpp"
@@ -15,20 +16,8 @@ namespace {
 
 constexpr const char* kCommandLine = "command line";
 
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-// A finite number filling the whole text, or nothing.
-std::optional<double> parse_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
+std::string join(const std::vector<std::string>& v) { return join_comma(v); }
+std::optional<double> parse_number(const std::string& s) { return parse_finite_number(s); }
 
 std::span<const ParamSpec> law_params(Part part, const std::string& law) {
   return is_contact(part) ? contact_law_parameters(law, kCommandLine)

@@ -11,6 +11,7 @@
 #include "laws/registry.hpp"
 #include "model/law_defaults.hpp"
 #include "model/validate_model.hpp"
+#include "util/text_parsing.hpp"
 #include "util/trim.hpp"
 
 namespace footbench {
@@ -29,20 +30,8 @@ constexpr PartName kParts[] = {
     {LawPart::kContact, "contact"},
 };
 
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-// A finite number filling the whole text, or nothing.
-std::optional<double> parse_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
+std::string join(const std::vector<std::string>& v) { return join_comma(v); }
+std::optional<double> parse_number(const std::string& s) { return parse_finite_number(s); }
 
 std::vector<std::string> law_names(LawPart part) {
   return is_contact(part) ? contact_law_names() : path_force_law_names();
