@@ -137,6 +137,7 @@ class StudyRun {
       if (saved.contains("failed_starts") && saved["failed_starts"].is_array())
         for (const json& f : saved["failed_starts"])
           if (f.is_string()) history.failed_starts.push_back(f.get<std::string>());
+      history.first_start = saved.value("first_start", saved.value("start", std::string()));
     }
     const StudyCaseState base = p.base.empty() ? StudyCaseState{} : read_case_state(case_dir(p.base), r_.mesh);
     const bool base_done = !p.base.empty() && case_done(base);
@@ -147,10 +148,12 @@ class StudyRun {
       std::vector<std::string> args;
     };
     std::vector<Start> starts;
-    for (const StudyStart kind : study_case_starts(!p.base.empty(), base_done, history)) {
+    for (const StudyStart kind : study_case_starts(!p.base.empty(), base_done, history, study_.warm_conditions)) {
       switch (kind) {
         case StudyStart::kResume:
-          starts.push_back({kind, "resumed from its stopped solve (" + last_iterate.filename().string() + ")",
+          starts.push_back({kind,
+                            "resumed from its stopped solve (" + last_iterate.filename().string() +
+                                (history.first_start.empty() ? "" : "; begun " + history.first_start) + ")",
                             {"--guess", last_iterate.string()}});
           break;
         case StudyStart::kWarm:
@@ -166,6 +169,8 @@ class StudyRun {
           else if (!p.base.empty() && std::find(history.failed_starts.begin(), history.failed_starts.end(), "warm") !=
                                           history.failed_starts.end())
             why = "; its warm start from " + p.base + " failed before";
+          else if (!p.base.empty() && !study_.warm_conditions)
+            why = "; the study starts its conditions cold";
           starts.push_back({kind, "cold (own guess: " + own_guess + why + ")", {}});
           break;
         }
@@ -193,6 +198,8 @@ class StudyRun {
                << std::flush;
       exit = sweep::ChildProcess::spawn(a, log).wait();
       rec.start = starts[k].description + after_failure;
+      rec.first_start = starts[k].kind == StudyStart::kResume && !history.first_start.empty() ? history.first_start
+                                                                                               : rec.start;
       // A refused start (exit 2: e.g. an iterate of another layout) tries the next one; one that
       // ended in an IPOPT failure (not a stop) the next that is not the base's gait.mot.
       const bool refused = exit.exited && exit.code == 2;
@@ -305,7 +312,7 @@ class StudyRun {
   const StudyRequest& request() const { return r_; }
 
   static json record_json(const StudyCaseRecord& r) {
-    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"status", r.status},
+    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"first_start", r.first_start}, {"status", r.status},
             {"message", r.message}, {"wall_time_s", r.wall_time_s}, {"log", r.log},
             {"failed_starts", r.failed_starts}};
   }

@@ -436,7 +436,7 @@ namespace {
 
 GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::path& path) {
   const std::string file = path.string();
-  const TableReader r(root, file, "", {"format", "name", "description", "source", "defaults", "cases"});
+  const TableReader r(root, file, "", {"format", "name", "description", "source", "condition_start", "defaults", "cases"});
   if (r.get_string("format") != kFormat) r.fail("format", std::string("must be \"") + kFormat + "\"");
   GaitStudy study;
   study.file = file;
@@ -446,6 +446,11 @@ GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::
   if (!is_identifier(study.name) || study.name.find('.') != std::string::npos) r.fail("name", kGaitNameRule);
   study.description = r.get_string("description");
   if (r.has("source")) study.source = r.get_string("source");
+  if (r.has("condition_start")) {
+    const std::string start = r.get_string("condition_start");
+    if (start != "warm" && start != "cold") r.fail("condition_start", "must be \"warm\" or \"cold\"");
+    study.warm_conditions = start == "warm";
+  }
   const std::filesystem::path dir = path.parent_path();
 
   const TableReader defaults_reader = r.get_table("defaults", kCaseKeys);

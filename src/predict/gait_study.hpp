@@ -99,6 +99,9 @@ struct GaitCase {
 
 struct GaitStudy {
   std::string file, name, description, source;
+  // condition_start: "warm" (the default) starts each condition from its base's solution, "cold"
+  // from the condition's own guess (`footbench gait study`, docs/gait-study.md).
+  bool warm_conditions = true;
   std::vector<std::string> case_names;  // in file order
   std::map<std::string, GaitCase> cases;
   const GaitCase& at(const std::string& case_name) const;  // InputError listing the cases

@@ -98,14 +98,15 @@ const char* study_start_name(StudyStart s) {
   return "cold";
 }
 
-std::vector<StudyStart> study_case_starts(bool is_condition, bool base_done, const StudyCaseHistory& h) {
+std::vector<StudyStart> study_case_starts(bool is_condition, bool base_done, const StudyCaseHistory& h,
+                                          bool warm_conditions) {
   std::vector<StudyStart> starts;
   const bool failed_before = h.recorded && h.status == "not converged" && !solve_was_stopped(h.message);
   if (h.has_last_iterate && !failed_before) starts.push_back(StudyStart::kResume);
   const auto failed = [&](StudyStart s) {
     return std::find(h.failed_starts.begin(), h.failed_starts.end(), study_start_name(s)) != h.failed_starts.end();
   };
-  if (is_condition && base_done) {
+  if (is_condition && base_done && warm_conditions) {
     if (!failed(StudyStart::kWarm)) {
       starts.push_back(StudyStart::kWarm);
       starts.push_back(StudyStart::kBaseTrajectory);  // tried only when the warm start is refused

@@ -64,6 +64,7 @@ struct StudyCaseHistory {
   bool recorded = false;                  // a record exists
   std::string status, message;            // the record's ("not converged", IPOPT's status text)
   std::vector<std::string> failed_starts; // study_start_name of the starts that ended in an IPOPT failure
+  std::string first_start;                // how the solve that a resume continues was started
 };
 
 // The starts to try, in order. A stopped solve (or one without a record) is resumed first; one that
@@ -71,7 +72,10 @@ struct StudyCaseHistory {
 // solved then starts warm, then from the base's gait.mot, then cold (only cold if its warm start
 // failed before); a base, or a condition whose base is not solved, cold. The study tries the next start
 // when one is refused (another variable layout), and after an IPOPT failure the next that is not
-// the base's gait.mot: so a condition whose warm start fails is solved cold.
-std::vector<StudyStart> study_case_starts(bool is_condition, bool base_done, const StudyCaseHistory& history);
+// the base's gait.mot: so a condition whose warm start fails is solved cold. A study whose
+// conditions start cold (warm_conditions false, the study's condition_start) tries neither the
+// warm start nor the base's gait.mot.
+std::vector<StudyStart> study_case_starts(bool is_condition, bool base_done, const StudyCaseHistory& history,
+                                          bool warm_conditions = true);
 
 }  // namespace footbench

@@ -19,6 +19,7 @@ namespace footbench {
 struct StudyCaseRecord {
   std::string name, base;  // base empty for a base case
   std::string start;       // how the solve was started (cold / warm from the base / fallback)
+  std::string first_start; // a resumed solve's: how the solve it continues was started (else start)
   std::string status;      // "converged", "not converged", "failed", "not run"
   std::string message;     // why it failed, or the log's last line
   bool ran_now = false;    // solved by this run (false: kept from an earlier run)

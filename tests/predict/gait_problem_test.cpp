@@ -566,6 +566,22 @@ TEST(GaitStudy, IpoptOptionsAreReadByTypeAndOverlaidByName) {
   EXPECT_EQ(s.at("a").ipopt_options, expected);
 }
 
+// condition_start: warm when absent, "cold" read, anything else refused by file, key and value.
+TEST(GaitStudy, ConditionStartIsWarmOrCold) {
+  const auto study = [](const std::string& line) {
+    return "format = \"footbench-gait-study-1\"\nname = \"s\"\ndescription = \"d\"\n" + line +
+           "[defaults]\ndescription = \"x\"\nmodel = \"m.toml\"\n[cases.a]\ndescription = \"a\"\n";
+  };
+  const fs::path f = fs::temp_directory_path() / "s.toml";
+  EXPECT_TRUE(parse_gait_study(study(""), f).warm_conditions);
+  EXPECT_TRUE(parse_gait_study(study("condition_start = \"warm\"\n"), f).warm_conditions);
+  EXPECT_FALSE(parse_gait_study(study("condition_start = \"cold\"\n"), f).warm_conditions);
+  EXPECT_FALSE(read_gait_study(fs::path(FOOTBENCH_SOURCE_DIR) / "experiments" / "gait2024.toml").warm_conditions);
+  EXPECT_NE(error_of([&] { parse_gait_study(study("condition_start = \"hot\"\n"), f); })
+                .find("s.toml: condition_start = \"hot\": must be \"warm\" or \"cold\""),
+            std::string::npos);
+}
+
 TEST(GaitStudy, BadStudiesCasesAndGuessesGetNamedErrors) {
   const fs::path dir = test::process_temp_path("footbench_gait_study_test");
   fs::create_directories(dir);

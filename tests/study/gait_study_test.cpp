@@ -142,6 +142,10 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
   EXPECT_TRUE(row(r2, "capped")["ran_now"].get<bool>());
   EXPECT_FALSE(row(r2, "nominal")["ran_now"].get<bool>());
   EXPECT_EQ(row(r2, "stiff_achilles")["start"], "warm from nominal");  // kept from the first run
+  // The resumed case's record names the start its stopped solve began from.
+  const json capped_record = json::parse(text(dir / "records" / "capped.json"));
+  EXPECT_EQ(capped_record["start"], "resumed from its stopped solve (capped.last_iterate; begun warm from nominal)");
+  EXPECT_EQ(capped_record["first_start"], "warm from nominal");
 
   // --mesh-reference: nominal beside a solution "at 20 intervals" (its report with the objective
   // 1 % higher and the stride time 0.1 s longer): the differences are the study's minus those.
@@ -233,14 +237,17 @@ TEST(GaitStudyRun, TheStartsOfACaseFollowHowItsLastAttemptEnded) {
   EXPECT_EQ(study_case_starts(false, false, none), std::vector<S>{S::kCold});
   EXPECT_EQ(study_case_starts(true, true, none), (std::vector<S>{S::kWarm, S::kBaseTrajectory, S::kCold}));
   EXPECT_EQ(study_case_starts(true, false, none), std::vector<S>{S::kCold});
-  StudyCaseHistory stopped{true, true, "not converged", "Stopped by the user.", {}};
+  StudyCaseHistory stopped{true, true, "not converged", "Stopped by the user.", {}, ""};
   EXPECT_EQ(study_case_starts(true, true, stopped), (std::vector<S>{S::kResume, S::kWarm, S::kBaseTrajectory, S::kCold}));
-  StudyCaseHistory unrecorded{true, false, "", "", {}};  // a solve killed before its record was written
+  StudyCaseHistory unrecorded{true, false, "", "", {}, ""};  // a solve killed before its record was written
   EXPECT_EQ(study_case_starts(false, false, unrecorded), (std::vector<S>{S::kResume, S::kCold}));
-  StudyCaseHistory failed{true, true, "not converged", "Restoration Failed!", {"warm"}};
+  StudyCaseHistory failed{true, true, "not converged", "Restoration Failed!", {"warm"}, ""};
   EXPECT_EQ(study_case_starts(true, true, failed), std::vector<S>{S::kCold});
   failed.failed_starts.clear();  // a failed resume of a warm start: warm again, not the iterate
   EXPECT_EQ(study_case_starts(true, true, failed), (std::vector<S>{S::kWarm, S::kBaseTrajectory, S::kCold}));
+  // A study whose conditions start cold (condition_start = "cold"): a stopped solve still resumes.
+  EXPECT_EQ(study_case_starts(true, true, none, false), std::vector<S>{S::kCold});
+  EXPECT_EQ(study_case_starts(true, true, stopped, false), (std::vector<S>{S::kResume, S::kCold}));
 }
 
 TEST(GaitStudyRun, BadCommandLinesGetNamedErrors) {
