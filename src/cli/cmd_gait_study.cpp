@@ -2,7 +2,8 @@
 //   [--max-time S] [--threads N|all] [--report-only] [--slurm [--dry-run] [--partition P] [--time T]
 //   [--cpus-per-task N]] [--task I]
 // A whole gait study (docs/gait-study.md): the bases first, each from its own guess, then every
-// condition warm-started from its base's solution (predict/gait_study_run.hpp), each case solved
+// condition, from its own guess when the study file says condition_start = "cold", else
+// warm-started from its base's solution (predict/gait_study_run.hpp), each case solved
 // by `footbench gait predict` in a child process (log DIR/<study>/logs/<case>.log) with all the
 // threads it is given; then DIR/<study>/report.md and report.json (report/gait_study_report.hpp).
 // Run again, it solves only what is missing, failed or not converged (a stopped solve resumes
@@ -484,7 +485,7 @@ void submit_slurm(const StudyRun& run, const StudyRequest& r, const GaitStudy& s
 void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome) {
   auto r = std::make_shared<StudyRequest>();
   CLI::App* cmd = gait.add_subcommand(
-      "study", "a whole gait study: the base cases, then each condition warm-started from its base's solution, "
+      "study", "a whole gait study: the base cases, then each condition, cold or warm-started from its base's solution as the study file says, "
                "a report with the paper's claims (resumes what is missing, failed or not converged)");
   cmd->add_option("study", r->study, "a study name (experiments/<name>.toml) or file, e.g. gait2024")->required();
   cmd->add_option("--cases", r->cases, "only these cases (and their bases), comma separated")->delimiter(',');
