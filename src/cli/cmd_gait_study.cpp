@@ -135,6 +135,7 @@ class StudyRun {
     if (history.recorded) {
       history.status = saved.value("status", std::string());
       history.message = saved.value("message", std::string());
+      history.stopped = solve_was_stopped(saved, "message");
       if (saved.contains("failed_starts") && saved["failed_starts"].is_array())
         for (const json& f : saved["failed_starts"])
           if (f.is_string()) history.failed_starts.push_back(f.get<std::string>());
@@ -206,7 +207,7 @@ class StudyRun {
       const bool refused = exit.exited && exit.code == 2;
       const StudyCaseState now = read_case_state(case_dir(p.name), r_.mesh);
       const std::string status = now.report.is_object() ? now.report.value("ipopt_status", std::string()) : "";
-      const bool failed = exit.exited && exit.code == 3 && now.status == "not converged" && !solve_was_stopped(status);
+      const bool failed = exit.exited && exit.code == 3 && now.status == "not converged" && !now.stopped;
       if (!refused && !failed) break;
       std::size_t next = k + 1;
       if (failed) {
@@ -235,6 +236,7 @@ class StudyRun {
     } else if (exit.exited && exit.code == 3 && after.status == "not converged") {
       rec.status = "not converged";
       rec.message = after.report.value("ipopt_status", std::string());
+      rec.stopped = after.stopped;
     } else {
       rec.status = "failed";
       rec.message = exit.text() + ": " + last_line(log);
@@ -313,7 +315,7 @@ class StudyRun {
   const StudyRequest& request() const { return r_; }
 
   static json record_json(const StudyCaseRecord& r) {
-    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"first_start", r.first_start}, {"status", r.status},
+    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"first_start", r.first_start}, {"status", r.status}, {"stopped", r.stopped},
             {"message", r.message}, {"wall_time_s", r.wall_time_s}, {"log", r.log},
             {"failed_starts", r.failed_starts}};
   }

@@ -907,6 +907,8 @@ SolveResult solve_with_ipopt(Nlp& nlp, const IpoptOptions& options) {
   result.ipopt_status = static_cast<int>(status);
   result.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.stopped = status == Ipopt::User_Requested_Stop || status == Ipopt::Maximum_Iterations_Exceeded ||
+                   status == Ipopt::Maximum_CpuTime_Exceeded;
   result.status = status == Ipopt::User_Requested_Stop && !adapter->stop_reason().empty()
                       ? adapter->stop_reason()
                       : ipopt_status_text(status);

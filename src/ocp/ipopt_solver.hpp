@@ -129,6 +129,9 @@ struct EvaluationStatistics {
 
 struct SolveResult {
   bool converged = false;   // IPOPT's convergence test passed (optimal or acceptable level)
+  // Ended by a limit (IPOPT's iteration or CPU-time limit, footbench's wall-clock budget) or a
+  // signal, not by an IPOPT failure: the last iterate is a point to resume from.
+  bool stopped = false;
   int ipopt_status = 0;     // Ipopt::ApplicationReturnStatus
   std::string status;       // IPOPT's words ("Optimal Solution Found.") or why footbench stopped
   // The final iterate (IPOPT's finalize_solution), else the last accepted one, else the start.

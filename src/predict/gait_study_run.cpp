@@ -77,14 +77,18 @@ StudyCaseState read_case_state(const std::filesystem::path& dir, int mesh) {
   s.mesh_intervals = s.report.value("mesh_intervals", 0);
   const bool converged = s.report.value("converged", false);
   s.status = !converged ? "not converged" : s.mesh_intervals != mesh ? "other mesh" : "converged";
+  s.stopped = !converged && solve_was_stopped(s.report, "ipopt_status");
   return s;
 }
 
 bool case_done(const StudyCaseState& s) { return s.status == "converged"; }
 
-bool solve_was_stopped(const std::string& ipopt_status) {
+bool solve_was_stopped(const nlohmann::json& j, const std::string& status_key) {
+  if (!j.is_object()) return false;
+  if (j.contains("stopped") && j["stopped"].is_boolean()) return j["stopped"].get<bool>();
+  const std::string text = j.value(status_key, std::string());
   for (const char* stop : {"Stopped", "Maximum Number of Iterations Exceeded", "Maximum CPU time exceeded"})
-    if (ipopt_status.rfind(stop, 0) == 0) return true;
+    if (text.rfind(stop, 0) == 0) return true;
   return false;
 }
 
@@ -101,7 +105,7 @@ const char* study_start_name(StudyStart s) {
 std::vector<StudyStart> study_case_starts(bool is_condition, bool base_done, const StudyCaseHistory& h,
                                           bool warm_conditions) {
   std::vector<StudyStart> starts;
-  const bool failed_before = h.recorded && h.status == "not converged" && !solve_was_stopped(h.message);
+  const bool failed_before = h.recorded && h.status == "not converged" && !h.stopped;
   if (h.has_last_iterate && !failed_before) starts.push_back(StudyStart::kResume);
   const auto failed = [&](StudyStart s) {
     return std::find(h.failed_starts.begin(), h.failed_starts.end(), study_start_name(s)) != h.failed_starts.end();

@@ -40,17 +40,19 @@ std::vector<StudyCasePlan> plan_gait_study(const GaitStudy& study, const std::ve
 struct StudyCaseState {
   std::string status;
   int mesh_intervals = 0;
+  bool stopped = false;   // not converged and stopped (report.json's "stopped"), not failed
   nlohmann::json report;  // report.json (null when missing)
 };
 StudyCaseState read_case_state(const std::filesystem::path& case_dir, int mesh);
 bool case_done(const StudyCaseState& s);
 
-// True when a solve that ended unconverged was stopped (a signal, its iteration limit, its time
-// budget: "Stopped by the user.", "Stopped: wall-clock budget ...", "Maximum Number of Iterations
-// Exceeded.", "Maximum CPU time exceeded."), so that its .last_iterate resumes it; false for
-// IPOPT's failures ("Restoration Failed!", "Iterates diverging ...", ...), from which resuming
-// repeats the failure.
-bool solve_was_stopped(const std::string& ipopt_status);
+// A report.json's or a record's "stopped" (ocp::SolveResult::stopped): the solve that ended
+// unconverged was stopped (a signal, its iteration limit, its time budget), so that its
+// .last_iterate resumes it; false for IPOPT's failures ("Restoration Failed!", "Iterates diverging
+// ...", ...), from which resuming repeats the failure. A file written before the field existed is
+// read from its status text ("Stopped by the user.", "Stopped: wall-clock budget ...", "Maximum
+// Number of Iterations Exceeded.", "Maximum CPU time exceeded.").
+bool solve_was_stopped(const nlohmann::json& report_or_record, const std::string& status_key);
 
 // How a case's solve is started: its stopped solve resumed (its .last_iterate), warm from its
 // base's solution (--warm-start), from its base's gait.mot (data-informed: when the warm start
@@ -63,6 +65,7 @@ struct StudyCaseHistory {
   bool has_last_iterate = false;          // DIR/<study>/<case>.last_iterate exists
   bool recorded = false;                  // a record exists
   std::string status, message;            // the record's ("not converged", IPOPT's status text)
+  bool stopped = false;                   // the record's "stopped" (solve_was_stopped)
   std::vector<std::string> failed_starts; // study_start_name of the starts that ended in an IPOPT failure
   std::string first_start;                // how the solve that a resume continues was started
 };

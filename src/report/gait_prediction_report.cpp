@@ -139,6 +139,7 @@ json solve_json(const GaitPrediction& p, const GaitRun& run) {
       {"description", p.gait_case.description},
       {"model", p.gait_case.model_file.string()},
       {"converged", s.converged},
+      {"stopped", s.stopped},
       {"ipopt_status", s.status},
       {"ipopt_status_code", s.ipopt_status},
       {"iterate", s.converged ? "solution" : "last iterate (NOT converged): " + s.x_source},

@@ -22,6 +22,7 @@ struct StudyCaseRecord {
   std::string first_start; // a resumed solve's: how the solve it continues was started (else start)
   std::string status;      // "converged", "not converged", "failed", "not run"
   std::string message;     // why it failed, or the log's last line
+  bool stopped = false;    // not converged and stopped by a limit or a signal (resumable), not failed
   bool ran_now = false;    // solved by this run (false: kept from an earlier run)
   double wall_time_s = 0;
   std::string log;         // the case's log file

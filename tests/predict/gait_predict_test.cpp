@@ -376,6 +376,7 @@ TEST(GaitPredict, ASignalStopsTheSolveAndTheLastIterateIsWritten) {
   const nlohmann::json r = nlohmann::json::parse(text(dir / "report.json"));
   EXPECT_FALSE(r["converged"].get<bool>());
   EXPECT_EQ(r["ipopt_status"].get<std::string>(), "Stopped by the user.");
+  EXPECT_TRUE(r["stopped"].get<bool>());  // resumable, not an IPOPT failure
   EXPECT_GE(r["iterations"].get<int>(), 5);
   EXPECT_TRUE(fs::exists(dir / "solution.iterate"));
   EXPECT_NE(text(dir / "report.md").find("NOT converged"), std::string::npos);

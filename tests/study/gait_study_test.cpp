@@ -96,6 +96,7 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
   EXPECT_EQ(count(text(dir / "logs" / "diverging.log"), "== gait study: diverging, start cold"), 1);
   const json diverging_record = json::parse(text(dir / "records" / "diverging.json"));
   EXPECT_EQ(diverging_record["failed_starts"], json::array({"warm", "cold"}));
+  EXPECT_FALSE(diverging_record["stopped"].get<bool>());  // an IPOPT failure
   EXPECT_EQ(json::parse(text(dir / "records" / "capped.json"))["failed_starts"], json::array());
   // Quantities of every case with a report (the capped one's too, marked by its status).
   for (const char* name : {"nominal", "stiff_achilles", "no_tib_ant", "capped"}) {
@@ -146,6 +147,7 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
   const json capped_record = json::parse(text(dir / "records" / "capped.json"));
   EXPECT_EQ(capped_record["start"], "resumed from its stopped solve (capped.last_iterate; begun warm from nominal)");
   EXPECT_EQ(capped_record["first_start"], "warm from nominal");
+  EXPECT_TRUE(capped_record["stopped"].get<bool>());  // by its iteration limit
 
   // --mesh-reference: nominal beside a solution "at 20 intervals" (its report with the objective
   // 1 % higher and the stride time 0.1 s longer): the differences are the study's minus those.
@@ -227,21 +229,25 @@ TEST(GaitStudyRun, ATinyStudyRunsWarmStartsReportsAndResumesOnlyWhatFailed) {
 // then its base's gait.mot, then cold; only cold once its warm start has failed; a base cold.
 TEST(GaitStudyRun, TheStartsOfACaseFollowHowItsLastAttemptEnded) {
   using S = StudyStart;
+  // A report's "stopped" decides; a file written before it is read by its status text.
+  EXPECT_TRUE(solve_was_stopped(json{{"stopped", true}, {"ipopt_status", "Restoration Failed!"}}, "ipopt_status"));
+  EXPECT_FALSE(solve_was_stopped(json{{"stopped", false}, {"ipopt_status", "Stopped by the user."}}, "ipopt_status"));
+  EXPECT_FALSE(solve_was_stopped(nullptr, "ipopt_status"));
   for (const char* stop : {"Stopped by the user.", "Stopped: wall-clock budget of 2400 s reached.",
                            "Maximum Number of Iterations Exceeded.", "Maximum CPU time exceeded."})
-    EXPECT_TRUE(solve_was_stopped(stop)) << stop;
+    EXPECT_TRUE(solve_was_stopped(json{{"message", stop}}, "message")) << stop;
   for (const char* failure : {"Restoration Failed!", "Iterates diverging; problem might be unbounded.",
                               "Error in step computation (regularization becomes too large?)!", ""})
-    EXPECT_FALSE(solve_was_stopped(failure)) << failure;
+    EXPECT_FALSE(solve_was_stopped(json{{"message", failure}}, "message")) << failure;
   StudyCaseHistory none;
   EXPECT_EQ(study_case_starts(false, false, none), std::vector<S>{S::kCold});
   EXPECT_EQ(study_case_starts(true, true, none), (std::vector<S>{S::kWarm, S::kBaseTrajectory, S::kCold}));
   EXPECT_EQ(study_case_starts(true, false, none), std::vector<S>{S::kCold});
-  StudyCaseHistory stopped{true, true, "not converged", "Stopped by the user.", {}, ""};
+  StudyCaseHistory stopped{true, true, "not converged", "Stopped by the user.", true, {}, ""};
   EXPECT_EQ(study_case_starts(true, true, stopped), (std::vector<S>{S::kResume, S::kWarm, S::kBaseTrajectory, S::kCold}));
-  StudyCaseHistory unrecorded{true, false, "", "", {}, ""};  // a solve killed before its record was written
+  StudyCaseHistory unrecorded{true, false, "", "", false, {}, ""};  // a solve killed before its record was written
   EXPECT_EQ(study_case_starts(false, false, unrecorded), (std::vector<S>{S::kResume, S::kCold}));
-  StudyCaseHistory failed{true, true, "not converged", "Restoration Failed!", {"warm"}, ""};
+  StudyCaseHistory failed{true, true, "not converged", "Restoration Failed!", false, {"warm"}, ""};
   EXPECT_EQ(study_case_starts(true, true, failed), std::vector<S>{S::kCold});
   failed.failed_starts.clear();  // a failed resume of a warm start: warm again, not the iterate
   EXPECT_EQ(study_case_starts(true, true, failed), (std::vector<S>{S::kWarm, S::kBaseTrajectory, S::kCold}));
