@@ -24,8 +24,11 @@ TSAN_TEST_FILES="experiments/parallel_runs_test.cpp;fit/tabulated_law_test.cpp;f
 # predictions end to end (about 30 s uninstrumented); its quantities and measured comparison run
 # under ASan in GaitMetrics and MeasuredGait. ValidateGait: `validate --gait`, a static validation
 # and two such predictions through the CLI (398 s under ASan, the tier's longest by far); its static
-# half runs under ASan in the validate tests.
-ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.|^GaitStudyRun\.|^ValidateGait\.'
+# half runs under ASan in the validate tests. The planar model's full checks of the differenced
+# Hessian and of the variables that enter linearly (553 s and 110 s under ASan): the same code
+# runs under ASan in their sagittal_4seg samples (GaitOcpHessian.SagittalFourSegmentSample...,
+# GaitOcpNonlinearVariables.SagittalFourSegmentSample...).
+ASAN_EXCLUDE='(^|[/.])Slow|^ForwardDynamics\..*OverOneSecond$|^Fig2Layout\.|^GaitPredict\.|^GaitStudyRun\.|^ValidateGait\.|^GaitOcpHessian\.PlanarModel|^GaitOcpNonlinearVariables\.PlanarModel'
 # Instrumented builds: warnings are the normal build's business (it treats them as errors).
 common=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" -DFOOTBENCH_WERROR=OFF)
