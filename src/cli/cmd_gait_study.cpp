@@ -315,7 +315,8 @@ class StudyRun {
   const StudyRequest& request() const { return r_; }
 
   static json record_json(const StudyCaseRecord& r) {
-    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"first_start", r.first_start}, {"status", r.status}, {"stopped", r.stopped},
+    return {{"case", r.name}, {"base", r.base}, {"start", r.start}, {"first_start", r.first_start},
+            {"status", r.status}, {"stopped", r.stopped},
             {"message", r.message}, {"wall_time_s", r.wall_time_s}, {"log", r.log},
             {"failed_starts", r.failed_starts}};
   }
@@ -487,7 +488,8 @@ void submit_slurm(const StudyRun& run, const StudyRequest& r, const GaitStudy& s
 void add_gait_study_command(CLI::App& gait, VerbOutcome& outcome) {
   auto r = std::make_shared<StudyRequest>();
   CLI::App* cmd = gait.add_subcommand(
-      "study", "a whole gait study: the base cases, then each condition, cold or warm-started from its base's solution as the study file says, "
+      "study", "a whole gait study: the base cases, then each condition, cold or warm-started from its base's "
+               "solution as the study file says, "
                "a report with the paper's claims (resumes what is missing, failed or not converged)");
   cmd->add_option("study", r->study, "a study name (experiments/<name>.toml) or file, e.g. gait2024")->required();
   cmd->add_option("--cases", r->cases, "only these cases (and their bases), comma separated")->delimiter(',');

@@ -436,7 +436,8 @@ namespace {
 
 GaitStudy gait_study_from_table(const toml::table& root, const std::filesystem::path& path) {
   const std::string file = path.string();
-  const TableReader r(root, file, "", {"format", "name", "description", "source", "condition_start", "defaults", "cases"});
+  const TableReader r(root, file, "",
+                      {"format", "name", "description", "source", "condition_start", "defaults", "cases"});
   if (r.get_string("format") != kFormat) r.fail("format", std::string("must be \"") + kFormat + "\"");
   GaitStudy study;
   study.file = file;
