@@ -173,7 +173,12 @@ class StudyRun {
             why = "; its warm start from " + p.base + " failed before";
           else if (!p.base.empty() && !study_.warm_conditions)
             why = "; the study starts its conditions cold";
-          starts.push_back({kind, "cold (own guess: " + own_guess + why + ")", {}});
+          // A case whose own guess is another case's solution (guess = "case:X") starts from its x.
+          const bool own_is_solution = study_.cases.at(p.name).guess.kind == GuessKind::kCase;
+          starts.push_back({kind,
+                            own_is_solution ? "from its own guess (" + own_guess + ": that case's solution, x only" + why + ")"
+                                            : "cold (own guess: " + own_guess + why + ")",
+                            {}});
           break;
         }
       }
