@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's gait predictions on this machine (issue 10 item 7; not CI: hours): from the
+# The paper's gait predictions on this machine (not CI: hours): from the
 # quasi-random guess to IPOPT tolerance 1e-4,
 #   gait2024/sagittal_4seg at 50 mesh intervals, gait2024/nominal_4seg at 50 and at 100,
 # each into results/gait_paper/<mesh>/gait2024/<case>/ with its log; report.json, report.md and

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The paper's whole gait study on this machine (issue 24; not CI: days of CPU at 50 intervals):
+# The paper's whole gait study on this machine (not CI: days of CPU at 50 intervals):
 # `footbench gait study gait2024` at MESH (default 50) mesh intervals into results/gait_study/,
 # then the report, figures and each case's small files copied to docs/gait-paper/study/:
 #   report.md, report.json, fig*.png, <case>/{gait.mot, grf.mot, id.sto, report.json}.

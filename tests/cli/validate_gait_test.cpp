@@ -1,4 +1,4 @@
-// `footbench validate --law ... --gait STUDY/CASE` end to end (issue 10 item 5), on the planar
+// `footbench validate --law ... --gait STUDY/CASE` end to end, on the planar
 // model at 10 mesh intervals: a candidate contact law (stiffness 5 MPa instead of 10 MPa on every
 // sphere) through the static Ker 1987 experiment and a gait prediction warm-started from the
 // nominal one.

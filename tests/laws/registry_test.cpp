@@ -82,7 +82,7 @@ TEST(LawRegistry, OutOfRangeParametersAreInputErrors) {
                      "m.toml: pf.parameters.step_gain = 0: must be > 0");
 }
 
-// A value the law could evaluate but no foot has: refused with the plausible range (issue 12).
+// A value the law could evaluate but no foot has: refused with the plausible range.
 TEST(LawRegistry, ImplausibleMagnitudesAreInputErrors) {
   expect_input_error(
       [] { make_contact_law("SmoothHuntCrossleyContact", {{"stiffness", 5e10}}, "m.toml", "contact_spheres[heel_r]"); },

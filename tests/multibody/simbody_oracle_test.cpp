@@ -5,7 +5,7 @@
 // random states: mass matrix, bias forces C(q, qdot) qdot, inverse dynamics with gravity, body
 // velocities, and (Falisse et al. 2019, inverse dynamics) inverse dynamics with Simbody's own
 // SmoothSphereHalfSpaceForce contact against the assembly's contact (forces/applied_forces.hpp).
-// Tolerance 1e-9 relative to the largest entry (issue 9): both sides are exact to rounding.
+// Tolerance 1e-9 relative to the largest entry: both sides are exact to rounding.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A real single-node SLURM cluster for the sweep verbs (issue 11, docs/sweep.md), started from
+# A real single-node SLURM cluster for the sweep verbs (docs/sweep.md), started from
 # Debian 12's slurm-wlm and munge (scripts/setup.sh installs them) and stopped again:
 #   as root: a munge key, munged, a slurm.conf for this host with 2 CPUs (state and spool in a
 #   temporary folder, SLURM_CONF pointing at it; /etc is not touched), slurmctld and slurmd,
